@@ -1,0 +1,62 @@
+// Renders what a downward camera sees of the landing pad: a board of AprilTags
+// (textures generated from the tag family, white border included) on a white pad,
+// over a textured ground plane. ROS-free; used by the simulator's camera and by
+// tag_servo's tests and benchmarks, so both see identical images.
+#pragma once
+
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpImage.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace landing_sim {
+
+// One tag on the board. size = edge of the black square (m), as libapriltag and
+// ViSP's tagSize mean it; (x, y) = tag centre on the pad plane, pad frame (m).
+struct BoardTag {
+  int id = 0;
+  double size = 0.38;
+  double x = 0.0;
+  double y = 0.0;
+};
+
+// The pad: a white square of edge pad_size (m) centred on the pad frame origin,
+// z up out of the pad surface, carrying the tags. Tags are axis-aligned with the
+// pad frame: the tag image's rightward edge runs along pad +x and its upward edge
+// along pad +y. The tag's own frame (as ViSP reports it: x right, y down, z into
+// the tag) is therefore the pad frame rotated by 180 deg about x; see tagToPad().
+struct Board {
+  std::string family = "tag36h11";
+  std::vector<BoardTag> tags{BoardTag{}};
+  double pad_size = 0.6;
+};
+
+class PadRenderer {
+ public:
+  // texture_px_per_m: resolution of the generated pad texture.
+  explicit PadRenderer(const Board& board, double texture_px_per_m = 1500.0);
+  ~PadRenderer();
+  PadRenderer(const PadRenderer&) = delete;
+  PadRenderer& operator=(const PadRenderer&) = delete;
+
+  // cMp: pad frame expressed in the camera optical frame (ViSP convention cMo).
+  // Fills `image` (already sized width x height) with ground texture and the pad.
+  // Pixels are noise-free; add sensor noise separately.
+  void render(const vpCameraParameters& cam, const vpHomogeneousMatrix& cMp,
+              vpImage<unsigned char>& image) const;
+
+  // Pose of tag i's frame (ViSP/AprilTag convention: origin at tag centre, x right,
+  // y down in the tag image, z into the tag) in the pad frame.
+  vpHomogeneousMatrix tagToPad(std::size_t i) const;
+
+  const Board& board() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace landing_sim
