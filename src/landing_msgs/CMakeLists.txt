@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.10)
 project(landing_msgs)
+# The only executable is a rostest helper, which is never installed.
+#catkin_lint: ignore uninstalled_target
 
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
 
@@ -24,15 +26,13 @@ if(CATKIN_ENABLE_TESTING)
   set(test_libraries ${catkin_LIBRARIES} ${roscpp_LIBRARIES})
 
   catkin_add_gtest(test_landing_msgs_serialization test/test_serialization.cpp)
-  target_link_libraries(test_landing_msgs_serialization ${test_libraries})
+  target_link_libraries(test_landing_msgs_serialization ${test_libraries} gtest_main)
   add_dependencies(test_landing_msgs_serialization ${PROJECT_NAME}_generate_messages_cpp)
 
   catkin_add_gtest(test_mavros_msgs_md5 test/test_mavros_msgs_md5.cpp)
-  target_link_libraries(test_mavros_msgs_md5 ${test_libraries})
+  target_link_libraries(test_mavros_msgs_md5 ${test_libraries} gtest_main)
   add_dependencies(test_mavros_msgs_md5 mavros_msgs_generate_messages_cpp)
 
-  # A test helper, never installed.
-  #catkin_lint: ignore_once missing_install_target
   add_executable(landing_msgs_echo_node test/echo_node.cpp)
   target_link_libraries(landing_msgs_echo_node ${test_libraries})
   add_dependencies(landing_msgs_echo_node ${PROJECT_NAME}_generate_messages_cpp)

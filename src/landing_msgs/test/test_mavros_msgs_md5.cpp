@@ -2,15 +2,14 @@
 // a real mavros rejects a connection whose md5sum differs. The expected sums are
 // what genmsg computes for mavros 1.21.0's own definitions (constants included).
 #include <gtest/gtest.h>
-#include <ros/message_traits.h>
-#include <ros/service_traits.h>
-
 #include <mavros_msgs/CommandBool.h>
 #include <mavros_msgs/CommandTOL.h>
 #include <mavros_msgs/ExtendedState.h>
 #include <mavros_msgs/PositionTarget.h>
 #include <mavros_msgs/SetMode.h>
 #include <mavros_msgs/State.h>
+#include <ros/message_traits.h>
+#include <ros/service_traits.h>
 
 #include <string>
 
@@ -34,6 +33,7 @@ TEST(MavrosCompat, ServiceMd5sumsMatchMavros1210) {
 
 TEST(MavrosCompat, DataTypeNamesMatch) {
   EXPECT_EQ(std::string(ros::message_traits::datatype<mavros_msgs::State>()), "mavros_msgs/State");
-  EXPECT_EQ(std::string(ros::service_traits::datatype<mavros_msgs::SetMode>()), "mavros_msgs/SetMode");
+  EXPECT_EQ(std::string(ros::service_traits::datatype<mavros_msgs::SetMode>()),
+            "mavros_msgs/SetMode");
   EXPECT_EQ(mavros_msgs::State::MODE_PX4_OFFBOARD, "OFFBOARD");
 }

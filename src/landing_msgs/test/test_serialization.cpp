@@ -1,17 +1,16 @@
 // Every landing message survives a serialize/deserialize round trip unchanged,
 // including the fixed-size arrays whose layout consumers index into.
 #include <gtest/gtest.h>
-#include <ros/serialization.h>
-
-#include <cmath>
-#include <limits>
-#include <vector>
-
 #include <landing_msgs/LandingResult.h>
 #include <landing_msgs/LandingStatus.h>
 #include <landing_msgs/LandingTarget.h>
 #include <landing_msgs/TagDetectionArray.h>
 #include <landing_msgs/UwbRangeArray.h>
+#include <ros/serialization.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
 
 namespace {
 

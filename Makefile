@@ -1,0 +1,23 @@
+# Thin wrappers over scripts/; see README.md.
+SCENARIO ?= launch/config/scenarios/paper.yaml
+TRIALS   ?= 20
+OUT      ?= out/eval
+SEED     ?= 1
+
+.PHONY: deps build test demo eval bench lint clean
+deps:
+	scripts/install-deps
+build: deps
+	scripts/build
+test:
+	scripts/test
+demo: build
+	scripts/demo --scenario "$(SCENARIO)" --seed "$(SEED)"
+eval: build
+	scripts/eval --scenario "$(SCENARIO)" --trials "$(TRIALS)" --out "$(OUT)"
+bench: build
+	scripts/bench
+lint:
+	scripts/lint
+clean:
+	rm -rf catkin_ws/build catkin_ws/devel
