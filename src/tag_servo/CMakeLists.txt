@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(tag_servo)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  cv_bridge
+  diagnostic_msgs
+  diagnostic_updater
+  geometry_msgs
+  image_transport
+  landing_msgs
+  nodelet
+  pluginlib
+  roscpp
+  sensor_msgs
+  tf2
+  tf2_ros
+)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(VISP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(APRILTAG REQUIRED apriltag)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES tag_servo_core
+  CATKIN_DEPENDS landing_msgs roscpp sensor_msgs
+  DEPENDS EIGEN3 OpenCV VISP
+)
+
+include_directories(include ${EIGEN3_INCLUDE_DIR})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
+
+# ROS-free core: detection, pose, frames, filter.
+add_library(tag_servo_core
+  src/core/camera_model.cpp
+  src/core/frames.cpp
+  src/core/image_convert.cpp
+  src/core/json_output.cpp
+  src/core/pad_board.cpp
+  src/core/pad_pose.cpp
+  src/core/roi_predictor.cpp
+  src/core/tag_detector.cpp
+  src/core/target_filter.cpp
+)
+target_link_libraries(tag_servo_core ${VISP_LIBRARIES} ${OpenCV_LIBRARIES} yaml-cpp)
+
+add_executable(tag_servo_detect src/tools/tag_servo_detect.cpp)
+target_link_libraries(tag_servo_detect tag_servo_core)
+
+install(TARGETS tag_servo_core tag_servo_detect
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_tag_servo_filter test/test_target_filter.cpp)
+  target_link_libraries(test_tag_servo_filter tag_servo_core ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_tag_servo_geometry test/test_geometry.cpp)
+  target_link_libraries(test_tag_servo_geometry tag_servo_core ${GTEST_MAIN_LIBRARIES})
+endif()

@@ -1,0 +1,43 @@
+// Predicts where the board will be in the next image from the last detections, so
+// the detector only searches a small region (the tracking speed win).
+#pragma once
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include <string>
+
+#include "tag_servo/camera_model.h"
+#include "tag_servo/tag_detector.h"
+
+namespace tag_servo {
+
+struct RoiConfig {
+  double margin = 0.5;             // fraction of the predicted box size added on each side
+  int margin_px = 16;              // plus this many pixels on each side
+  double max_age_s = 0.5;          // older detections do not predict: full frame
+  double max_area_fraction = 0.6;  // a larger ROI is not worth it: full frame
+  std::string invalidReason() const;
+};
+
+class RoiPredictor {
+ public:
+  explicit RoiPredictor(const RoiConfig& config) : config_(config) {}
+
+  // Records the pad pose (camera frame) found in the image captured at `stamp` (s).
+  void update(double stamp, const vpHomogeneousMatrix& cMp);
+  void clear() { count_ = 0; }
+
+  // ROI for the image captured at `stamp`: the board (a square of half-width
+  // extent_radius about the pad centre) projected at the pose extrapolated with the
+  // camera-frame velocity of the last two detections, plus the margin. Full frame
+  // when there is nothing recent to predict from.
+  Roi predict(double stamp, const CameraModel& cam, double extent_radius) const;
+
+ private:
+  RoiConfig config_;
+  int count_ = 0;
+  double stamp_[2] = {0.0, 0.0};  // [0] = latest
+  vpHomogeneousMatrix pose_[2];
+};
+
+}  // namespace tag_servo

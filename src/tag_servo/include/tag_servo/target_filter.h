@@ -1,0 +1,83 @@
+// Constant-velocity Kalman filter of the pad relative to the vehicle (paper eq.
+// 11-19), extended with height: state X = [x y z vx vy vz] (pad minus vehicle, m and
+// m/s) in the level frame (vehicle-centred, ENU axes; yaw does not rotate it).
+// The vehicle's own velocity change is the control input (eq. 13). Measurements
+// arrive late and possibly out of order: each is fused at its capture time and the
+// later ones are replayed (the history is short), so the state predicted to the
+// present is what a zero-latency filter would give.
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <string>
+
+namespace tag_servo {
+
+struct FilterConfig {
+  double accel_noise = 0.1;           // m/s^2/sqrt(Hz): white-acceleration density of the pad
+  double initial_velocity_std = 1.0;  // m/s, relative velocity uncertainty at (re)start
+  double gate_chi2 = 16.27;           // Mahalanobis gate on the 3-D innovation (99.9 %)
+  int max_rejections = 4;             // consecutive gated measurements that force a restart
+  double history_s = 1.5;             // s: oldest capture time still fused (max latency)
+  double reset_timeout_s = 2.0;       // s without a fused detection: forget the estimate
+  std::string invalidReason() const;
+};
+
+struct PositionMeasurement {
+  double stamp = 0.0;          // capture time, s
+  Eigen::Vector3d position;    // pad minus vehicle, level frame, m
+  Eigen::Matrix3d covariance;  // m^2
+};
+
+struct FilterState {
+  double stamp = 0.0;
+  Eigen::Matrix<double, 6, 1> x;
+  Eigen::Matrix<double, 6, 6> P;
+};
+
+class TargetFilter {
+ public:
+  enum class Result { kFused, kStarted, kRestarted, kGated, kStale, kDuplicate, kInvalid };
+  static const char* name(Result r);
+
+  explicit TargetFilter(const FilterConfig& config);
+
+  // Vehicle velocity (level frame = ENU, m/s) at `stamp`; samples must be added in
+  // time order (older ones are ignored). Between samples it is linear, beyond the last
+  // one it is held.
+  void addVehicleVelocity(double stamp, const Eigen::Vector3d& v);
+
+  Result addMeasurement(const PositionMeasurement& m);
+
+  // State predicted to time t (>= the last fused capture); false if no estimate.
+  bool predict(double t, FilterState* out) const;
+
+  // Drops the estimate when the last fused detection is older than reset_timeout_s.
+  // Returns true when it did.
+  bool expire(double now);
+  void reset();
+
+  bool initialised() const { return !history_.empty(); }
+  double lastFusedStamp() const;
+
+ private:
+  struct Entry {
+    PositionMeasurement m;
+    FilterState posterior;  // after this measurement (or the prediction if it was gated)
+    bool fused = false;
+  };
+  FilterState start(const PositionMeasurement& m) const;
+  FilterState propagate(const FilterState& s, double t) const;
+  // Returns true if fused, false if gated.
+  bool update(const FilterState& prior, const PositionMeasurement& m, FilterState* out) const;
+  Eigen::Vector3d velocityAt(double t) const;
+  Eigen::Vector3d displacement(double t0, double t1) const;  // of the vehicle, integral of v
+  void prune();
+
+  FilterConfig config_;
+  std::deque<Entry> history_;  // sorted by capture time
+  std::deque<std::pair<double, Eigen::Vector3d>> velocity_;
+  int rejections_ = 0;
+};
+
+}  // namespace tag_servo

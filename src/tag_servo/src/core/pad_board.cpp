@@ -1,0 +1,96 @@
+#include "tag_servo/pad_board.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace tag_servo {
+
+std::string PadBoard::invalidReason() const {
+  if (tags.empty()) return "the board has no tags";
+  std::set<int> ids;
+  for (const auto& t : tags) {
+    if (t.id < 0) return "tag id " + std::to_string(t.id) + " is negative";
+    if (!ids.insert(t.id).second) return "tag id " + std::to_string(t.id) + " appears twice";
+    if (!(t.size > 0.0) || !std::isfinite(t.size)) {
+      return "tag " + std::to_string(t.id) + " has a non-positive size";
+    }
+    if (!std::isfinite(t.x) || !std::isfinite(t.y)) {
+      return "tag " + std::to_string(t.id) + " has a non-finite offset";
+    }
+  }
+  if (!(pad_size >= 0.0)) return "pad_size is negative";
+  return "";
+}
+
+const PadTag* PadBoard::find(int id) const {
+  for (const auto& t : tags) {
+    if (t.id == id) return &t;
+  }
+  return nullptr;
+}
+
+std::map<int, double> PadBoard::sizes() const {
+  std::map<int, double> s;
+  for (const auto& t : tags) s[t.id] = t.size;
+  return s;
+}
+
+vpHomogeneousMatrix PadBoard::tagToPad(const PadTag& tag) const {
+  // Rotation by pi about x: tag x = pad x, tag y = -pad y, tag z = -pad z.
+  vpHomogeneousMatrix m;
+  m[0][0] = 1.0;
+  m[1][1] = -1.0;
+  m[2][2] = -1.0;
+  m[0][3] = tag.x;
+  m[1][3] = tag.y;
+  return m;
+}
+
+double PadBoard::extentRadius() const {
+  double r = pad_size * std::sqrt(0.5);
+  for (const auto& t : tags) {
+    // The printed tag is 10/8 of its black square (white border), corner at sqrt(2)/2.
+    r = std::max(r, std::hypot(t.x, t.y) + t.size * 1.25 * std::sqrt(0.5));
+  }
+  return r;
+}
+
+PadBoard parsePadBoard(const std::string& yaml_text) {
+  PadBoard board;
+  try {
+    const YAML::Node root = YAML::Load(yaml_text);
+    if (root["family"]) board.family = root["family"].as<std::string>();
+    if (root["pad_size"]) board.pad_size = root["pad_size"].as<double>();
+    const YAML::Node tags = root["tags"];
+    if (!tags || !tags.IsSequence()) throw std::runtime_error("'tags' must be a list");
+    for (const auto& node : tags) {
+      PadTag t;
+      t.id = node["id"].as<int>();
+      t.size = node["size"].as<double>();
+      t.x = node["x"] ? node["x"].as<double>() : 0.0;
+      t.y = node["y"] ? node["y"].as<double>() : 0.0;
+      board.tags.push_back(t);
+    }
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(std::string("malformed board YAML: ") + e.what());
+  }
+  const std::string why = board.invalidReason();
+  if (!why.empty()) throw std::runtime_error("invalid board: " + why);
+  return board;
+}
+
+PadBoard loadPadBoard(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read board file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parsePadBoard(ss.str());
+}
+
+}  // namespace tag_servo

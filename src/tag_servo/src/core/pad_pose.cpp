@@ -1,0 +1,142 @@
+#include "tag_servo/pad_pose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tag_servo/frames.h"
+
+namespace tag_servo {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+double polygonArea(const std::array<Eigen::Vector2d, 4>& c) {
+  double a = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const auto& p = c[i];
+    const auto& q = c[(i + 1) % 4];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return std::abs(a) / 2.0;
+}
+
+}  // namespace
+
+std::string PoseConfig::invalidReason() const {
+  if (!(flip_residual_ratio >= 1.0)) return "flip_residual_ratio must be >= 1";
+  if (!(flip_residual_px >= 0.0)) return "flip_residual_px must be >= 0";
+  if (!(max_tilt_deg > 0.0 && max_tilt_deg <= 90.0)) return "max_tilt_deg must be in (0, 90]";
+  if (!(max_residual_px > 0.0)) return "max_residual_px must be > 0";
+  if (!(pixel_noise_px > 0.0)) return "pixel_noise_px must be > 0";
+  return "";
+}
+
+double padTilt(const vpHomogeneousMatrix& cMt, const Eigen::Vector3d& up_cam) {
+  const Eigen::Vector3d normal = -toEigen(cMt).linear().col(2);  // tag z points into the pad
+  return std::acos(std::clamp(normal.dot(up_cam.normalized()), -1.0, 1.0));
+}
+
+int chooseFlip(const std::vector<PoseCandidate>& candidates, const Eigen::Vector3d* up_cam,
+               const PoseConfig& config, double* tilt_rad) {
+  if (candidates.empty()) return -1;
+  double best_residual = std::numeric_limits<double>::infinity();
+  for (const auto& c : candidates) best_residual = std::min(best_residual, c.residual_px);
+  const double plausible = best_residual * config.flip_residual_ratio + config.flip_residual_px;
+  int chosen = -1;
+  double chosen_tilt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (candidates[i].residual_px > plausible) continue;
+    if (up_cam == nullptr) {
+      if (chosen < 0 || candidates[i].residual_px < candidates[chosen].residual_px) {
+        chosen = static_cast<int>(i);
+      }
+      continue;
+    }
+    const double tilt = padTilt(candidates[i].cMt, *up_cam);
+    if (tilt < chosen_tilt) {
+      chosen = static_cast<int>(i);
+      chosen_tilt = tilt;
+    }
+  }
+  if (up_cam != nullptr && chosen >= 0 && chosen_tilt > config.max_tilt_deg * kDegToRad) {
+    return -1;  // neither solution is a pad lying (nearly) flat: a wrong pose is worse than none
+  }
+  if (tilt_rad != nullptr) *tilt_rad = up_cam != nullptr ? chosen_tilt : std::nan("");
+  return chosen;
+}
+
+PadPoseEstimator::PadPoseEstimator(const PadBoard& board, const PoseConfig& config)
+    : board_(board), config_(config) {}
+
+bool PadPoseEstimator::estimate(const std::vector<TagObservation>& observations,
+                                const CameraModel& cam, const Eigen::Vector3d* up_cam,
+                                PadMeasurement* out, std::string* why) const {
+  std::vector<Eigen::Vector3d> points_pad;
+  std::vector<Eigen::Vector2d> pixels;
+  PadMeasurement m;
+  double anchor_area = -1.0;
+  vpHomogeneousMatrix c_m_p_init;
+  double largest_size = 0.0;
+  for (const auto& obs : observations) {
+    const PadTag* tag = board_.find(obs.id);
+    if (tag == nullptr || obs.candidates.empty()) continue;
+    const int k = chooseFlip(obs.candidates, up_cam, config_);
+    if (k < 0) continue;
+    TagPose tp;
+    tp.id = obs.id;
+    tp.cMt = obs.candidates[k].cMt;
+    tp.residual_px = obs.candidates[k].residual_px;
+    for (std::size_t j = 0; j < obs.candidates.size(); ++j) {
+      if (static_cast<int>(j) != k) tp.residual_alt_px = obs.candidates[j].residual_px;
+    }
+    const vpHomogeneousMatrix p_m_t = board_.tagToPad(*tag);
+    // The tag covering most pixels gives the most accurate starting pose.
+    const double area = polygonArea(obs.corners);
+    if (area > anchor_area) {
+      anchor_area = area;
+      c_m_p_init = tp.cMt * p_m_t.inverse();
+    }
+    largest_size = std::max(largest_size, tag->size);
+    const Eigen::Isometry3d T_p_t = toEigen(p_m_t);
+    for (int c = 0; c < 4; ++c) {
+      points_pad.push_back(T_p_t * obs.points_tag[c]);
+      pixels.push_back(obs.corners[c]);
+    }
+    m.tags.push_back(tp);
+  }
+  if (m.tags.empty()) {
+    *why = "no configured tag with an acceptable (level, consistent) pose";
+    return false;
+  }
+  // Fusing all corners in one pose keeps the pad measurable while tags enter and
+  // leave the view; with several tags the flip ambiguity also vanishes.
+  m.cMp = m.tags.size() > 1 ? refinePose(cam, c_m_p_init, points_pad, pixels) : c_m_p_init;
+  m.residual_px = reprojectionRms(cam, m.cMp, points_pad, pixels);
+  if (!(m.residual_px <= config_.max_residual_px)) {
+    *why = "fused pose residual " + std::to_string(m.residual_px) + " px exceeds max_residual_px";
+    return false;
+  }
+  if (up_cam != nullptr) {
+    // Pad frame z is up out of the pad.
+    const Eigen::Vector3d normal = toEigen(m.cMp).linear().col(2);
+    if (std::acos(std::clamp(normal.dot(up_cam->normalized()), -1.0, 1.0)) >
+        config_.max_tilt_deg * kDegToRad) {
+      *why = "fused pad pose is not level";
+      return false;
+    }
+  }
+  // Corner noise sigma (px) -> lateral sigma sigma*Z/f, depth sigma*Z^2/(f*S) (scale).
+  const double z = m.cMp[2][3];
+  const double f = 0.5 * (cam.fx + cam.fy);
+  const double sigma = std::hypot(config_.pixel_noise_px, m.residual_px) /
+                       std::sqrt(static_cast<double>(pixels.size()) / 4.0);
+  const double lateral = sigma * z / f;
+  const double depth = sigma * z * z / (f * largest_size);
+  m.covariance_cam =
+      Eigen::Vector3d(lateral * lateral, lateral * lateral, depth * depth).asDiagonal();
+  *out = m;
+  return true;
+}
+
+}  // namespace tag_servo

@@ -1,0 +1,221 @@
+#include "tag_servo/target_filter.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+namespace tag_servo {
+namespace {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+bool finiteMeasurement(const PositionMeasurement& m) {
+  return std::isfinite(m.stamp) && m.position.allFinite() && m.covariance.allFinite() &&
+         m.covariance.diagonal().minCoeff() > 0.0;
+}
+
+}  // namespace
+
+std::string FilterConfig::invalidReason() const {
+  if (!(accel_noise > 0.0)) return "accel_noise must be > 0";
+  if (!(initial_velocity_std > 0.0)) return "initial_velocity_std must be > 0";
+  if (!(gate_chi2 > 0.0)) return "gate_chi2 must be > 0";
+  if (max_rejections < 1) return "max_rejections must be >= 1";
+  if (!(history_s > 0.0)) return "history_s must be > 0";
+  if (!(reset_timeout_s > 0.0)) return "reset_timeout_s must be > 0";
+  return "";
+}
+
+const char* TargetFilter::name(Result r) {
+  switch (r) {
+    case Result::kFused:
+      return "fused";
+    case Result::kStarted:
+      return "started";
+    case Result::kRestarted:
+      return "restarted";
+    case Result::kGated:
+      return "gated (innovation outlier)";
+    case Result::kStale:
+      return "stale (older than the history)";
+    case Result::kDuplicate:
+      return "duplicate capture stamp";
+    case Result::kInvalid:
+      return "invalid (non-finite or non-positive covariance)";
+  }
+  return "?";
+}
+
+TargetFilter::TargetFilter(const FilterConfig& config) : config_(config) {}
+
+void TargetFilter::reset() {
+  history_.clear();
+  rejections_ = 0;
+}
+
+double TargetFilter::lastFusedStamp() const {
+  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
+    if (it->fused) return it->m.stamp;
+  }
+  return -std::numeric_limits<double>::infinity();
+}
+
+void TargetFilter::addVehicleVelocity(double stamp, const Eigen::Vector3d& v) {
+  if (!std::isfinite(stamp) || !v.allFinite()) return;
+  if (!velocity_.empty() && stamp <= velocity_.back().first) return;
+  velocity_.emplace_back(stamp, v);
+  prune();
+}
+
+Eigen::Vector3d TargetFilter::velocityAt(double t) const {
+  if (velocity_.empty()) return Eigen::Vector3d::Zero();
+  if (t <= velocity_.front().first) return velocity_.front().second;
+  if (t >= velocity_.back().first) return velocity_.back().second;
+  const auto hi = std::lower_bound(velocity_.begin(), velocity_.end(), t,
+                                   [](const auto& s, double x) { return s.first < x; });
+  const auto lo = hi - 1;
+  const double a = (t - lo->first) / (hi->first - lo->first);
+  return (1.0 - a) * lo->second + a * hi->second;
+}
+
+Eigen::Vector3d TargetFilter::displacement(double t0, double t1) const {
+  // Trapezoidal integral of the piecewise-linear velocity: exact for it.
+  Eigen::Vector3d d = Eigen::Vector3d::Zero();
+  double t = t0;
+  Eigen::Vector3d v = velocityAt(t0);
+  for (const auto& s : velocity_) {
+    if (s.first <= t0) continue;
+    if (s.first >= t1) break;
+    d += 0.5 * (v + s.second) * (s.first - t);
+    t = s.first;
+    v = s.second;
+  }
+  d += 0.5 * (v + velocityAt(t1)) * (t1 - t);
+  return d;
+}
+
+FilterState TargetFilter::start(const PositionMeasurement& m) const {
+  FilterState s;
+  s.stamp = m.stamp;
+  s.x.setZero();
+  s.x.head<3>() = m.position;
+  s.P.setZero();
+  s.P.topLeftCorner<3, 3>() = m.covariance;
+  s.P.bottomRightCorner<3, 3>() =
+      Eigen::Matrix3d::Identity() * config_.initial_velocity_std * config_.initial_velocity_std;
+  return s;
+}
+
+FilterState TargetFilter::propagate(const FilterState& s, double t) const {
+  const double dt = t - s.stamp;
+  FilterState o = s;
+  o.stamp = t;
+  if (dt <= 0.0) return o;
+  // Eq. 18: X_k = A X_{k-1} + U_k with A = [I dt*I; 0 I]. The pad keeps its velocity
+  // (eq. 11-12), so the relative velocity changes by minus the vehicle's (eq. 13) and the
+  // relative position by the pad's constant-velocity motion minus the vehicle's actual
+  // displacement (eq. 14).
+  const Eigen::Vector3d v0 = velocityAt(s.stamp);
+  const Eigen::Vector3d dv = velocityAt(t) - v0;
+  const Eigen::Vector3d ds = displacement(s.stamp, t) - v0 * dt;
+  Mat6 A = Mat6::Identity();
+  A.topRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * dt;
+  o.x = A * s.x;
+  o.x.head<3>() -= ds;
+  o.x.tail<3>() -= dv;
+  // Discrete white-acceleration process noise.
+  const double q = config_.accel_noise * config_.accel_noise;
+  Mat6 Q = Mat6::Zero();
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  Q.topLeftCorner<3, 3>() = I * q * dt * dt * dt / 3.0;
+  Q.topRightCorner<3, 3>() = I * q * dt * dt / 2.0;
+  Q.bottomLeftCorner<3, 3>() = I * q * dt * dt / 2.0;
+  Q.bottomRightCorner<3, 3>() = I * q * dt;
+  o.P = A * s.P * A.transpose() + Q;
+  return o;
+}
+
+bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m,
+                          FilterState* out) const {
+  // Eq. 19: Y = H X + R with H = [I 0].
+  const Eigen::Vector3d innovation = m.position - prior.x.head<3>();
+  const Eigen::Matrix3d S = prior.P.topLeftCorner<3, 3>() + m.covariance;
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(S);
+  *out = prior;
+  if (ldlt.info() != Eigen::Success) return false;
+  if (innovation.dot(ldlt.solve(innovation)) > config_.gate_chi2) return false;
+  const Eigen::Matrix<double, 6, 3> PHt = prior.P.leftCols<3>();
+  const Eigen::Matrix<double, 6, 3> K = ldlt.solve(PHt.transpose()).transpose();
+  out->x = prior.x + K * innovation;
+  // Joseph form keeps P symmetric positive definite.
+  Mat6 IKH = Mat6::Identity();
+  IKH.leftCols<3>() -= K;
+  out->P = IKH * prior.P * IKH.transpose() + K * m.covariance * K.transpose();
+  return true;
+}
+
+TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) {
+  if (!finiteMeasurement(m)) return Result::kInvalid;
+  if (!history_.empty() && m.stamp - lastFusedStamp() > config_.reset_timeout_s) {
+    reset();  // a long loss: the old velocity says nothing any more
+  }
+  if (history_.empty()) {
+    history_.push_back({m, start(m), true});
+    return Result::kStarted;
+  }
+  const double newest = history_.back().m.stamp;
+  if (m.stamp < newest - config_.history_s || m.stamp < history_.front().m.stamp) {
+    return Result::kStale;
+  }
+  auto pos = std::upper_bound(history_.begin(), history_.end(), m.stamp,
+                              [](double t, const Entry& e) { return t < e.m.stamp; });
+  if ((pos - 1)->m.stamp == m.stamp) return Result::kDuplicate;
+
+  Entry entry{m, {}, false};
+  entry.fused = update(propagate((pos - 1)->posterior, m.stamp), m, &entry.posterior);
+  if (!entry.fused) {
+    if (++rejections_ >= config_.max_rejections && pos == history_.end()) {
+      // The estimate, not the measurements, is wrong (e.g. the pad was swapped).
+      reset();
+      history_.push_back({m, start(m), true});
+      return Result::kRestarted;
+    }
+  } else {
+    rejections_ = 0;
+  }
+  pos = history_.insert(pos, entry);
+  // Replay every later measurement from the corrected state.
+  for (auto it = pos + 1; it != history_.end(); ++it) {
+    it->fused = update(propagate((it - 1)->posterior, it->m.stamp), it->m, &it->posterior);
+  }
+  prune();
+  return entry.fused ? Result::kFused : Result::kGated;
+}
+
+void TargetFilter::prune() {
+  if (!history_.empty()) {
+    const double oldest = history_.back().m.stamp - config_.history_s;
+    while (history_.size() > 1 && history_[1].m.stamp < oldest) history_.pop_front();
+  }
+  // Keep the velocity samples the oldest kept state, or a restart at a capture up to
+  // history_s old, still integrates over.
+  if (velocity_.empty()) return;
+  double keep_from = velocity_.back().first - config_.history_s;
+  if (!history_.empty()) keep_from = std::min(keep_from, history_.front().m.stamp);
+  while (velocity_.size() > 2 && velocity_[1].first <= keep_from) velocity_.pop_front();
+}
+
+bool TargetFilter::predict(double t, FilterState* out) const {
+  if (history_.empty()) return false;
+  *out = propagate(history_.back().posterior, std::max(t, history_.back().m.stamp));
+  return true;
+}
+
+bool TargetFilter::expire(double now) {
+  if (history_.empty() || now - lastFusedStamp() <= config_.reset_timeout_s) return false;
+  reset();
+  return true;
+}
+
+}  // namespace tag_servo

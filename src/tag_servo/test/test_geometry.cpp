@@ -1,0 +1,239 @@
+// Image-free parts of the core: frames (eq. 9-10), flip resolution on synthetic
+// poses, ROI prediction, encodings, board parsing, camera model, JSON.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/calib3d.hpp>
+#include <vector>
+
+#include "tag_servo/camera_model.h"
+#include "tag_servo/frames.h"
+#include "tag_servo/image_convert.h"
+#include "tag_servo/json_output.h"
+#include "tag_servo/pad_board.h"
+#include "tag_servo/pad_pose.h"
+#include "tag_servo/roi_predictor.h"
+
+namespace tag_servo {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+CameraModel testCamera() {
+  CameraModel cam;
+  cam.width = 640;
+  cam.height = 480;
+  cam.fx = cam.fy = 320.0 / std::tan(47.0 * kDeg);
+  cam.cx = 319.5;
+  cam.cy = 239.5;
+  return cam;
+}
+
+// Downward optical frame in base_stabilized (docs/integration.md): columns of
+// R(camera_link <- optical) are (0,-1,0), (-1,0,0), (0,0,-1).
+Eigen::Isometry3d downwardCamera() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+  return T;
+}
+
+// A tag lying flat, seen from `height` by the downward camera tilted by `tilt`
+// about the camera x axis, with the tag centre at (x, y) in the camera frame.
+vpHomogeneousMatrix flatTag(double x, double y, double height, double tilt) {
+  // Level camera: tag frame (x right, y down, z into the tag) = camera axes.
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, y, height);
+  const Eigen::Isometry3d tilt_cam(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()));
+  return toVisp(tilt_cam * T);
+}
+
+TEST(Frames, Equation10MatchesThePaperMatrix) {
+  const double phi = 0.3, theta = -0.2, psi = 0.1;  // yaw, pitch, roll
+  const Eigen::Matrix3d R = rotationYawPitchRoll(phi, theta, psi);
+  const double cf = std::cos(phi), sf = std::sin(phi), ct = std::cos(theta), st = std::sin(theta),
+               cp = std::cos(psi), sp = std::sin(psi);
+  Eigen::Matrix3d paper;
+  paper << cf * ct, cf * st * sp - sf * cp, cf * st * cp + sf * sp,  //
+      sf * ct, sf * st * sp + cf * cp, sf * st * cp - cf * sp,       //
+      -st, ct * sp, ct * cp;
+  EXPECT_LT((R - paper).norm(), 1e-12);
+}
+
+TEST(Frames, StabilizedFrameKeepsHeadingAndRemovesRollPitch) {
+  const Eigen::Quaterniond q(rotationYawPitchRoll(1.2, 0.2, -0.15));
+  EXPECT_NEAR(yawOf(q), 1.2, 1e-12);
+  const Eigen::Quaterniond world_stab = q * stabilizedInBody(q);
+  const Eigen::Vector3d z = world_stab * Eigen::Vector3d::UnitZ();
+  EXPECT_LT((z - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  EXPECT_NEAR(yawOf(world_stab), 1.2, 1e-12);
+}
+
+TEST(Frames, Equation9AndUpDirection) {
+  Eigen::Isometry3d T = downwardCamera();
+  T.translation() = Eigen::Vector3d(0.1, 0.0, -0.05);
+  // A pad 3 m below the lens, 0.5 m to the image right = vehicle right (-y).
+  const Eigen::Vector3d p = cameraToBody(T, {0.5, 0.0, 3.0});
+  EXPECT_LT((p - Eigen::Vector3d(0.1, -0.5, -3.05)).norm(), 1e-12);
+  // Looking straight down, up is towards the camera: -z optical.
+  EXPECT_LT((upInCamera(T) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+}
+
+TEST(Flip, GravityPicksTheLevelSolutionWhenResidualsTie) {
+  const Eigen::Isometry3d T = downwardCamera();
+  const Eigen::Vector3d up = upInCamera(T);
+  // The ambiguous pair seen overhead: the true (level) pad and a mirror tilted 20 deg.
+  const std::vector<PoseCandidate> cands = {{flatTag(0.2, 0.1, 4.0, 20 * kDeg), 0.30},
+                                            {flatTag(0.2, 0.1, 4.0, 0.0), 0.32}};
+  PoseConfig config;
+  double tilt = -1.0;
+  EXPECT_EQ(chooseFlip(cands, &up, config, &tilt), 1);
+  EXPECT_NEAR(tilt, 0.0, 1e-9);
+  // Without an attitude the lower residual wins.
+  EXPECT_EQ(chooseFlip(cands, nullptr, config), 0);
+}
+
+TEST(Flip, ClearlyWorseResidualLosesEvenIfLevel) {
+  const Eigen::Vector3d up = upInCamera(downwardCamera());
+  const std::vector<PoseCandidate> cands = {{flatTag(0, 0, 2.0, 15 * kDeg), 0.2},
+                                            {flatTag(0, 0, 2.0, 0.0), 4.0}};
+  EXPECT_EQ(chooseFlip(cands, &up, PoseConfig()), 0);
+}
+
+TEST(Flip, FollowsTheVehicleAttitude) {
+  // The vehicle pitched by 20 deg: a level pad appears tilted by 20 deg in the image
+  // and the face-on solution (the one a residual cannot tell apart) is the wrong one.
+  Eigen::Isometry3d T = downwardCamera();
+  T.linear() = rotationYawPitchRoll(0.0, 20 * kDeg, 0.0) * T.linear();
+  const Eigen::Vector3d up = upInCamera(T);
+  // A level pad's tag frame has the down camera's orientation in base_stabilized.
+  Eigen::Isometry3d level = Eigen::Isometry3d::Identity();
+  level.linear() = T.linear().transpose() * downwardCamera().linear();
+  level.translation() = Eigen::Vector3d(0, 0, 3);
+  EXPECT_NEAR(padTilt(toVisp(level), up), 0.0, 1e-9);
+  EXPECT_NEAR(padTilt(flatTag(0, 0, 3, 0), up), 20 * kDeg, 1e-9);
+  Eigen::Isometry3d mirror = level;
+  mirror.linear() = level.linear().transpose();  // the other side of face-on
+  const std::vector<PoseCandidate> cands = {{toVisp(mirror), 0.29}, {toVisp(level), 0.3}};
+  EXPECT_EQ(chooseFlip(cands, &up, PoseConfig()), 1);
+}
+
+TEST(Flip, RejectsWhenNoSolutionIsLevel) {
+  const Eigen::Vector3d up = upInCamera(downwardCamera());
+  const std::vector<PoseCandidate> cands = {{flatTag(0, 0, 2.0, 60 * kDeg), 0.2},
+                                            {flatTag(0, 0, 2.0, -70 * kDeg), 0.2}};
+  EXPECT_EQ(chooseFlip(cands, &up, PoseConfig()), -1);
+  EXPECT_EQ(chooseFlip({}, &up, PoseConfig()), -1);
+}
+
+TEST(Roi, PredictsTheBoardWithMarginAndFallsBack) {
+  const CameraModel cam = testCamera();
+  RoiPredictor roi{RoiConfig()};
+  EXPECT_TRUE(roi.predict(0.0, cam, 0.3).fullFrame());
+  roi.update(0.0, flatTag(0.0, 0.0, 4.0, 0.0));
+  const Roi r = roi.predict(0.1, cam, 0.3);
+  ASSERT_FALSE(r.fullFrame());
+  // The board spans 2 * 0.3 * f / 4 = 45 px, plus 50 % and 16 px each side.
+  const double span = 0.6 * cam.fx / 4.0;
+  EXPECT_NEAR(r.width, span * 2.0 + 32.0, 3.0);
+  EXPECT_NEAR(r.x + r.width / 2.0, cam.cx, 2.0);
+  // Moving 1 m/s along the image x: the ROI leads by v * dt.
+  roi.update(0.2, flatTag(0.2, 0.0, 4.0, 0.0));
+  const Roi moved = roi.predict(0.4, cam, 0.3);
+  ASSERT_FALSE(moved.fullFrame());
+  EXPECT_NEAR(moved.x + moved.width / 2.0, cam.cx + 0.4 * cam.fx / 4.0, 3.0);
+  // Too old, or too close (board larger than the view): the full frame.
+  EXPECT_TRUE(roi.predict(2.0, cam, 0.3).fullFrame());
+  roi.update(0.5, flatTag(0.0, 0.0, 0.4, 0.0));
+  EXPECT_TRUE(roi.predict(0.55, cam, 0.3).fullFrame());
+}
+
+TEST(ImageConvert, ConvertsSupportedEncodingsAndRejectsOthers) {
+  const int w = 16, h = 16;
+  std::vector<std::uint8_t> rgb(w * h * 3);
+  for (int i = 0; i < w * h; ++i) {
+    rgb[3 * i] = 200;
+    rgb[3 * i + 1] = 100;
+    rgb[3 * i + 2] = 10;
+  }
+  vpImage<unsigned char> out;
+  RawImage raw{rgb.data(), rgb.size(), w, h, static_cast<std::size_t>(w * 3), "rgb8"};
+  ASSERT_EQ(toMono8(raw, out), "");
+  EXPECT_EQ(out[3][4], (77 * 200 + 150 * 100 + 29 * 10) >> 8);
+  raw.encoding = "bgr8";
+  ASSERT_EQ(toMono8(raw, out), "");
+  EXPECT_EQ(out[3][4], (77 * 10 + 150 * 100 + 29 * 200) >> 8);
+
+  std::vector<std::uint8_t> mono16(w * h * 2);
+  for (int i = 0; i < w * h; ++i) {
+    mono16[2 * i] = 0x34;  // little endian 0x1234
+    mono16[2 * i + 1] = 0x12;
+  }
+  RawImage raw16{mono16.data(), mono16.size(), w, h, static_cast<std::size_t>(w * 2), "mono16"};
+  ASSERT_EQ(toMono8(raw16, out), "");
+  EXPECT_EQ(out[0][0], 0x12);
+
+  raw.encoding = "yuv422";
+  EXPECT_NE(toMono8(raw, out).find("unsupported image encoding"), std::string::npos);
+  raw.encoding = "rgb8";
+  raw.width = 8;
+  EXPECT_NE(toMono8(raw, out).find("too small"), std::string::npos);
+  raw.width = w;
+  raw.size = 10;
+  EXPECT_NE(toMono8(raw, out).find("shorter"), std::string::npos);
+}
+
+TEST(PadBoard, ParsesAndValidates) {
+  const PadBoard b = parsePadBoard(
+      "family: tag36h11\npad_size: 0.6\n"
+      "tags: [{id: 0, size: 0.38}, {id: 3, size: 0.06, x: 0.2, y: -0.2}]\n");
+  ASSERT_EQ(b.tags.size(), 2u);
+  EXPECT_EQ(b.find(3)->size, 0.06);
+  EXPECT_EQ(b.find(7), nullptr);
+  // Tag frame in the pad frame: 180 deg about x, at the tag centre.
+  const Eigen::Isometry3d T = toEigen(b.tagToPad(*b.find(3)));
+  EXPECT_LT((T * Eigen::Vector3d(0, 0, 1) - Eigen::Vector3d(0.2, -0.2, -1)).norm(), 1e-12);
+  EXPECT_THROW(parsePadBoard("tags: [{id: 0, size: 0.3}, {id: 0, size: 0.1}]"), std::runtime_error);
+  EXPECT_THROW(parsePadBoard("tags: [{id: 0, size: -1}]"), std::runtime_error);
+  EXPECT_THROW(parsePadBoard("family: tag36h11"), std::runtime_error);
+  EXPECT_THROW(parsePadBoard("tags: [{id: 0, size: [1]}]"), std::runtime_error);
+}
+
+TEST(CameraModel, ValidatesAndUndistorts) {
+  CameraModel cam = testCamera();
+  EXPECT_TRUE(cam.valid());
+  CameraModel zero = cam;
+  zero.fx = 0.0;
+  EXPECT_FALSE(zero.valid());
+  CameraModel nan = cam;
+  nan.cy = std::nan("");
+  EXPECT_FALSE(nan.valid());
+  cam.distortion = {-0.2, 0.05, 0.001, -0.001, 0.0};
+  EXPECT_TRUE(cam.hasDistortion());
+  // Distort known ideal points with OpenCV, then undistort them back.
+  const cv::Matx33d K(cam.fx, 0, cam.cx, 0, cam.fy, cam.cy, 0, 0, 1);
+  std::vector<cv::Point3d> rays = {{0.3, -0.2, 1.0}, {-0.5, 0.4, 1.0}};
+  std::vector<cv::Point2d> distorted;
+  cv::projectPoints(rays, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0), K, cam.distortion, distorted);
+  const auto ideal =
+      cam.undistort({{distorted[0].x, distorted[0].y}, {distorted[1].x, distorted[1].y}});
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const Eigen::Vector2d expect = cam.project({rays[i].x, rays[i].y, 1.0});
+    EXPECT_LT((ideal[i] - expect).norm(), 0.01);
+  }
+}
+
+TEST(Json, PrintsTheContractFormat) {
+  TagObservation obs;
+  obs.id = 7;
+  obs.corners = {Eigen::Vector2d(1, 2), Eigen::Vector2d(3, 4), Eigen::Vector2d(5, 6),
+                 Eigen::Vector2d(7.5, 8)};
+  EXPECT_EQ(detectionJson(obs, nullptr),
+            "{\"id\": 7, \"corners\": [[1, 2], [3, 4], [5, 6], [7.5, 8]]}");
+  PoseCandidate pc{flatTag(0.1, 0.0, 2.0, 0.0), 0.25};
+  EXPECT_EQ(detectionJson(obs, &pc),
+            "{\"id\": 7, \"corners\": [[1, 2], [3, 4], [5, 6], [7.5, 8]], \"pose\": {\"t\": "
+            "[0.1, 0, 2], \"q\": [0, 0, 0, 1]}, \"residual\": 0.25}");
+}
+
+}  // namespace
+}  // namespace tag_servo

@@ -1,0 +1,182 @@
+// The latency-compensating Kalman filter (paper eq. 11-19) on synthetic streams.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "tag_servo/target_filter.h"
+
+namespace tag_servo {
+namespace {
+
+PositionMeasurement measure(double t, const Eigen::Vector3d& p, double sigma = 0.02) {
+  PositionMeasurement m;
+  m.stamp = t;
+  m.position = p;
+  m.covariance = Eigen::Matrix3d::Identity() * sigma * sigma;
+  return m;
+}
+
+// Pad relative to a hovering vehicle: starts at (1, -0.5, -3), moves at 0.3 m/s along x.
+Eigen::Vector3d padAt(double t) { return {1.0 + 0.3 * t, -0.5, -3.0}; }
+
+TEST(TargetFilter, ConvergesOnConstantVelocityTarget) {
+  TargetFilter filter{FilterConfig()};
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  double sum_v = 0.0, sq_v = 0.0, sq_p = 0.0;
+  int n = 0;
+  for (int k = 0; k <= 120; ++k) {  // 15 s at 8 Hz
+    const double t = k * 0.125;
+    const Eigen::Vector3d p = padAt(t) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    const auto r = filter.addMeasurement(measure(t, p));
+    EXPECT_TRUE(r == TargetFilter::Result::kFused || r == TargetFilter::Result::kStarted)
+        << TargetFilter::name(r);
+    FilterState s;
+    ASSERT_TRUE(filter.predict(t, &s));
+    if (t >= 5.0) {  // after convergence: unbiased, and better than one measurement
+      sum_v += s.x(3);
+      sq_v += (s.x.segment<2>(3) - Eigen::Vector2d(0.3, 0.0)).squaredNorm();
+      sq_p += (s.x.head<3>() - padAt(t)).squaredNorm();
+      ++n;
+    }
+  }
+  EXPECT_NEAR(sum_v / n, 0.3, 0.02);
+  EXPECT_LT(std::sqrt(sq_v / n), 0.08);
+  EXPECT_LT(std::sqrt(sq_p / n), 0.02 * std::sqrt(3.0));  // below the raw measurement noise
+  FilterState s;
+  ASSERT_TRUE(filter.predict(15.0, &s));
+  EXPECT_LT(s.P(0, 0), 0.02 * 0.02);
+}
+
+TEST(TargetFilter, CompensatesLatencyBetterThanTheLatestMeasurement) {
+  // Paper setting: 8 Hz vision, 0.37 s latency, pad at 0.3 m/s.
+  TargetFilter filter{FilterConfig()};
+  std::mt19937 rng(2);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  double sq_filter = 0.0, sq_raw = 0.0;
+  int n = 0;
+  Eigen::Vector3d latest = Eigen::Vector3d::Zero();
+  for (int step = 0; step <= 400; ++step) {  // 40 Hz output clock
+    const double now = step * 0.025;
+    // Images captured every 0.125 s arrive 0.37 s later.
+    for (int k = 0; k * 0.125 + 0.37 <= now + 1e-9; ++k) {
+      const double capture = k * 0.125;
+      if (capture + 0.37 > now - 0.025 + 1e-9) {
+        latest = padAt(capture) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+        filter.addMeasurement(measure(capture, latest));
+      }
+    }
+    FilterState s;
+    if (now > 4.0 && filter.predict(now, &s)) {
+      sq_filter += (s.x.head<2>() - padAt(now).head<2>()).squaredNorm();
+      sq_raw += (latest.head<2>() - padAt(now).head<2>()).squaredNorm();
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 100);
+  const double rms_filter = std::sqrt(sq_filter / n), rms_raw = std::sqrt(sq_raw / n);
+  EXPECT_GT(rms_raw, 0.10);  // 0.3 m/s * (0.37 s + up to 0.125 s)
+  EXPECT_LT(rms_filter, 0.04);
+  EXPECT_LT(rms_filter * 3.0, rms_raw);
+}
+
+TEST(TargetFilter, VehicleVelocityChangeIsTheControlInput) {
+  // Eq. 13: the pad is static; the vehicle accelerates to 1 m/s east. The relative
+  // velocity must become -1 m/s and the relative position follow, without measurements.
+  TargetFilter filter{FilterConfig()};
+  filter.addVehicleVelocity(0.0, Eigen::Vector3d::Zero());
+  for (int k = 0; k < 20; ++k) filter.addMeasurement(measure(k * 0.1, {2.0, 0.0, -3.0}, 0.01));
+  filter.addVehicleVelocity(2.0, Eigen::Vector3d::Zero());
+  filter.addVehicleVelocity(2.5, Eigen::Vector3d(1.0, 0.0, 0.0));  // linear ramp
+  filter.addVehicleVelocity(4.0, Eigen::Vector3d(1.0, 0.0, 0.0));
+  FilterState s;
+  ASSERT_TRUE(filter.predict(4.0, &s));
+  // Vehicle displacement: 0.25 m during the ramp + 1.5 m after it.
+  EXPECT_NEAR(s.x(0), 2.0 - 1.75, 0.02);
+  EXPECT_NEAR(s.x(3), -1.0, 0.02);
+}
+
+TEST(TargetFilter, GatesOutliersAndRestartsWhenTheyPersist) {
+  FilterConfig config;
+  config.max_rejections = 3;
+  TargetFilter filter{config};
+  for (int k = 0; k < 16; ++k) filter.addMeasurement(measure(k * 0.125, padAt(k * 0.125)));
+  FilterState before;
+  ASSERT_TRUE(filter.predict(2.0, &before));
+  EXPECT_EQ(filter.addMeasurement(measure(2.0, padAt(2.0) + Eigen::Vector3d(1.5, 0, 0))),
+            TargetFilter::Result::kGated);
+  FilterState after;
+  ASSERT_TRUE(filter.predict(2.0, &after));
+  EXPECT_LT((after.x - before.x).norm(), 1e-9);
+  EXPECT_EQ(filter.addMeasurement(measure(2.125, padAt(2.125))), TargetFilter::Result::kFused);
+  // A persistent jump (another pad, a relocalised vehicle): restart on it.
+  const Eigen::Vector3d jump(3.0, 0.0, 0.0);
+  EXPECT_EQ(filter.addMeasurement(measure(2.25, padAt(2.25) + jump)), TargetFilter::Result::kGated);
+  EXPECT_EQ(filter.addMeasurement(measure(2.375, padAt(2.375) + jump)),
+            TargetFilter::Result::kGated);
+  EXPECT_EQ(filter.addMeasurement(measure(2.5, padAt(2.5) + jump)),
+            TargetFilter::Result::kRestarted);
+  ASSERT_TRUE(filter.predict(2.5, &after));
+  EXPECT_NEAR(after.x(0), padAt(2.5).x() + 3.0, 1e-9);
+}
+
+TEST(TargetFilter, OutOfOrderMeasurementsGiveTheInOrderResult) {
+  std::vector<PositionMeasurement> ms;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  for (int k = 0; k < 40; ++k) {
+    const double t = k * 0.125;
+    ms.push_back(measure(t, padAt(t) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng))));
+  }
+  TargetFilter in_order{FilterConfig()}, shuffled{FilterConfig()};
+  for (const auto& m : ms) in_order.addMeasurement(m);
+  // Swap neighbours (after the first): each arrives one frame late.
+  std::vector<PositionMeasurement> late = ms;
+  for (std::size_t k = 1; k + 1 < late.size(); k += 2) std::swap(late[k], late[k + 1]);
+  for (const auto& m : late) {
+    const auto r = shuffled.addMeasurement(m);
+    EXPECT_TRUE(r == TargetFilter::Result::kFused || r == TargetFilter::Result::kStarted);
+  }
+  FilterState a, b;
+  ASSERT_TRUE(in_order.predict(5.5, &a));
+  ASSERT_TRUE(shuffled.predict(5.5, &b));
+  EXPECT_LT((a.x - b.x).norm(), 1e-9);
+  EXPECT_LT((a.P - b.P).norm(), 1e-12);
+}
+
+TEST(TargetFilter, RejectsStaleDuplicateAndInvalidMeasurements) {
+  TargetFilter filter{FilterConfig()};  // history_s = 1.5
+  for (int k = 0; k <= 24; ++k) filter.addMeasurement(measure(k * 0.125, padAt(k * 0.125)));
+  EXPECT_EQ(filter.addMeasurement(measure(1.0, padAt(1.0))), TargetFilter::Result::kStale);
+  EXPECT_EQ(filter.addMeasurement(measure(2.5, padAt(2.5))), TargetFilter::Result::kDuplicate);
+  PositionMeasurement nan = measure(3.1, padAt(3.1));
+  nan.position.x() = std::nan("");
+  EXPECT_EQ(filter.addMeasurement(nan), TargetFilter::Result::kInvalid);
+  PositionMeasurement zero_cov = measure(3.1, padAt(3.1));
+  zero_cov.covariance.setZero();
+  EXPECT_EQ(filter.addMeasurement(zero_cov), TargetFilter::Result::kInvalid);
+  EXPECT_EQ(filter.addMeasurement(measure(3.1, padAt(3.1))), TargetFilter::Result::kFused);
+}
+
+TEST(TargetFilter, ResetsCleanlyAfterALongLoss) {
+  TargetFilter filter{FilterConfig()};  // reset_timeout_s = 2
+  for (int k = 0; k < 16; ++k) filter.addMeasurement(measure(k * 0.125, padAt(k * 0.125)));
+  EXPECT_FALSE(filter.expire(3.5));
+  EXPECT_TRUE(filter.initialised());
+  EXPECT_TRUE(filter.expire(4.0));
+  EXPECT_FALSE(filter.initialised());
+  FilterState s;
+  EXPECT_FALSE(filter.predict(4.0, &s));
+  // A detection after the loss starts afresh: no stale velocity carried over.
+  EXPECT_EQ(filter.addMeasurement(measure(4.5, {0.0, 0.0, -2.0})), TargetFilter::Result::kStarted);
+  ASSERT_TRUE(filter.predict(4.5, &s));
+  EXPECT_EQ(s.x.tail<3>().norm(), 0.0);
+  // Without expire(): a measurement after the timeout restarts the filter too.
+  EXPECT_EQ(filter.addMeasurement(measure(7.0, {0.0, 0.0, -2.0})), TargetFilter::Result::kStarted);
+}
+
+}  // namespace
+}  // namespace tag_servo
