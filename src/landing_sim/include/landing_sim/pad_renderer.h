@@ -34,9 +34,18 @@ struct Board {
   double pad_size = 0.6;
 };
 
+// Grey levels of the rendered surfaces, kept off 0 and 255 so that sensor noise
+// added afterwards is not clipped on the tag's black or white bits.
+constexpr unsigned char kPadWhite = 230;
+constexpr unsigned char kTagBlack = 25;
+constexpr unsigned char kSkyGrey = 200;
+
 class PadRenderer {
  public:
-  // texture_px_per_m: resolution of the generated pad texture.
+  // texture_px_per_m: resolution of the generated pad texture. Throws
+  // std::invalid_argument naming the problem for an unknown family, an id outside
+  // the family, a non-positive size, a tag (with its white border) reaching past
+  // the pad's edge or overlapping another tag.
   explicit PadRenderer(const Board& board, double texture_px_per_m = 1500.0);
   ~PadRenderer();
   PadRenderer(const PadRenderer&) = delete;
@@ -45,8 +54,19 @@ class PadRenderer {
   // cMp: pad frame expressed in the camera optical frame (ViSP convention cMo).
   // Fills `image` (already sized width x height) with ground texture and the pad.
   // Pixels are noise-free; add sensor noise separately.
+  // The ground is the pad plane itself here (texture anchored to the pad frame).
+  // Pixel (u, v) is the ray through the pixel centre u = j, v = i (ViSP's
+  // convention); pixels whose ray misses every surface get the sky level.
+  // Throws std::invalid_argument on a non-finite pose or non-positive px/py.
   void render(const vpCameraParameters& cam, const vpHomogeneousMatrix& cMp,
               vpImage<unsigned char>& image) const;
+
+  // Same, with the ground given separately: cMg = ground frame (z up out of the
+  // ground surface, the ground texture anchored to it, e.g. the world frame) in the
+  // camera optical frame. A raised pad is a cMp above the ground plane; the nearer
+  // surface along each ray wins.
+  void render(const vpCameraParameters& cam, const vpHomogeneousMatrix& cMp,
+              const vpHomogeneousMatrix& cMg, vpImage<unsigned char>& image) const;
 
   // Pose of tag i's frame (ViSP/AprilTag convention: origin at tag centre, x right,
   // y down in the tag image, z into the tag) in the pad frame.

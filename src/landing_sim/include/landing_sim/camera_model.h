@@ -1,0 +1,73 @@
+// The simulated downward camera apart from rendering: pinhole intrinsics from the
+// scenario's `camera:` block, sensor noise, and the static mount transforms
+// base_link -> camera_link -> camera_optical_frame (docs/integration.md). ROS-free.
+#pragma once
+
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpImage.h>
+
+#include <array>
+#include <random>
+#include <string>
+
+namespace landing_sim {
+
+// The scenario's camera block (ARCHITECTURE.md), plus the mount offset.
+struct CameraConfig {
+  int width = 640;                                 // px
+  int height = 480;                                // px
+  double hfov_deg = 94.0;                          // horizontal field of view, deg
+  double rate_hz = 8.0;                            // capture rate, Hz
+  double latency_s = 0.37;                         // capture -> delivery, s
+  double noise_std = 2.0;                          // Gaussian sensor noise, grey levels
+  std::array<double, 3> mount_rpy_deg{{0, 0, 0}};  // base_link -> camera_link rotation, deg
+  std::array<double, 3> mount_xyz_m{{0, 0, 0}};    // camera_link origin in base_link, m
+};
+
+// Empty when `config` is valid, else a message naming the offending key, e.g.
+// "camera.hfov_deg must be in (0, 180), got 200".
+std::string validateCameraConfig(const CameraConfig& config);
+
+class CameraModel {
+ public:
+  // Throws std::invalid_argument with validateCameraConfig()'s message.
+  explicit CameraModel(const CameraConfig& config);
+
+  const CameraConfig& config() const { return config_; }
+
+  // Distortion-free pinhole: fx = fy = (width / 2) / tan(hfov / 2), principal
+  // point at the image centre ((width - 1) / 2, (height - 1) / 2) in ViSP's and
+  // ROS' convention that pixel centres have integer coordinates, so the field of
+  // view spans exactly the outer edges of the first and last columns.
+  const vpCameraParameters& intrinsics() const { return intrinsics_; }
+
+  // base_link -> camera_link: rotation from mount_rpy_deg (roll about x, then pitch
+  // about y, then yaw about z, fixed axes: R = Rz(yaw) Ry(pitch) Rx(roll), as ROS'
+  // RPY) and translation mount_xyz_m. Zero angles: camera_link = base_link (FLU).
+  vpHomogeneousMatrix baseToCameraLink() const;
+
+  // camera_link -> camera_optical_frame for the downward camera: optical z = -z,
+  // x = -y (image right = vehicle right), y = -x (image down = vehicle back).
+  static vpHomogeneousMatrix cameraLinkToOptical();
+
+  // base_link -> camera_optical_frame (the product of the two above): bMc, the
+  // optical frame expressed in base_link.
+  vpHomogeneousMatrix baseToOptical() const;
+
+  // Adds this camera's noise (config().noise_std) to `image`.
+  void addNoise(vpImage<unsigned char>& image, std::mt19937& rng) const {
+    addGaussianNoise(image, config_.noise_std, rng);
+  }
+
+  // Adds zero-mean Gaussian noise of `std_grey` grey levels to every pixel, rounds to
+  // the nearest level and clamps to 0..255. std_grey <= 0 leaves the image as is;
+  // a non-finite std_grey throws std::invalid_argument.
+  static void addGaussianNoise(vpImage<unsigned char>& image, double std_grey, std::mt19937& rng);
+
+ private:
+  CameraConfig config_;
+  vpCameraParameters intrinsics_;
+};
+
+}  // namespace landing_sim
