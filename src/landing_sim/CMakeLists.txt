@@ -4,7 +4,12 @@ project(landing_sim)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED)
+# roscpp & co. are for landing_sim_node only; both libraries are ROS-free.
+find_package(catkin REQUIRED COMPONENTS
+  roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
+  image_transport tf2_ros landing_msgs mavros_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_robot visp_detection)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(APRILTAG REQUIRED apriltag)
@@ -13,10 +18,11 @@ find_library(APRILTAG_UTILS_LIBRARY apriltag-utils REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES landing_sim_render
+  LIBRARIES landing_sim_render landing_sim_core
+  CATKIN_DEPENDS roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
   DEPENDS VISP)
 
-include_directories(include ${VISP_INCLUDE_DIRS})
+include_directories(include ${VISP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${catkin_INCLUDE_DIRS})
 
 # The simulated camera: pad/tag renderer, intrinsics, noise, mount transforms.
 # ROS-free; tag_servo's tests link it too. libapriltag (tag textures) stays private.
@@ -25,6 +31,19 @@ target_include_directories(landing_sim_render PRIVATE ${APRILTAG_INCLUDE_DIRS})
 target_link_libraries(landing_sim_render PUBLIC ${VISP_LIBRARIES} PRIVATE ${APRILTAG_LIBRARIES} ${APRILTAG_UTILS_LIBRARY})
 
 install(TARGETS landing_sim_render
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+# The simulated world: scenario parsing, vehicle and autopilot emulation, UWB,
+# rangefinder, faults, landing judge, and the camera sensor built on the renderer.
+add_library(landing_sim_core
+  src/scenario.cpp src/wind_model.cpp src/vehicle.cpp src/platform_motion.cpp
+  src/uwb_model.cpp src/fault_schedule.cpp src/autopilot.cpp
+  src/local_position_estimator.cpp src/world_surface.cpp src/rangefinder.cpp
+  src/landing_judge.cpp src/simulation.cpp src/camera_sensor.cpp)
+target_link_libraries(landing_sim_core PUBLIC landing_sim_render PRIVATE yaml-cpp)
+
+install(TARGETS landing_sim_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -37,4 +56,15 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_landing_sim_camera_model test/test_camera_model.cpp)
   target_link_libraries(test_landing_sim_camera_model landing_sim_render ${VISP_LIBRARIES})
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  # Tests of landing_sim_core; the scenario files live in the repository's launch/.
+  get_filename_component(landing_sim_real_dir ${PROJECT_SOURCE_DIR} REALPATH)
+  foreach(what dynamics scenario uwb_model autopilot landing_judge simulation)
+    catkin_add_gtest(test_landing_sim_${what} test/test_${what}.cpp)
+    target_link_libraries(test_landing_sim_${what} landing_sim_core ${GTEST_MAIN_LIBRARIES})
+  endforeach()
+  target_compile_definitions(test_landing_sim_scenario PRIVATE
+    LANDING_SIM_SCENARIO_DIR="${landing_sim_real_dir}/../../launch/config/scenarios")
 endif()

@@ -17,5 +17,19 @@
   <build_depend>libapriltag-dev</build_depend>
   <exec_depend>libapriltag3</exec_depend>
 
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>roscpp</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>image_transport</depend>
+  <depend>tf2_ros</depend>
+  <depend>landing_msgs</depend>
+  <depend>mavros_msgs</depend>
+
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
 </package>

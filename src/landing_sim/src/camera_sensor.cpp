@@ -1,0 +1,78 @@
+#include "landing_sim/camera_sensor.h"
+
+#include <stdexcept>
+
+#include "landing_sim/random_streams.h"
+
+namespace landing_sim {
+namespace {
+
+vpHomogeneousMatrix toVisp(const Eigen::Isometry3d& t) {
+  vpHomogeneousMatrix m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) m[r][c] = t.matrix()(r, c);
+  }
+  return m;
+}
+
+}  // namespace
+
+Board boardFromScenario(const Scenario& s) {
+  Board b;
+  b.family = s.tag.family;
+  b.pad_size = s.platform.size;
+  b.tags.clear();
+  b.tags.push_back(BoardTag{s.tag.id, s.tag.size, 0.0, 0.0});
+  for (const BoardTagConfig& t : s.tag.board) b.tags.push_back(BoardTag{t.id, t.size, t.x, t.y});
+  return b;
+}
+
+CameraSensor::CameraSensor(const Scenario& scenario, const FaultSchedule& faults)
+    : faults_(faults),
+      model_(scenario.camera),
+      noise_rng_(makeRng<std::mt19937>(scenario.seed, RngStream::kCameraNoise)) {
+  try {
+    renderer_ = std::make_unique<PadRenderer>(boardFromScenario(scenario));
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(std::string("scenario: tag: ") + e.what());
+  }
+}
+
+vpHomogeneousMatrix CameraSensor::cameraFromWorld(const CameraCapture& c) const {
+  const vpHomogeneousMatrix wMc = toVisp(c.world_from_base) * model_.baseToOptical();
+  return wMc.inverse();
+}
+
+vpHomogeneousMatrix CameraSensor::cameraFromPad(const CameraCapture& c) const {
+  return cameraFromWorld(c) * toVisp(c.pad.worldFromPad());
+}
+
+bool CameraSensor::capture(const CameraCapture& c) {
+  if (faults_.cameraBlackout(c.time)) return false;
+  CameraFrame frame;
+  frame.capture_time = c.time;
+  if (faults_.framesFrozen(c.time) && have_last_image_) {
+    frame.image = last_image_;
+    frame.frozen = true;
+  } else {
+    frame.image.resize(model_.config().height, model_.config().width);
+    renderer_->render(model_.intrinsics(), cameraFromPad(c), cameraFromWorld(c), frame.image);
+    model_.addNoise(frame.image, noise_rng_);
+    last_image_ = frame.image;
+    have_last_image_ = true;
+  }
+  const double latency = model_.config().latency_s + faults_.extraLatency(c.time);
+  frame.delivery_time = c.time + latency;
+  return delay_.push(c.time, latency, std::move(frame));
+}
+
+std::vector<CameraFrame> CameraSensor::popDue(double now) {
+  std::vector<CameraFrame> out;
+  for (auto& d : delay_.popDue(now)) {
+    d.frame.delivery_time = d.due_time;
+    out.push_back(std::move(d.frame));
+  }
+  return out;
+}
+
+}  // namespace landing_sim

@@ -1,0 +1,147 @@
+// Scenario parsing: the shipped files load; unknown keys and bad values are
+// rejected with a message naming the key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "landing_sim/scenario.h"
+
+namespace landing_sim {
+namespace {
+
+const std::string kDir = LANDING_SIM_SCENARIO_DIR;
+
+// The error message of parsing `yaml`, or "" if it parsed.
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseScenario(yaml);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, ShippedFilesLoad) {
+  for (const char* name : {"paper.yaml", "static.yaml", "fast.yaml", "gusty.yaml"}) {
+    SCOPED_TRACE(name);
+    EXPECT_NO_THROW(loadScenario(kDir + "/" + name));
+  }
+}
+
+TEST(Scenario, PaperMatchesThePaperSetup) {
+  const Scenario s = loadScenario(kDir + "/paper.yaml");
+  EXPECT_EQ(s.tag.family, "tag36h11");
+  EXPECT_EQ(s.tag.id, 0);
+  EXPECT_DOUBLE_EQ(s.tag.size, 0.38);
+  EXPECT_EQ(s.platform.motion, PlatformMotionKind::kLine);
+  EXPECT_DOUBLE_EQ(s.platform.speed, 0.3);
+  EXPECT_EQ(s.camera.width, 640);
+  EXPECT_EQ(s.camera.height, 480);
+  EXPECT_DOUBLE_EQ(s.camera.hfov_deg, 94.0);
+  EXPECT_DOUBLE_EQ(s.camera.rate_hz, 8.0);
+  EXPECT_DOUBLE_EQ(s.camera.latency_s, 0.37);
+  EXPECT_DOUBLE_EQ(s.uwb.range_std, 0.10);
+  EXPECT_DOUBLE_EQ(s.uwb.rate_hz, 10.0);
+  EXPECT_EQ(s.uwb.anchors.size(), 6u);
+  const double d = (s.vehicle.start.head<2>() - s.platform.start).norm();
+  EXPECT_GE(d, 8.0);
+  EXPECT_LE(d, 15.0);
+  EXPECT_GE(s.vehicle.start.z(), 3.0);
+  EXPECT_LE(s.vehicle.start.z(), 5.0);
+  // Tag out of view at the start: the ground footprint half-width of a level camera
+  // at height h is h tan(hfov / 2); the pad must lie beyond it.
+  const double half = s.vehicle.start.z() * std::tan(s.camera.hfov_deg * M_PI / 360.0);
+  EXPECT_GT(d, half * std::hypot(1.0, 480.0 / 640.0));
+}
+
+TEST(Scenario, EmptyDocumentGivesTheArchitectureDefaults) {
+  const Scenario s = parseScenario("{}");
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_DOUBLE_EQ(s.duration_s, 120.0);
+  EXPECT_DOUBLE_EQ(s.vehicle.tau_s, 0.3);
+  EXPECT_EQ(s.uwb.anchors.size(), 6u);
+  EXPECT_TRUE(s.faults.empty());
+}
+
+TEST(Scenario, UnknownKeysAreRejectedByName) {
+  EXPECT_NE(errorOf("vehicle: {tau: 0.3}").find("vehicle.tau: unknown key"), std::string::npos)
+      << errorOf("vehicle: {tau: 0.3}");
+  EXPECT_NE(errorOf("speed: 3").find("speed: unknown key"), std::string::npos);
+  EXPECT_NE(errorOf("camera: {fov: 90}").find("camera.fov"), std::string::npos);
+  EXPECT_NE(errorOf("tag: {board: [{id: 3, size: 0.1, x: 0.3, y: 0, z: 1}]}")
+                .find("tag.board[0].z: unknown key"),
+            std::string::npos);
+  // A field of another fault kind is unknown for this kind.
+  EXPECT_NE(errorOf("faults: [{kind: camera_blackout, at_s: 1, duration_s: 2, bias: 1}]")
+                .find("faults[0].bias: unknown key"),
+            std::string::npos);
+}
+
+TEST(Scenario, BadValuesAreRejectedByName) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"vehicle: {tau_s: -1}", "vehicle.tau_s"},
+      {"vehicle: {max_accel: .nan}", "vehicle.max_accel"},
+      {"vehicle: {start: [1, 2]}", "vehicle.start"},
+      {"vehicle: {start: [1, 2, 0.0]}", "vehicle.start"},
+      {"duration_s: 0", "duration_s"},
+      {"seed: abc", "seed"},
+      {"platform: {motion: zigzag}", "platform.motion"},
+      {"platform: {motion: circle, radius: 0}", "platform.radius"},
+      {"platform: {motion: sine, amplitude: 1}", "platform.period_s"},
+      {"platform: {speed: -0.3}", "platform.speed"},
+      {"tag: {family: tag99}", "tag.family"},
+      {"tag: {id: -2}", "tag.id"},
+      {"tag: {board: [{id: 0, size: 0.1}]}", "tag.board[0].id"},
+      {"camera: {hfov_deg: 200}", "camera.hfov_deg"},
+      {"camera: {width: 640.5}", "camera.width"},
+      {"camera: {latency_s: -0.1}", "camera.latency_s"},
+      {"uwb: {nlos_prob: 1.5}", "uwb.nlos_prob"},
+      {"uwb: {anchors: [[0, 0]]}", "uwb.anchors[0]"},
+      {"wind: {gust_std: -1}", "wind.gust_std"},
+      {"autopilot: {start_mode: MANUAL}", "autopilot.start_mode"},
+      {"faults: [{kind: meteor, at_s: 1, duration_s: 1}]", "faults[0].kind"},
+      {"faults: [{kind: camera_blackout, duration_s: 1}]", "faults[0].at_s"},
+      {"faults: [{kind: camera_blackout, at_s: 1, duration_s: 0}]", "faults[0].duration_s"},
+      {"faults: [{kind: uwb_anchor_dropout, at_s: 1, duration_s: 1, anchors: [A9]}]",
+       "faults[0].anchors"},
+      {"faults: [{kind: nlos_burst, at_s: 1, duration_s: 1}]", "faults[0].bias"},
+      {"faults: [{kind: latency_spike, at_s: 1, duration_s: 1}]", "faults[0].extra_latency_s"},
+      {"vehicle: [1, 2]", "vehicle"},
+      {"vehicle: {tau_s: 0.3", "YAML syntax error"},
+  };
+  for (const auto& c : cases) {
+    const std::string e = errorOf(c.first);
+    EXPECT_NE(e.find(c.second), std::string::npos) << c.first << " -> '" << e << "'";
+  }
+}
+
+TEST(Scenario, FaultsAreParsedWithTheirFields) {
+  const Scenario s = parseScenario(R"(
+faults:
+  - {kind: camera_blackout, at_s: 30, duration_s: 1.5}
+  - {kind: uwb_anchor_dropout, at_s: 5, duration_s: 2, anchors: [A1, A4]}
+  - {kind: nlos_burst, at_s: 6, duration_s: 1, bias: 0.8}
+  - {kind: latency_spike, at_s: 7, duration_s: 1, extra_latency_s: 0.3}
+  - {kind: offboard_reject, at_s: 0, duration_s: 3}
+  - {kind: frozen_frames, at_s: 9, duration_s: 1}
+)");
+  ASSERT_EQ(s.faults.size(), 6u);
+  EXPECT_EQ(s.faults[0].kind, FaultKind::kCameraBlackout);
+  EXPECT_DOUBLE_EQ(s.faults[0].duration_s, 1.5);
+  EXPECT_EQ(s.faults[1].anchors, (std::vector<int>{1, 4}));
+  EXPECT_EQ(s.faults[2].anchors.size(), 6u);  // all anchors by default
+  EXPECT_DOUBLE_EQ(s.faults[2].bias, 0.8);
+  EXPECT_DOUBLE_EQ(s.faults[3].extra_latency_s, 0.3);
+  EXPECT_EQ(s.faults[4].kind, FaultKind::kOffboardReject);
+  EXPECT_EQ(s.faults[5].kind, FaultKind::kFrozenFrames);
+  EXPECT_TRUE(s.faults[0].activeAt(30.0));
+  EXPECT_FALSE(s.faults[0].activeAt(31.5));
+}
+
+TEST(Scenario, MissingFileIsReported) {
+  EXPECT_THROW(loadScenario("/nonexistent/scenario.yaml"), ScenarioError);
+}
+
+}  // namespace
+}  // namespace landing_sim
