@@ -1,0 +1,80 @@
+cmake_minimum_required(VERSION 3.10)
+project(landing_fsm)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp nodelet pluginlib landing_msgs mavros_msgs geometry_msgs sensor_msgs std_srvs
+  diagnostic_updater dynamic_reconfigure)
+find_package(Eigen3 REQUIRED)
+find_package(VISP REQUIRED COMPONENTS visp_core visp_vs visp_visual_features)
+
+generate_dynamic_reconfigure_options(cfg/LandingFsm.cfg)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet
+  CATKIN_DEPENDS roscpp nodelet pluginlib landing_msgs mavros_msgs geometry_msgs sensor_msgs std_srvs
+                 diagnostic_updater dynamic_reconfigure
+  DEPENDS EIGEN3 VISP)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
+
+# ROS-free core: state machine, PID, ViSP servo law, command limits.
+add_library(${PROJECT_NAME}_core
+  src/core/command_limiter.cpp
+  src/core/params.cpp
+  src/core/pid.cpp
+  src/core/pid_law.cpp
+  src/core/state_machine.cpp
+  src/core/tracking_law.cpp
+  src/core/visp_pbvs_law.cpp)
+target_link_libraries(${PROJECT_NAME}_core ${VISP_LIBRARIES})
+
+# Thin ROS layer.
+add_library(${PROJECT_NAME}_nodelet
+  src/ros/landing_fsm_nodelet.cpp
+  src/ros/ros_params.cpp
+  src/ros/service_worker.cpp)
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
+
+add_executable(${PROJECT_NAME}_node src/ros/landing_fsm_node.cpp)
+target_link_libraries(${PROJECT_NAME}_node ${catkin_LIBRARIES})
+
+add_executable(${PROJECT_NAME}_bench bench/landing_fsm_bench.cpp)
+target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_bench ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_node ${PROJECT_NAME}_bench
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+
+  catkin_add_gtest(test_landing_fsm_pid test/test_pid.cpp)
+  target_link_libraries(test_landing_fsm_pid ${PROJECT_NAME}_core)
+
+  catkin_add_gtest(test_landing_fsm_laws test/test_laws.cpp)
+  target_link_libraries(test_landing_fsm_laws ${PROJECT_NAME}_core)
+
+  catkin_add_gtest(test_landing_fsm_state_machine test/test_state_machine.cpp)
+  target_link_libraries(test_landing_fsm_state_machine ${PROJECT_NAME}_core)
+
+  # One fake-autopilot test executable, one launch file per scenario.
+  add_rostest_gtest(test_landing_fsm_nodelet test/nominal.test test/test_nodelet.cpp)
+  target_link_libraries(test_landing_fsm_nodelet ${catkin_LIBRARIES})
+  add_dependencies(test_landing_fsm_nodelet ${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/camera_cut.test DEPENDENCIES test_landing_fsm_nodelet)
+  add_rostest(test/uwb_cut.test DEPENDENCIES test_landing_fsm_nodelet)
+  add_rostest(test/offboard_lost.test DEPENDENCIES test_landing_fsm_nodelet)
+endif()

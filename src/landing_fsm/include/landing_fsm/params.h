@@ -1,0 +1,95 @@
+// Every tunable of the landing state machine and its controllers, in SI units.
+// Defaults here are the documented defaults (config/landing_fsm.yaml mirrors them).
+#pragma once
+
+#include <string>
+
+namespace landing_fsm {
+
+// Gains and limits of one PID axis (paper eq. 21-22, plus the practical additions).
+struct PidGains {
+  double kp = 0.0;              // (m/s)/m
+  double ki = 0.0;              // (m/s)/(m s)
+  double kd = 0.0;              // (m/s)/(m/s)
+  double integral_limit = 0.0;  // m/s, |ki * integral| never exceeds this (anti-windup)
+  double output_limit = 0.0;    // m/s, |u| limit of this axis
+  double d_filter_tau = 0.0;    // s, time constant of the derivative's low-pass (0 = none)
+};
+
+enum class ControllerType { kPid, kVispPbvs };
+
+struct Params {
+  // Handshake with the autopilot.
+  bool arm_on_start = false;               // request arming after start
+  std::string offboard_mode = "OFFBOARD";  // custom_mode for mavros/set_mode
+  double stream_before_request_s = 1.0;    // s of setpoints streamed before the first request
+  double request_retry_s = 1.0;            // s between repeated service requests
+  double handshake_timeout_s = 10.0;       // s to reach OFFBOARD (and armed) after start
+
+  // Input staleness (age = now - stamp).
+  double target_timeout_s = 0.5;       // s, older target messages count as "tag lost"
+  double target_max_age_s = 0.6;       // s, detection age above which the tag counts as lost
+  double max_prediction_s = 0.3;       // s, longest forward prediction of a target
+  double uwb_timeout_s = 1.0;          // s, vehicle and pad UWB fixes
+  double pose_timeout_s = 0.5;         // s, mavros/local_position/pose
+  double velocity_timeout_s = 0.5;     // s, mavros/local_position/velocity_local
+  double state_timeout_s = 3.0;        // s, mavros/state
+  double rangefinder_timeout_s = 0.3;  // s
+  bool use_rangefinder = true;         // prefer the rangefinder for the height above the pad
+  bool pad_static = false;             // pad_uwb holds a static position (never stale)
+
+  // UWB guidance.
+  double cruise_height = 3.0;        // m above the pad
+  double uwb_max_speed = 1.5;        // m/s horizontal
+  double uwb_slowdown_radius = 2.0;  // m, speed falls linearly to 0 inside this radius
+  double uwb_kp_z = 0.8;             // (m/s)/m, height hold gain
+
+  // Tracking (paper eq. 20-22) and descent.
+  ControllerType controller = ControllerType::kPid;
+  PidGains pid_xy{1.2, 0.1, 0.05, 0.3, 2.5, 0.1};
+  PidGains pid_z{1.0, 0.0, 0.0, 0.0, 1.0, 0.1};
+  double pbvs_gain_zero = 2.0;            // 1/s, vpAdaptiveGain at zero error
+  double pbvs_gain_inf = 0.8;             // 1/s, vpAdaptiveGain at large error
+  double pbvs_gain_slope = 8.0;           // gain slope at zero error
+  double feedforward_gain = 1.0;          // fraction of the pad's estimated velocity fed forward
+  double hover_height = 2.0;              // m, h of eq. 20
+  double track_tolerance = 0.15;          // m, |e_xy| to start descending
+  double track_height_tolerance = 0.3;    // m, |height - hover| to start descending
+  double track_dwell_s = 1.0;             // s |e_xy| must stay inside the tolerance
+  double descent_rate_min = 0.2;          // m/s, at height 0
+  double descent_rate_per_m = 0.25;       // (m/s)/m, rate = min + per_m * height
+  double descent_rate_max = 0.6;          // m/s
+  double descent_tolerance_min = 0.05;    // m, tolerance at height 0
+  double descent_tolerance_per_m = 0.05;  // m/m, tolerance = min + per_m * height
+  double descent_exit_factor = 1.5;       // back to TRACKING when |e_xy| > factor * tolerance
+
+  // Touchdown.
+  double touch_height = 0.4;          // m, h_touch: below it (or tag lost below it) -> TOUCHDOWN
+  double touchdown_rate = 0.3;        // m/s descent during touchdown
+  double disarm_height = 0.08;        // m, disarm at or below this height ...
+  double disarm_max_error = 0.08;     // m ... with |e_xy| below this ...
+  double disarm_max_rel_speed = 0.3;  // m/s ... and relative horizontal speed below this
+  double touchdown_max_error = 0.2;   // m, larger dead-reckoned error -> retry
+  double touchdown_timeout_s = 4.0;   // s without a safe disarm -> retry
+  double landed_speed = 0.05;         // m/s, |vz| below this while descending = on the pad
+  double landed_time_s = 0.3;         // s the vehicle must stay still to count as landed
+  double disarm_timeout_s = 3.0;      // s after the first disarm request before HOLD
+  unsigned max_retries = 3;           // fallbacks to UWB_GUIDANCE before HOLD
+
+  // HOLD.
+  double hold_climb_rate = 0.0;  // m/s climb in HOLD (0 = height hold)
+  double hold_climb_s = 2.0;     // s the climb lasts
+
+  // Command limits (applied to every law and state).
+  double max_horizontal_speed = 2.5;  // m/s, norm of the xy command
+  double max_up_speed = 1.0;          // m/s
+  double max_down_speed = 1.0;        // m/s
+  double max_accel = 3.0;             // m/s^2, slew limit of the command vector
+};
+
+// Empty when valid, else a message naming the first bad field.
+std::string validate(const Params& params);
+
+ControllerType parseControllerType(const std::string& name, bool* ok);
+
+}  // namespace landing_fsm

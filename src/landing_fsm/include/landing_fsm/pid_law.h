@@ -1,0 +1,23 @@
+// The paper's position PID (eq. 20-22), one Pid per ENU axis.
+#pragma once
+
+#include <array>
+
+#include "landing_fsm/pid.h"
+#include "landing_fsm/tracking_law.h"
+
+namespace landing_fsm {
+
+class PidLaw : public TrackingLaw {
+ public:
+  explicit PidLaw(const Params& params) { setParams(params); }
+  void setParams(const Params& params) override;
+  void reset() override;
+  Eigen::Vector3d update(const Eigen::Vector3d& setpoint, const Eigen::Vector3d& measurement,
+                         const Eigen::Vector3d& feedforward, double dt) override;
+
+ private:
+  std::array<Pid, 3> axes_;
+};
+
+}  // namespace landing_fsm

@@ -1,0 +1,83 @@
+// ROS layer of the landing state machine: collects the inputs, runs
+// LandingStateMachine from a timer (and on every new target), streams the velocity
+// setpoint, publishes the status, and performs the mavros requests it asks for.
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <landing_msgs/LandingTarget.h>
+#include <mavros_msgs/State.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Range.h>
+#include <std_srvs/Trigger.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "landing_fsm/LandingFsmConfig.h"
+#include "landing_fsm/ros/ros_params.h"
+#include "landing_fsm/ros/service_worker.h"
+#include "landing_fsm/state_machine.h"
+
+namespace landing_fsm {
+
+class LandingFsmNodelet : public nodelet::Nodelet {
+ public:
+  ~LandingFsmNodelet() override;
+
+ private:
+  void onInit() override;
+
+  void onTarget(const landing_msgs::LandingTarget::ConstPtr& msg);
+  void onVehicleUwb(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
+  void onPadUwb(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
+  void onState(const mavros_msgs::State::ConstPtr& msg);
+  void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onVelocity(const geometry_msgs::TwistStamped::ConstPtr& msg);
+  void onRange(const sensor_msgs::Range::ConstPtr& msg);
+  void onTimer(const ros::TimerEvent& event);
+  bool onStart(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  bool onAbort(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
+  void onReconfigure(LandingFsmConfig& config, uint32_t level);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  // Runs the state machine once and publishes; callers hold mutex_.
+  void tick(const ros::Time& now);
+  void requestOffboard();
+  void requestArming(bool arm);
+  // Message stamp as seconds: zero -> receive time; older than the previous one
+  // of the same input -> rejected (false). Counts and warns (throttled) on rejection.
+  bool acceptStamp(const std::string& input, const ros::Time& stamp, double previous, bool received,
+                   double* seconds);
+  void reject(const std::string& input, const std::string& why);
+
+  std::mutex mutex_;
+  Params params_;
+  NodeOptions options_;
+  std::string params_error_;  // non-empty: bad parameters, the landing cannot start
+  LandingStateMachine machine_;
+  Inputs inputs_;
+  Output last_output_;
+  bool auto_start_pending_ = false;
+  ros::Time last_target_receipt_, last_uwb_receipt_;
+  std::map<std::string, unsigned> rejected_;
+
+  ros::Publisher cmd_pub_, status_pub_;
+  ros::Subscriber target_sub_, uwb_sub_, pad_uwb_sub_, state_sub_, pose_sub_, velocity_sub_,
+      range_sub_;
+  ros::ServiceServer start_srv_, abort_srv_;
+  ros::ServiceClient set_mode_client_, arming_client_;
+  ros::Timer timer_;
+  std::unique_ptr<ServiceWorker> worker_;
+  std::unique_ptr<dynamic_reconfigure::Server<LandingFsmConfig>> reconfigure_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+};
+
+}  // namespace landing_fsm

@@ -1,0 +1,117 @@
+// The landing state machine (ARCHITECTURE.md, the paper's section 4 modes plus
+// failsafes) as a pure function of the input snapshot:
+//
+//   IDLE -start-> UWB_GUIDANCE -tag_acquired-> TRACKING -aligned-> DESCENDING
+//   DESCENDING -error_grew-> TRACKING
+//   DESCENDING -below_touch_height / tag_lost_low-> TOUCHDOWN -(disarm)-> DONE
+//   TRACKING/DESCENDING/TOUCHDOWN -tag_lost / unsafe-> UWB_GUIDANCE (bounded retries)
+//   any active -stale input / abort / OFFBOARD lost / retries spent-> HOLD
+//
+// It owns the tracking law and the command limiter, so every command it returns is
+// saturated and slew-limited. Time comes only from Inputs::now.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "landing_fsm/command_limiter.h"
+#include "landing_fsm/params.h"
+#include "landing_fsm/tracking_law.h"
+#include "landing_fsm/types.h"
+
+namespace landing_fsm {
+
+class LandingStateMachine {
+ public:
+  explicit LandingStateMachine(const Params& params = Params());
+
+  // Live retuning (dynamic_reconfigure); the caller validates first.
+  void setParams(const Params& params);
+  const Params& params() const { return params_; }
+
+  // Operator commands at time `now`. False (with `why`) when refused.
+  bool start(double now, std::string* why);
+  bool abort(double now, std::string* why);
+
+  Output update(const Inputs& in);
+
+  State state() const { return state_; }
+  unsigned retries() const { return retries_; }
+
+ private:
+  // The pad relative to the vehicle in ENU, from vision or dead-reckoned from it.
+  struct PadTrack {
+    bool valid = false;
+    double stamp = 0.0;                                  // s, last vision update
+    Eigen::Vector2d relative = Eigen::Vector2d::Zero();  // m, pad - vehicle, ENU, at stamp
+    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad velocity, ENU
+    Eigen::Vector2d vehicle = Eigen::Vector2d::Zero();   // m, vehicle map position at stamp
+  };
+  // Freshness of every input at this tick. `target`: the tag counts as seen;
+  // `target_current`: its state is recent enough to be predicted to now (older but
+  // still seen targets leave the pad track to dead reckoning).
+  struct Freshness {
+    bool autopilot = false, pose = false, velocity = false, vehicle_uwb = false, pad = false,
+         rangefinder = false, target = false, target_current = false;
+  };
+
+  void transition(State next, const std::string& reason, double now);
+  void fallBack(const std::string& reason, double now);
+  Freshness freshness(const Inputs& in) const;
+  void updatePadTrack(const Inputs& in, const Freshness& fresh);
+  void updatePadUwbVelocity(const Inputs& in);
+  double estimateHeight(const Inputs& in, const Freshness& fresh);
+  // Relative pad position (ENU) now; false when unknown.
+  bool padRelative(const Inputs& in, const Freshness& fresh, Eigen::Vector2d* relative) const;
+  // Returns false when the machine left the state (a failsafe fired).
+  bool checkAutopilot(const Inputs& in, const Freshness& fresh, double height, Output* out);
+  Eigen::Vector3d uwbGuidance(const Inputs& in, const Freshness& fresh, double height);
+  Eigen::Vector3d track(const Inputs& in, const Freshness& fresh, double height, double dt);
+  Eigen::Vector3d descend(const Inputs& in, const Freshness& fresh, double height, double dt);
+  Eigen::Vector3d touchdown(const Inputs& in, const Freshness& fresh, double height, double dt,
+                            Output* out);
+  Eigen::Vector3d hold(double now) const;
+  Eigen::Vector3d lawCommand(const Inputs& in, const Freshness& fresh, double setpoint_z,
+                             double height, double dt);
+  double descentTolerance(double height) const;
+  double descentRate(double height) const;
+  bool requestDue(double* last_request, double now) const;
+
+  Params params_;
+  std::unique_ptr<TrackingLaw> law_;
+  CommandLimiter limiter_;
+
+  State state_ = State::kIdle;
+  std::string reason_ = "init";
+  double state_since_ = 0.0;
+  bool transitioned_ = false;
+  bool ticked_ = false;
+  double first_tick_ = 0.0;
+  double last_tick_ = 0.0;
+  unsigned retries_ = 0;
+
+  // Handshake: OFFBOARD (and armed) confirmed since the last start.
+  bool confirmed_ = false;
+  double last_offboard_request_ = -1e9;
+  double last_arm_request_ = -1e9;
+  double last_disarm_request_ = -1e9;
+  bool disarm_requested_ = false;
+  double first_disarm_request_ = 0.0;
+
+  double dwell_since_ = -1.0;   // < 0: error outside the tolerance
+  double landed_since_ = -1.0;  // < 0: vehicle still moving vertically
+  double track_height_ = 0.0;   // m, height TRACKING holds
+
+  PadTrack pad_track_;
+  // Height anchor for dead reckoning with the autopilot's local z.
+  bool height_anchor_valid_ = false;
+  double height_anchor_ = 0.0, height_anchor_z_ = 0.0, height_anchor_stamp_ = 0.0;
+  // Pad velocity from successive pad UWB fixes (feed-forward in UWB guidance).
+  bool pad_fix_seen_ = false;
+  double pad_fix_stamp_ = 0.0;
+  Eigen::Vector3d pad_fix_ = Eigen::Vector3d::Zero();
+  Eigen::Vector2d pad_uwb_velocity_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace landing_fsm

@@ -1,0 +1,29 @@
+// The law that turns the vehicle's position relative to the pad into a velocity
+// command while the pad is tracked. Two implementations, selectable with the
+// `controller` parameter so evaluations can compare them: the paper's PID and a
+// ViSP position-based visual servo.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "landing_fsm/params.h"
+
+namespace landing_fsm {
+
+class TrackingLaw {
+ public:
+  virtual ~TrackingLaw() = default;
+  virtual void setParams(const Params& params) = 0;
+  virtual void reset() = 0;
+  // setpoint / measurement: vehicle position relative to the pad (x, y in ENU, z =
+  // height above the pad), m. feedforward: pad velocity to follow, ENU m/s.
+  // Returns the ENU velocity command, each axis within the law's output limits.
+  virtual Eigen::Vector3d update(const Eigen::Vector3d& setpoint,
+                                 const Eigen::Vector3d& measurement,
+                                 const Eigen::Vector3d& feedforward, double dt) = 0;
+};
+
+std::unique_ptr<TrackingLaw> makeTrackingLaw(const Params& params);
+
+}  // namespace landing_fsm

@@ -1,0 +1,95 @@
+// Inputs and outputs of the landing state machine: a snapshot of everything the
+// vehicle knows at one control tick, and the command the machine answers with.
+// ROS-free: the ROS layer fills these from messages, the tests fill them by hand.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace landing_fsm {
+
+enum class State { kIdle, kUwbGuidance, kTracking, kDescending, kTouchdown, kDone, kHold };
+
+// Upper-case names as published in landing_msgs/LandingStatus.state.
+const char* stateName(State state);
+
+// True for the states in which a landing is in progress (the autopilot is ours).
+bool isActive(State state);
+
+// Filtered pad state from tag_servo (landing_msgs/LandingTarget), base_stabilized frame.
+struct TargetInput {
+  bool received = false;
+  double stamp = 0.0;          // s, time the state is valid for
+  bool visible = false;        // tag_servo fused a detection within its visibility timeout
+  double detection_age = 0.0;  // s since the last fused detection, at `stamp`
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, pad relative to vehicle (z < 0)
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad relative to vehicle
+};
+
+// A position fix in the uwb frame (ENU), from uwb_localizer or a static parameter.
+struct FixInput {
+  bool received = false;
+  double stamp = 0.0;                                  // s
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m
+};
+
+// mavros/local_position/pose: position in map (ENU) and heading (yaw about +z).
+struct PoseInput {
+  bool received = false;
+  double stamp = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m
+  double yaw = 0.0;                                    // rad, ENU (0 = east)
+};
+
+// mavros/local_position/velocity_local: vehicle velocity in map (ENU).
+struct VelocityInput {
+  bool received = false;
+  double stamp = 0.0;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
+};
+
+// Downward rangefinder (sensor_msgs/Range); `range` is only used when in_range.
+struct RangeInput {
+  bool received = false;
+  double stamp = 0.0;
+  bool in_range = false;  // min_range <= range <= max_range
+  double range = 0.0;     // m
+};
+
+// mavros/state.
+struct AutopilotInput {
+  bool received = false;
+  double stamp = 0.0;
+  bool connected = false;
+  bool armed = false;
+  std::string mode;
+};
+
+struct Inputs {
+  double now = 0.0;  // s, clock of every stamp above
+  TargetInput target;
+  FixInput vehicle_uwb;
+  FixInput pad_uwb;  // the pad's own UWB tag, or the static pad position (see Params)
+  PoseInput pose;
+  VelocityInput velocity;
+  RangeInput rangefinder;
+  AutopilotInput autopilot;
+};
+
+struct Output {
+  State state = State::kIdle;
+  std::string reason = "init";                             // why the last transition happened
+  bool transitioned = false;                               // this tick changed the state
+  Eigen::Vector3d velocity_enu = Eigen::Vector3d::Zero();  // m/s, map frame setpoint
+  double yaw_rate = 0.0;                                   // rad/s
+  bool request_offboard = false;                           // call mavros/set_mode now
+  bool request_arm = false;                                // call mavros/cmd/arming(true) now
+  bool request_disarm = false;                             // call mavros/cmd/arming(false) now
+  double error_x = 0.0;  // m, horizontal error in base_stabilized (NaN when unknown)
+  double error_y = 0.0;
+  double height = 0.0;  // m above the pad (NaN when unknown)
+  unsigned retries = 0;
+  double time_in_state = 0.0;  // s
+};
+
+}  // namespace landing_fsm

@@ -1,0 +1,508 @@
+#include "landing_fsm/state_machine.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace landing_fsm {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Longest control step integrated at once: a stalled caller must not make the
+// slew limiter or the PID jump.
+constexpr double kMaxDt = 0.2;
+// How long the height may be dead-reckoned from the autopilot's local z after the
+// last rangefinder / vision height (the autopilot's z drifts slowly).
+constexpr double kHeightDeadReckoningS = 5.0;
+// Gap between pad UWB fixes after which their difference is no velocity.
+constexpr double kPadVelocityMaxGapS = 1.0;
+constexpr double kPadVelocitySmoothing = 0.3;
+
+bool fresh(bool received, double stamp, double now, double timeout) {
+  return received && now - stamp <= timeout;
+}
+
+Eigen::Matrix2d yawRotation(double yaw) { return Eigen::Rotation2Dd(yaw).toRotationMatrix(); }
+
+}  // namespace
+
+const char* stateName(State state) {
+  switch (state) {
+    case State::kIdle:
+      return "IDLE";
+    case State::kUwbGuidance:
+      return "UWB_GUIDANCE";
+    case State::kTracking:
+      return "TRACKING";
+    case State::kDescending:
+      return "DESCENDING";
+    case State::kTouchdown:
+      return "TOUCHDOWN";
+    case State::kDone:
+      return "DONE";
+    case State::kHold:
+      return "HOLD";
+  }
+  return "UNKNOWN";
+}
+
+bool isActive(State state) {
+  return state == State::kUwbGuidance || state == State::kTracking || state == State::kDescending ||
+         state == State::kTouchdown;
+}
+
+LandingStateMachine::LandingStateMachine(const Params& params) { setParams(params); }
+
+void LandingStateMachine::setParams(const Params& params) {
+  const bool new_law = !law_ || params.controller != params_.controller;
+  params_ = params;
+  if (new_law) {
+    law_ = makeTrackingLaw(params_);
+  } else {
+    law_->setParams(params_);
+  }
+  limiter_.setParams(params_);
+}
+
+bool LandingStateMachine::start(double now, std::string* why) {
+  if (isActive(state_)) {
+    if (why) *why = std::string("already landing (") + stateName(state_) + ")";
+    return false;
+  }
+  retries_ = 0;
+  confirmed_ = false;
+  disarm_requested_ = false;
+  last_offboard_request_ = last_arm_request_ = last_disarm_request_ = -1e9;
+  transition(State::kUwbGuidance, "start", now);
+  if (why) *why = "landing started";
+  return true;
+}
+
+bool LandingStateMachine::abort(double now, std::string* why) {
+  if (!isActive(state_)) {
+    if (why) *why = std::string("nothing to abort (") + stateName(state_) + ")";
+    return false;
+  }
+  transition(State::kHold, "abort", now);
+  if (why) *why = "landing aborted, holding";
+  return true;
+}
+
+void LandingStateMachine::transition(State next, const std::string& reason, double now) {
+  if (next == State::kTracking && state_ != State::kDescending) {
+    law_->reset();
+    track_height_ = params_.hover_height;
+  }
+  if (next == State::kTouchdown) {
+    landed_since_ = -1.0;
+    disarm_requested_ = false;
+  }
+  dwell_since_ = -1.0;
+  state_ = next;
+  reason_ = reason;
+  state_since_ = now;
+  transitioned_ = true;
+}
+
+void LandingStateMachine::fallBack(const std::string& reason, double now) {
+  ++retries_;
+  if (retries_ > params_.max_retries) {
+    transition(State::kHold, "retries_spent after " + reason, now);
+  } else {
+    transition(State::kUwbGuidance, reason, now);
+  }
+}
+
+LandingStateMachine::Freshness LandingStateMachine::freshness(const Inputs& in) const {
+  Freshness f;
+  const double now = in.now;
+  f.autopilot = fresh(in.autopilot.received, in.autopilot.stamp, now, params_.state_timeout_s);
+  f.pose = fresh(in.pose.received, in.pose.stamp, now, params_.pose_timeout_s);
+  f.velocity = fresh(in.velocity.received, in.velocity.stamp, now, params_.velocity_timeout_s);
+  f.vehicle_uwb = fresh(in.vehicle_uwb.received, in.vehicle_uwb.stamp, now, params_.uwb_timeout_s);
+  f.pad = params_.pad_static
+              ? in.pad_uwb.received
+              : fresh(in.pad_uwb.received, in.pad_uwb.stamp, now, params_.uwb_timeout_s);
+  f.rangefinder =
+      params_.use_rangefinder && in.rangefinder.in_range &&
+      fresh(in.rangefinder.received, in.rangefinder.stamp, now, params_.rangefinder_timeout_s);
+  const TargetInput& t = in.target;
+  f.target = fresh(t.received, t.stamp, now, params_.target_timeout_s) && t.visible &&
+             t.detection_age + std::max(0.0, now - t.stamp) <= params_.target_max_age_s;
+  f.target_current = f.target && now - t.stamp <= params_.max_prediction_s;
+  return f;
+}
+
+void LandingStateMachine::updatePadTrack(const Inputs& in, const Freshness& f) {
+  if (!f.target_current || !f.pose) return;
+  const TargetInput& t = in.target;
+  // tag_servo already predicted the state to its stamp (latency compensation); carry
+  // it on to now with the filter's relative velocity.
+  const double horizon = std::max(in.now - t.stamp, 0.0);
+  const Eigen::Vector2d relative_bs = t.position.head<2>() + t.velocity * horizon;
+  const Eigen::Matrix2d R = yawRotation(in.pose.yaw);  // base_stabilized -> map
+  const Eigen::Vector2d vehicle_velocity =
+      f.velocity ? Eigen::Vector2d(in.velocity.velocity.head<2>()) : Eigen::Vector2d::Zero();
+  pad_track_.valid = true;
+  pad_track_.stamp = in.now;
+  pad_track_.relative = R * relative_bs;
+  // Pad velocity = vehicle velocity + relative velocity from the filter.
+  pad_track_.velocity = vehicle_velocity + R * t.velocity;
+  pad_track_.vehicle = in.pose.position.head<2>();
+}
+
+void LandingStateMachine::updatePadUwbVelocity(const Inputs& in) {
+  if (params_.pad_static || !in.pad_uwb.received) {
+    pad_uwb_velocity_.setZero();
+    return;
+  }
+  const double dt = in.pad_uwb.stamp - pad_fix_stamp_;
+  if (pad_fix_seen_ && dt <= 0.0) return;  // same (or an older) fix
+  if (pad_fix_seen_ && dt <= kPadVelocityMaxGapS) {
+    const Eigen::Vector2d raw = (in.pad_uwb.position - pad_fix_).head<2>() / dt;
+    pad_uwb_velocity_ += kPadVelocitySmoothing * (raw - pad_uwb_velocity_);
+  } else {
+    pad_uwb_velocity_.setZero();
+  }
+  pad_fix_seen_ = true;
+  pad_fix_stamp_ = in.pad_uwb.stamp;
+  pad_fix_ = in.pad_uwb.position;
+}
+
+double LandingStateMachine::estimateHeight(const Inputs& in, const Freshness& f) {
+  double measured = kNaN;
+  if (f.rangefinder) {
+    measured = in.rangefinder.range;
+  } else if (f.target_current) {
+    measured = -in.target.position.z();
+  }
+  if (std::isfinite(measured)) {
+    if (f.pose) {
+      height_anchor_valid_ = true;
+      height_anchor_ = measured;
+      height_anchor_z_ = in.pose.position.z();
+      height_anchor_stamp_ = in.now;
+    }
+    return measured;
+  }
+  if (height_anchor_valid_ && f.pose && in.now - height_anchor_stamp_ <= kHeightDeadReckoningS) {
+    return height_anchor_ + (in.pose.position.z() - height_anchor_z_);
+  }
+  if (f.vehicle_uwb && f.pad) return in.vehicle_uwb.position.z() - in.pad_uwb.position.z();
+  return kNaN;
+}
+
+bool LandingStateMachine::padRelative(const Inputs& in, const Freshness& f,
+                                      Eigen::Vector2d* relative) const {
+  if (!pad_track_.valid || !f.pose) return false;
+  // Dead reckoning: the pad keeps its velocity, the vehicle moved as its local
+  // position says. Exact (zero horizon) on a tick with a fresh target.
+  const double since = in.now - pad_track_.stamp;
+  *relative = pad_track_.relative + pad_track_.velocity * since -
+              (in.pose.position.head<2>() - pad_track_.vehicle);
+  return true;
+}
+
+bool LandingStateMachine::requestDue(double* last_request, double now) const {
+  if (now - *last_request < params_.request_retry_s) return false;
+  *last_request = now;
+  return true;
+}
+
+bool LandingStateMachine::checkAutopilot(const Inputs& in, const Freshness& f, double height,
+                                         Output* out) {
+  const double now = in.now;
+  if (!f.autopilot || !in.autopilot.connected) {
+    transition(State::kHold, "autopilot_lost", now);
+    return false;
+  }
+  const bool offboard = in.autopilot.mode == params_.offboard_mode;
+  const bool armed = in.autopilot.armed;
+  if (!confirmed_ && offboard && armed) confirmed_ = true;
+  if (!confirmed_) {
+    if (now - state_since_ > params_.handshake_timeout_s) {
+      transition(State::kHold, offboard ? "arming_timeout" : "offboard_timeout", now);
+      return false;
+    }
+    // Stream first: the autopilot rejects OFFBOARD without a setpoint stream.
+    if (now - first_tick_ >= params_.stream_before_request_s) {
+      if (!offboard) out->request_offboard = requestDue(&last_offboard_request_, now);
+      if (!armed && params_.arm_on_start) out->request_arm = requestDue(&last_arm_request_, now);
+    }
+    return false;
+  }
+  if (!offboard) {
+    // Someone else (the pilot, the autopilot's own failsafe) changed the mode:
+    // hand over and never switch back on our own.
+    transition(State::kHold, "offboard_lost", now);
+    return false;
+  }
+  if (!armed) {
+    const bool low = state_ == State::kTouchdown ||
+                     (state_ == State::kDescending && height < params_.touch_height);
+    if (disarm_requested_) {
+      transition(State::kDone, "disarmed", now);
+    } else if (low) {
+      transition(State::kDone, "disarmed_by_autopilot", now);
+    } else {
+      transition(State::kHold, "disarmed_externally", now);
+    }
+    return false;
+  }
+  if (!f.pose) {
+    transition(State::kHold, "pose_stale", now);
+    return false;
+  }
+  if (!f.velocity) {
+    transition(State::kHold, "velocity_stale", now);
+    return false;
+  }
+  return true;
+}
+
+double LandingStateMachine::descentTolerance(double height) const {
+  const double h = std::isfinite(height) ? std::max(height, 0.0) : 0.0;
+  return std::min(params_.descent_tolerance_min + params_.descent_tolerance_per_m * h,
+                  params_.track_tolerance);
+}
+
+double LandingStateMachine::descentRate(double height) const {
+  const double h = std::isfinite(height) ? std::max(height, 0.0) : 0.0;
+  return std::min(params_.descent_rate_min + params_.descent_rate_per_m * h,
+                  params_.descent_rate_max);
+}
+
+Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshness& f,
+                                                double setpoint_z, double height, double dt) {
+  Eigen::Vector2d relative;
+  if (!padRelative(in, f, &relative)) return Eigen::Vector3d::Zero();
+  // Eq. 20 with p_b = 0: the vehicle relative to the pad is -p_i, the desired one
+  // p_0 = (0, 0, h); the law drives e_p = p_i + p_0 to zero.
+  const double z = std::isfinite(height) ? height : setpoint_z;
+  const Eigen::Vector3d measurement(-relative.x(), -relative.y(), z);
+  const Eigen::Vector3d setpoint(0.0, 0.0, setpoint_z);
+  Eigen::Vector3d feedforward = Eigen::Vector3d::Zero();
+  feedforward.head<2>() = params_.feedforward_gain * pad_track_.velocity;
+  return law_->update(setpoint, measurement, feedforward, dt);
+}
+
+Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshness& f,
+                                                 double height) {
+  if (!f.vehicle_uwb) {
+    transition(State::kHold, "uwb_stale", in.now);
+    return hold(in.now);
+  }
+  if (!f.pad) {
+    transition(State::kHold, "pad_uwb_stale", in.now);
+    return hold(in.now);
+  }
+  if (f.target) {
+    transition(State::kTracking, "tag_acquired", in.now);
+    return limiter_.last();
+  }
+  // uwb and map share ENU axes (docs/integration.md), so this is a map-frame error.
+  const Eigen::Vector2d error = (in.pad_uwb.position - in.vehicle_uwb.position).head<2>();
+  const double distance = error.norm();
+  Eigen::Vector3d command = Eigen::Vector3d::Zero();
+  if (distance > 1e-6) {
+    const double speed = params_.uwb_max_speed *
+                         std::min(1.0, distance / std::max(params_.uwb_slowdown_radius, 1e-6));
+    command.head<2>() = error / distance * speed;
+  }
+  command.head<2>() += params_.feedforward_gain * pad_uwb_velocity_;
+  const double h =
+      std::isfinite(height) ? height : in.vehicle_uwb.position.z() - in.pad_uwb.position.z();
+  command.z() = params_.uwb_kp_z * (params_.cruise_height - h);
+  return command;
+}
+
+Eigen::Vector3d LandingStateMachine::track(const Inputs& in, const Freshness& f, double height,
+                                           double dt) {
+  if (!f.target) {
+    fallBack("tag_lost", in.now);
+    return hold(in.now);
+  }
+  const Eigen::Vector3d command = lawCommand(in, f, track_height_, height, dt);
+  Eigen::Vector2d relative;
+  padRelative(in, f, &relative);
+  const bool aligned = relative.norm() <= params_.track_tolerance && std::isfinite(height) &&
+                       std::abs(height - track_height_) <= params_.track_height_tolerance;
+  if (!aligned) {
+    dwell_since_ = -1.0;
+  } else if (dwell_since_ < 0.0) {
+    dwell_since_ = in.now;
+  } else if (in.now - dwell_since_ >= params_.track_dwell_s) {
+    transition(State::kDescending, "aligned", in.now);
+  }
+  return command;
+}
+
+Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& f, double height,
+                                             double dt) {
+  if (!f.target) {
+    if (std::isfinite(height) && height < params_.touch_height) {
+      transition(State::kTouchdown, "tag_lost_low", in.now);
+    } else {
+      fallBack("tag_lost_high", in.now);
+      return hold(in.now);
+    }
+  }
+  // The z setpoint equals the measurement: the vertical loop is replaced by the
+  // scheduled rate but keeps its derivative state continuous for a return to TRACKING.
+  Eigen::Vector3d command = lawCommand(in, f, height, height, dt);
+  Eigen::Vector2d relative;
+  padRelative(in, f, &relative);
+  const double error = relative.norm();
+  const double tolerance = descentTolerance(height);
+  const double exit = params_.descent_exit_factor * tolerance;
+  if (state_ == State::kDescending) {
+    if (error > exit) {
+      transition(State::kTracking, "error_grew", in.now);
+      track_height_ = std::clamp(height, params_.touch_height, params_.hover_height);
+      command.z() = 0.0;
+      return command;
+    }
+    if (std::isfinite(height) && height < params_.touch_height && error <= tolerance) {
+      transition(State::kTouchdown, "below_touch_height", in.now);
+    }
+  }
+  // Full rate inside the tolerance, fading to zero at the exit threshold, so a
+  // growing error first stops the descent before it aborts it.
+  const double scale = std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0);
+  command.z() = -descentRate(height) * scale;
+  return command;
+}
+
+Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness& f, double height,
+                                               double dt, Output* out) {
+  const double now = in.now;
+  Eigen::Vector2d relative;
+  if (!padRelative(in, f, &relative)) {
+    fallBack("touchdown_no_estimate", now);
+    return hold(now);
+  }
+  // Keep tracking and feeding the pad velocity forward down to the contact: the
+  // horizontal error at contact is what the landing is judged on.
+  Eigen::Vector3d command = lawCommand(in, f, height, height, dt);
+  command.z() = -params_.touchdown_rate;
+  if (disarm_requested_) {
+    if (now - first_disarm_request_ > params_.disarm_timeout_s) {
+      transition(State::kHold, "disarm_timeout", now);
+      return hold(now);
+    }
+    out->request_disarm = requestDue(&last_disarm_request_, now);
+    return command;
+  }
+
+  const double error = relative.norm();
+  const double relative_speed = (pad_track_.velocity - in.velocity.velocity.head<2>()).norm();
+  const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
+  if (!still || now - state_since_ < params_.landed_time_s) {
+    landed_since_ = -1.0;
+  } else if (landed_since_ < 0.0) {
+    landed_since_ = now;
+  }
+  const bool landed = landed_since_ >= 0.0 && now - landed_since_ >= params_.landed_time_s;
+  const bool low = landed || (std::isfinite(height) && height <= params_.disarm_height);
+
+  if (low) {
+    if (error <= params_.disarm_max_error && relative_speed <= params_.disarm_max_rel_speed) {
+      disarm_requested_ = true;
+      first_disarm_request_ = now;
+      last_disarm_request_ = now;
+      out->request_disarm = true;
+      reason_ = landed ? "landed, disarming" : "below_disarm_height, disarming";
+      return command;
+    }
+    fallBack("touchdown_unsafe", now);
+    return hold(now);
+  }
+  if (error > params_.touchdown_max_error) {
+    fallBack("touchdown_error", now);
+    return hold(now);
+  }
+  if (now - state_since_ > params_.touchdown_timeout_s) {
+    fallBack("touchdown_timeout", now);
+    return hold(now);
+  }
+  return command;
+}
+
+Eigen::Vector3d LandingStateMachine::hold(double now) const {
+  Eigen::Vector3d command = Eigen::Vector3d::Zero();
+  if (state_ == State::kHold && now - state_since_ < params_.hold_climb_s) {
+    command.z() = params_.hold_climb_rate;
+  }
+  return command;
+}
+
+Output LandingStateMachine::update(const Inputs& in) {
+  Output out;
+  const double now = in.now;
+  if (!ticked_) {
+    ticked_ = true;
+    first_tick_ = now;
+    last_tick_ = now;
+  }
+  const double dt = std::clamp(now - last_tick_, 0.0, kMaxDt);
+  last_tick_ = now;
+  transitioned_ = false;
+
+  const Freshness f = freshness(in);
+  updatePadTrack(in, f);
+  updatePadUwbVelocity(in);
+  const double height = estimateHeight(in, f);
+
+  Eigen::Vector3d desired = Eigen::Vector3d::Zero();
+  if (isActive(state_) && checkAutopilot(in, f, height, &out)) {
+    switch (state_) {
+      case State::kUwbGuidance:
+        desired = uwbGuidance(in, f, height);
+        break;
+      case State::kTracking:
+        desired = track(in, f, height, dt);
+        break;
+      case State::kDescending:
+        desired = descend(in, f, height, dt);
+        break;
+      case State::kTouchdown:
+        desired = touchdown(in, f, height, dt, &out);
+        break;
+      default:
+        break;
+    }
+  }
+  if (state_ == State::kHold) desired = hold(now);
+  if (state_ == State::kDone || state_ == State::kIdle) desired.setZero();
+
+  out.velocity_enu = limiter_.limit(desired, dt);
+  out.yaw_rate = 0.0;  // heading is not controlled: LandingTarget carries no pad yaw
+  out.state = state_;
+  out.reason = reason_;
+  out.transitioned = transitioned_;
+  out.retries = retries_;
+  out.time_in_state = now - state_since_;
+  out.height = height;
+
+  // The error shown is the one the current state acts on.
+  Eigen::Vector2d relative;
+  const bool vision = f.target || state_ == State::kTracking || state_ == State::kDescending ||
+                      state_ == State::kTouchdown;
+  bool known = vision && padRelative(in, f, &relative);
+  if (!known && f.vehicle_uwb && f.pad) {
+    relative = (in.pad_uwb.position - in.vehicle_uwb.position).head<2>();
+    known = true;
+  }
+  if (known && f.pose) {
+    const Eigen::Vector2d error_bs = yawRotation(in.pose.yaw).transpose() * relative;
+    out.error_x = error_bs.x();
+    out.error_y = error_bs.y();
+  } else {
+    out.error_x = out.error_y = kNaN;
+  }
+  return out;
+}
+
+}  // namespace landing_fsm

@@ -1,0 +1,595 @@
+// Every transition and guard of LandingStateMachine, table-driven where the rows
+// share a shape, plus the handshake, HOLD, frames, feed-forward and the limits.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "landing_fsm/state_machine.h"
+
+namespace landing_fsm {
+namespace {
+
+constexpr double kDt = 1.0 / 30.0;
+
+Params testParams() {
+  Params p;
+  p.stream_before_request_s = 0.5;
+  p.track_dwell_s = 0.3;
+  p.max_retries = 2;
+  return p;
+}
+
+// A consistent world: autopilot in OFFBOARD and armed, fresh pose / velocity / UWB,
+// pad seen at `relative` (base_stabilized) with the vehicle at `height` above it.
+struct World {
+  Inputs in;
+  Eigen::Vector2d relative = Eigen::Vector2d::Zero();
+  double height = 2.0;
+  bool target_visible = true;
+  bool uwb_alive = true, pad_alive = true, pose_alive = true, velocity_alive = true;
+  bool autopilot_alive = true;
+
+  World() {
+    in.autopilot.connected = true;
+    in.autopilot.armed = true;
+    in.autopilot.mode = "OFFBOARD";
+    in.pose.yaw = 0.0;
+    in.pad_uwb.position = Eigen::Vector3d(5.0, 5.0, 0.0);
+  }
+  // Refreshes the stamps of every live input to `in.now`.
+  void refresh() {
+    const double t = in.now;
+    auto stamp = [t](bool alive, bool* received, double* s) {
+      if (alive) {
+        *received = true;
+        *s = t;
+      }
+    };
+    stamp(autopilot_alive, &in.autopilot.received, &in.autopilot.stamp);
+    stamp(pose_alive, &in.pose.received, &in.pose.stamp);
+    stamp(velocity_alive, &in.velocity.received, &in.velocity.stamp);
+    stamp(uwb_alive, &in.vehicle_uwb.received, &in.vehicle_uwb.stamp);
+    stamp(pad_alive, &in.pad_uwb.received, &in.pad_uwb.stamp);
+    in.vehicle_uwb.position =
+        in.pad_uwb.position + Eigen::Vector3d(-relative.x(), -relative.y(), height);
+    in.pose.position =
+        Eigen::Vector3d(in.vehicle_uwb.position.x(), in.vehicle_uwb.position.y(), height);
+    if (target_visible) {
+      in.target.received = true;
+      in.target.stamp = t;
+      in.target.visible = true;
+      in.target.detection_age = 0.0;
+      in.target.position = Eigen::Vector3d(relative.x(), relative.y(), -height);
+    }
+  }
+};
+
+class StateMachineTest : public ::testing::Test {
+ public:
+  StateMachineTest() : machine(testParams()) {}
+
+  Output step(int ticks = 1) {
+    Output out;
+    for (int k = 0; k < ticks; ++k) {
+      world.in.now += kDt;
+      world.refresh();
+      out = machine.update(world.in);
+      check(out);
+    }
+    return out;
+  }
+  // Steps until `state` or `max_ticks`; returns the last output.
+  Output stepUntil(State state, int max_ticks = 300) {
+    Output out;
+    for (int k = 0; k < max_ticks; ++k) {
+      out = step();
+      if (out.state == state) break;
+    }
+    return out;
+  }
+  void check(const Output& out) {
+    const Params& p = machine.params();
+    ASSERT_TRUE(out.velocity_enu.allFinite());
+    ASSERT_LE(out.velocity_enu.head<2>().norm(), p.max_horizontal_speed + 1e-9);
+    ASSERT_LE(out.velocity_enu.z(), p.max_up_speed + 1e-9);
+    ASSERT_GE(out.velocity_enu.z(), -p.max_down_speed - 1e-9);
+    if (has_last) {
+      ASSERT_LE((out.velocity_enu - last_command).norm(), p.max_accel * kDt + 1e-9);
+    }
+    last_command = out.velocity_enu;
+    has_last = true;
+  }
+  void start() {
+    std::string why;
+    ASSERT_TRUE(machine.start(world.in.now, &why)) << why;
+  }
+
+  // Drivers into each starting state of the transition table.
+  void toUwbGuidance() {
+    world.target_visible = false;
+    world.height = 3.0;
+    step();
+    start();
+    ASSERT_EQ(step().state, State::kUwbGuidance);
+  }
+  void toTracking() {
+    toUwbGuidance();
+    world.target_visible = true;
+    world.height = 2.0;
+    world.relative = Eigen::Vector2d(0.5, 0.0);
+    ASSERT_EQ(step().state, State::kTracking);
+  }
+  void toDescending() {
+    toTracking();
+    world.relative = Eigen::Vector2d(0.02, 0.0);
+    ASSERT_EQ(stepUntil(State::kDescending, 30).state, State::kDescending);
+  }
+  void toTouchdown() {
+    toDescending();
+    world.height = 0.3;
+    ASSERT_EQ(step().state, State::kTouchdown);
+  }
+
+  World world;
+  LandingStateMachine machine;
+  Eigen::Vector3d last_command = Eigen::Vector3d::Zero();
+  bool has_last = false;
+};
+
+struct TransitionRow {
+  const char* name;
+  std::function<void(StateMachineTest*)> setup;  // reach the starting state
+  std::function<void(World*)> event;             // then change the world
+  int ticks;                                     // step this many ticks
+  State expected;
+  const char* reason;  // substring of the reason
+  unsigned retries;
+};
+
+class TransitionTable : public StateMachineTest,
+                        public ::testing::WithParamInterface<TransitionRow> {};
+
+TEST_P(TransitionTable, GoesWhereItShould) {
+  const TransitionRow& row = GetParam();
+  row.setup(this);
+  row.event(&world);
+  const Output out = step(row.ticks);
+  EXPECT_EQ(stateName(out.state), std::string(stateName(row.expected))) << out.reason;
+  EXPECT_NE(out.reason.find(row.reason), std::string::npos) << out.reason;
+  EXPECT_EQ(out.retries, row.retries);
+}
+
+auto uwb = [](StateMachineTest* t) { t->toUwbGuidance(); };
+auto tracking = [](StateMachineTest* t) { t->toTracking(); };
+auto descending = [](StateMachineTest* t) { t->toDescending(); };
+auto touchdown = [](StateMachineTest* t) { t->toTouchdown(); };
+// tag_servo keeps publishing, with visible = false, once the tag is gone.
+auto lose_tag = [](World* w) {
+  w->target_visible = false;
+  w->in.target.visible = false;
+};
+
+const TransitionRow kRows[] = {
+    {"tag_acquired", uwb, [](World* w) { w->target_visible = true; }, 1, State::kTracking,
+     "tag_acquired", 0},
+    {"uwb_stale", uwb, [](World* w) { w->uwb_alive = false; }, 40, State::kHold, "uwb_stale", 0},
+    {"pad_uwb_stale", uwb, [](World* w) { w->pad_alive = false; }, 40, State::kHold,
+     "pad_uwb_stale", 0},
+    {"aligned_after_dwell", tracking,
+     [](World* w) {
+       w->relative = {0.1, 0.05};
+     },
+     12, State::kDescending, "aligned", 0},
+    {"dwell_not_yet", tracking,
+     [](World* w) {
+       w->relative = {0.1, 0.05};
+     },
+     5, State::kTracking, "tag_acquired", 0},
+    {"outside_tolerance", tracking,
+     [](World* w) {
+       w->relative = {0.2, 0.0};
+     },
+     30, State::kTracking, "tag_acquired", 0},
+    {"height_off", tracking,
+     [](World* w) {
+       w->relative = {0.0, 0.0};
+       w->height = 2.5;
+     },
+     30, State::kTracking, "tag_acquired", 0},
+    {"tracking_tag_lost", tracking, lose_tag, 25, State::kUwbGuidance, "tag_lost", 1},
+    {"error_grew", descending,
+     [](World* w) {
+       w->relative = {0.3, 0.0};
+     },
+     1, State::kTracking, "error_grew", 0},
+    {"tag_lost_high", descending, lose_tag, 25, State::kUwbGuidance, "tag_lost_high", 1},
+    {"tag_lost_low", descending,
+     [](World* w) {
+       w->height = 0.35;
+       w->relative = {0.1, 0.0};  // outside tol(0.35) but inside the exit threshold
+       lose_tag(w);
+     },
+     1, State::kTouchdown, "tag_lost_low", 0},
+    {"below_touch_height", descending, [](World* w) { w->height = 0.35; }, 1, State::kTouchdown,
+     "below_touch_height", 0},
+    {"touchdown_unsafe_error", touchdown,
+     [](World* w) {
+       w->height = 0.05;
+       w->relative = {0.12, 0.0};
+     },
+     1, State::kUwbGuidance, "touchdown_unsafe", 1},
+    {"touchdown_unsafe_rel_speed", touchdown,
+     [](World* w) {
+       w->height = 0.05;
+       w->in.target.velocity = {0.5, 0.0};
+     },
+     1, State::kUwbGuidance, "touchdown_unsafe", 1},
+    {"touchdown_error", touchdown,
+     [](World* w) {
+       w->relative = {0.25, 0.0};
+     },
+     1, State::kUwbGuidance, "touchdown_error", 1},
+    {"touchdown_timeout", touchdown,
+     [](World* w) {
+       w->in.velocity.velocity.z() = -0.3;  // still descending, never low enough
+       lose_tag(w);
+     },
+     125, State::kUwbGuidance, "touchdown_timeout", 1},
+    {"offboard_lost", descending, [](World* w) { w->in.autopilot.mode = "POSCTL"; }, 1,
+     State::kHold, "offboard_lost", 0},
+    {"autopilot_lost", tracking, [](World* w) { w->autopilot_alive = false; }, 100, State::kHold,
+     "autopilot_lost", 0},
+    {"autopilot_disconnected", uwb, [](World* w) { w->in.autopilot.connected = false; }, 1,
+     State::kHold, "autopilot_lost", 0},
+    {"pose_stale", tracking, [](World* w) { w->pose_alive = false; }, 20, State::kHold,
+     "pose_stale", 0},
+    {"velocity_stale", descending, [](World* w) { w->velocity_alive = false; }, 20, State::kHold,
+     "velocity_stale", 0},
+    {"disarmed_externally", tracking, [](World* w) { w->in.autopilot.armed = false; }, 1,
+     State::kHold, "disarmed_externally", 0},
+    {"disarmed_by_autopilot", touchdown, [](World* w) { w->in.autopilot.armed = false; }, 1,
+     State::kDone, "disarmed_by_autopilot", 0},
+};
+
+INSTANTIATE_TEST_SUITE_P(All, TransitionTable, ::testing::ValuesIn(kRows),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST_F(StateMachineTest, StartsOnlyWhenNotActiveAndAbortsToHold) {
+  std::string why;
+  EXPECT_FALSE(machine.abort(0.0, &why));
+  toTracking();
+  EXPECT_FALSE(machine.start(world.in.now, &why));
+  EXPECT_TRUE(machine.abort(world.in.now, &why));
+  Output out = step();
+  EXPECT_EQ(out.state, State::kHold);
+  EXPECT_EQ(out.reason, "abort");
+  // An operator start leaves HOLD with fresh retries.
+  start();
+  out = step();
+  EXPECT_EQ(out.state, State::kTracking);
+  EXPECT_EQ(out.retries, 0u);
+}
+
+TEST_F(StateMachineTest, RetriesAreBoundedThenHold) {
+  toTracking();
+  for (unsigned attempt = 1; attempt <= 2; ++attempt) {
+    world.target_visible = false;
+    Output out = stepUntil(State::kUwbGuidance);
+    ASSERT_EQ(out.state, State::kUwbGuidance);
+    EXPECT_EQ(out.retries, attempt);
+    world.target_visible = true;
+    ASSERT_EQ(step().state, State::kTracking);
+  }
+  world.target_visible = false;
+  const Output out = stepUntil(State::kHold);
+  EXPECT_EQ(out.state, State::kHold);
+  EXPECT_NE(out.reason.find("retries_spent"), std::string::npos) << out.reason;
+}
+
+TEST_F(StateMachineTest, DisarmsOnlyWhenSafeAndFinishesWhenDisarmed) {
+  toTouchdown();
+  world.height = 0.05;
+  world.relative = {0.02, 0.01};
+  Output out = step();
+  EXPECT_TRUE(out.request_disarm);
+  EXPECT_EQ(out.state, State::kTouchdown);
+  // Rate-limited re-requests while still armed.
+  int requests = 0;
+  for (int k = 0; k < 31; ++k) requests += step().request_disarm ? 1 : 0;
+  EXPECT_EQ(requests, 1);
+  world.in.autopilot.armed = false;
+  out = step();
+  EXPECT_EQ(out.state, State::kDone);
+  EXPECT_EQ(out.reason, "disarmed");
+  EXPECT_TRUE(step(5).velocity_enu.isZero());
+}
+
+TEST_F(StateMachineTest, DisarmTimeoutHolds) {
+  toTouchdown();
+  world.height = 0.05;
+  world.relative = {0.0, 0.0};
+  step();
+  const Output out = stepUntil(State::kHold, 200);
+  EXPECT_EQ(out.reason, "disarm_timeout");
+}
+
+TEST_F(StateMachineTest, LandedDetectionDisarmsWithoutAHeight) {
+  toTouchdown();
+  // Tag lost and no rangefinder: height dead-reckoned from local z says 0.3 m,
+  // but the vehicle stopped moving down: it sits on the pad.
+  world.target_visible = false;
+  world.in.velocity.velocity = Eigen::Vector3d::Zero();
+  Output out;
+  bool requested = false;
+  for (int k = 0; k < 30 && !requested; ++k) requested = (out = step()).request_disarm;
+  EXPECT_TRUE(requested);
+  EXPECT_NE(out.reason.find("landed"), std::string::npos) << out.reason;
+}
+
+TEST_F(StateMachineTest, TouchdownDeadReckonsThePadAfterTheTagIsLost) {
+  toTouchdown();
+  world.relative = {0.0, 0.0};
+  step();
+  // The pad moves east at 0.3 m/s (relative velocity from the filter), then the tag
+  // is lost while the vehicle stays put: the error must grow with the pad motion.
+  world.in.target.velocity = {0.3, 0.0};
+  step();
+  lose_tag(&world);
+  const Output out = step(15);  // 0.5 s
+  EXPECT_EQ(out.state, State::kTouchdown);
+  EXPECT_NEAR(out.error_x, 0.3 * 15 * kDt, 1e-6);
+  EXPECT_GT(out.velocity_enu.x(), 0.3);  // chasing with the fed-forward pad velocity
+}
+
+TEST_F(StateMachineTest, HandshakeStreamsFirstThenRequestsRateLimited) {
+  Params p = testParams();
+  p.arm_on_start = true;
+  machine.setParams(p);
+  world.in.autopilot.mode = "POSCTL";
+  world.in.autopilot.armed = false;
+  world.target_visible = false;
+  world.height = 3.0;
+  world.relative = {3.0, 0.0};
+  step();
+  start();
+  std::vector<double> offboard_requests, arm_requests;
+  for (int k = 0; k < 60; ++k) {
+    const Output out = step();
+    EXPECT_EQ(out.state, State::kUwbGuidance);
+    EXPECT_TRUE(out.velocity_enu.isZero());  // nothing flies before the handshake
+    if (out.request_offboard) offboard_requests.push_back(world.in.now);
+    if (out.request_arm) arm_requests.push_back(world.in.now);
+  }
+  ASSERT_EQ(offboard_requests.size(), 2u);
+  EXPECT_GE(offboard_requests[0], p.stream_before_request_s);
+  EXPECT_NEAR(offboard_requests[1] - offboard_requests[0], p.request_retry_s, kDt + 1e-9);
+  EXPECT_EQ(arm_requests.size(), 2u);
+  world.in.autopilot.mode = "OFFBOARD";
+  world.in.autopilot.armed = true;
+  const Output out = step();
+  EXPECT_FALSE(out.request_offboard);
+  EXPECT_GT(out.velocity_enu.head<2>().norm(), 0.0);  // guidance flies now
+}
+
+TEST_F(StateMachineTest, HandshakeTimesOutToHold) {
+  world.in.autopilot.mode = "POSCTL";
+  step();
+  start();
+  const Output out = stepUntil(State::kHold, 400);
+  EXPECT_EQ(out.reason, "offboard_timeout");
+}
+
+TEST_F(StateMachineTest, NeverFightsAPilotModeChange) {
+  toTracking();
+  world.in.autopilot.mode = "POSCTL";
+  for (int k = 0; k < 100; ++k) {
+    const Output out = step();
+    EXPECT_FALSE(out.request_offboard);
+    EXPECT_FALSE(out.request_arm);
+    EXPECT_EQ(out.state, State::kHold);
+  }
+}
+
+TEST_F(StateMachineTest, NoRequestsWhenIdle) {
+  world.in.autopilot.mode = "POSCTL";
+  for (int k = 0; k < 100; ++k) {
+    const Output out = step();
+    EXPECT_FALSE(out.request_offboard || out.request_arm || out.request_disarm);
+    EXPECT_EQ(out.state, State::kIdle);
+    EXPECT_TRUE(out.velocity_enu.isZero());
+  }
+}
+
+TEST_F(StateMachineTest, HoldStopsHorizontallyAndClimbsForAWhile) {
+  Params p = testParams();
+  p.hold_climb_rate = 0.5;
+  p.hold_climb_s = 1.5;
+  machine.setParams(p);
+  toTracking();
+  world.relative = {2.0, 0.0};
+  step(20);
+  std::string why;
+  machine.abort(world.in.now, &why);
+  Output out = step(28);  // the slew limit needs 0.8 s to stop 2.4 m/s
+  EXPECT_NEAR(out.velocity_enu.head<2>().norm(), 0.0, 1e-9);
+  EXPECT_NEAR(out.velocity_enu.z(), 0.5, 1e-9);
+  out = step(30);
+  EXPECT_NEAR(out.velocity_enu.norm(), 0.0, 1e-9);
+}
+
+TEST_F(StateMachineTest, UwbGuidanceFliesToThePadAtCruiseHeightAndSlowsDown) {
+  toUwbGuidance();
+  const Params& p = machine.params();
+  // Far away, 1 m below cruise: full speed towards the pad, climbing.
+  world.relative = {8.0, 6.0};
+  world.height = p.cruise_height - 1.0;
+  Output out = step(40);
+  EXPECT_NEAR(out.velocity_enu.head<2>().norm(), p.uwb_max_speed, 1e-6);
+  EXPECT_NEAR(out.velocity_enu.x() / out.velocity_enu.y(), 8.0 / 6.0, 1e-6);
+  EXPECT_NEAR(out.velocity_enu.z(), p.uwb_kp_z * 1.0, 1e-6);
+  // Half the slow-down radius away: half the speed.
+  world.relative = {0.0, -p.uwb_slowdown_radius / 2};
+  world.height = p.cruise_height;
+  out = step(40);
+  EXPECT_NEAR(out.velocity_enu.y(), -p.uwb_max_speed / 2, 1e-6);
+  EXPECT_NEAR(out.velocity_enu.z(), 0.0, 1e-6);
+}
+
+TEST_F(StateMachineTest, UwbGuidanceFeedsThePadVelocityForward) {
+  toUwbGuidance();
+  world.relative = {0.0, 0.0};
+  Output out;
+  for (int k = 0; k < 60; ++k) {
+    world.in.pad_uwb.position.x() += 0.9 * kDt;
+    world.in.vehicle_uwb.position.x() += 0.9 * kDt;
+    out = step();
+  }
+  EXPECT_NEAR(out.velocity_enu.x(), 0.9, 0.01);
+}
+
+TEST_F(StateMachineTest, TrackingConvertsBaseStabilizedToEnuWithTheYaw) {
+  toTracking();
+  world.in.pose.yaw = M_PI / 2;  // nose north: base_stabilized x = north
+  world.relative = {1.0, 0.0};   // pad 1 m ahead
+  const Output out = step(30);
+  EXPECT_GT(out.velocity_enu.y(), 0.5);
+  EXPECT_NEAR(out.velocity_enu.x(), 0.0, 0.05);
+  EXPECT_NEAR(out.error_x, 1.0, 1e-9);  // status error stays in base_stabilized
+}
+
+TEST_F(StateMachineTest, TrackingFeedsThePadVelocityForward) {
+  toTracking();
+  world.relative = {0.0, 0.0};
+  // Vehicle flies east at 0.5 m/s and sees the pad moving away at +0.3 m/s: the pad
+  // moves at 0.8 m/s, which is what the command must contain at zero error.
+  world.in.velocity.velocity = Eigen::Vector3d(0.5, 0.0, 0.0);
+  world.in.target.velocity = {0.3, 0.0};
+  const Output out = step(30);
+  EXPECT_NEAR(out.velocity_enu.x(), 0.8, 0.02);
+}
+
+TEST_F(StateMachineTest, TrackingPredictsTheTargetToNow) {
+  toTracking();
+  world.relative = {0.0, 0.0};
+  step(30);
+  // A target valid 0.2 s ago, pad moving away at 0.5 m/s: now it is 0.1 m further.
+  world.target_visible = false;
+  world.in.target.stamp = world.in.now + kDt - 0.2;
+  world.in.target.position = Eigen::Vector3d(0.0, 0.0, -2.0);
+  world.in.target.velocity = {0.5, 0.0};
+  const Output out = step();
+  EXPECT_NEAR(out.error_x, 0.1, 1e-9);
+}
+
+TEST_F(StateMachineTest, DescentRateIsScheduledByHeight) {
+  toDescending();
+  const Params& p = machine.params();
+  world.relative = {0.0, 0.0};
+  world.height = 1.6;
+  Output out = step(30);
+  EXPECT_NEAR(out.velocity_enu.z(), -(p.descent_rate_min + p.descent_rate_per_m * 1.6), 1e-6);
+  world.height = 0.6;
+  out = step(30);
+  EXPECT_NEAR(out.velocity_enu.z(), -(p.descent_rate_min + p.descent_rate_per_m * 0.6), 1e-6);
+}
+
+TEST_F(StateMachineTest, DescentToleranceTightensWithHeight) {
+  // The same 12 cm error is fine at 1.5 m (exit at 0.19 m) but sends the vehicle
+  // back at 0.5 m (exit at 0.11 m).
+  toDescending();
+  world.height = 1.5;
+  world.relative = {0.12, 0.0};
+  EXPECT_EQ(step(3).state, State::kDescending);
+  world.height = 0.5;
+  Output out = step();
+  EXPECT_EQ(out.state, State::kTracking);
+  EXPECT_EQ(out.reason, "error_grew");
+  // TRACKING then holds the height it was at instead of climbing back to h.
+  world.relative = {0.0, 0.0};
+  out = step(6);
+  EXPECT_EQ(out.state, State::kTracking);
+  EXPECT_NEAR(out.velocity_enu.z(), 0.0, 1e-6);
+}
+
+TEST_F(StateMachineTest, DescentSlowsBeforeItAborts) {
+  toDescending();
+  world.height = 1.0;
+  world.relative = {0.0, 0.0};
+  const double full = step(30).velocity_enu.z();
+  // tol(1.0) = 0.1, exit at 0.15: at 0.125 the rate is halved.
+  world.relative = {0.125, 0.0};
+  const double half = step(30).velocity_enu.z();
+  EXPECT_NEAR(half, full / 2, 1e-3);
+}
+
+TEST_F(StateMachineTest, RangefinderIsPreferredForHeight) {
+  toTracking();
+  world.in.rangefinder = RangeInput{true, world.in.now, true, 1.7};
+  world.in.rangefinder.stamp = world.in.now + kDt;
+  const Output out = step();
+  EXPECT_NEAR(out.height, 1.7, 1e-9);
+  world.in.rangefinder.in_range = false;
+  EXPECT_NEAR(step().height, 2.0, 1e-9);
+}
+
+TEST_F(StateMachineTest, VispPbvsControllerLandsTheSameWay) {
+  Params p = testParams();
+  p.controller = ControllerType::kVispPbvs;
+  machine.setParams(p);
+  toTracking();
+  world.relative = {1.0, 0.0};
+  const Output out = step(30);
+  EXPECT_GT(out.velocity_enu.x(), 0.5);  // towards the pad
+  world.relative = {0.02, 0.0};
+  EXPECT_EQ(stepUntil(State::kDescending, 30).state, State::kDescending);
+}
+
+TEST_F(StateMachineTest, GarbageInputsNeverGiveOutOfLimitCommands) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-20.0, 20.0);
+  std::bernoulli_distribution coin(0.1);
+  toTracking();
+  for (int k = 0; k < 3000; ++k) {
+    world.relative = {u(rng), u(rng)};
+    world.height = coin(rng) ? NAN : std::abs(u(rng));
+    world.target_visible = !coin(rng);
+    world.in.velocity.velocity = Eigen::Vector3d(u(rng), coin(rng) ? INFINITY : u(rng), u(rng));
+    world.in.target.velocity = {u(rng), u(rng)};
+    world.in.pose.yaw = u(rng);
+    if (coin(rng)) world.in.autopilot.mode = "POSCTL";
+    step();  // check() asserts finiteness, saturation and slew on every tick
+    if (!isActive(machine.state())) {
+      world.in.autopilot.mode = "OFFBOARD";
+      start();
+    }
+  }
+}
+
+TEST(Params, DefaultsAreValidAndBadValuesNamed) {
+  EXPECT_EQ(validate(Params()), "");
+  Params p;
+  p.touch_height = 5.0;
+  EXPECT_NE(validate(p).find("touch_height"), std::string::npos);
+  p = Params();
+  p.pid_xy.kp = -1.0;
+  EXPECT_NE(validate(p).find("pid_xy_kp"), std::string::npos);
+  p = Params();
+  p.max_accel = NAN;
+  EXPECT_NE(validate(p).find("max_accel"), std::string::npos);
+  bool ok = true;
+  parseControllerType("lqr", &ok);
+  EXPECT_FALSE(ok);
+}
+
+}  // namespace
+}  // namespace landing_fsm
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
