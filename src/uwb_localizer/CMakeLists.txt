@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.10)
+project(uwb_localizer)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp landing_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_updater)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  DEPENDS EIGEN3)
+
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS})
+
+# ROS-free core: no ros headers, Eigen only.
+add_library(${PROJECT_NAME}_core
+  src/anchor_geometry.cpp
+  src/constant_velocity_smoother.cpp
+  src/dilution_of_precision.cpp
+  src/linear_multilateration.cpp
+  src/localizer.cpp
+  src/ml_refinement.cpp
+  src/range_check.cpp)
+target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+
+add_executable(${PROJECT_NAME}_node
+  src/uwb_localizer_node.cpp
+  src/ros/anchor_parameter.cpp
+  src/ros/uwb_localizer_ros.cpp)
+target_include_directories(${PROJECT_NAME}_node PRIVATE src ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
+
+add_executable(${PROJECT_NAME}_bench bench/uwb_localizer_bench.cpp)
+target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core)
+
+install(TARGETS ${PROJECT_NAME}_core
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_node ${PROJECT_NAME}_bench
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+
+  catkin_add_gtest(test_uwb_localizer_solver test/test_solver.cpp)
+  target_link_libraries(test_uwb_localizer_solver ${PROJECT_NAME}_core)
+
+  catkin_add_gtest(test_uwb_localizer_geometry test/test_geometry.cpp)
+  target_link_libraries(test_uwb_localizer_geometry ${PROJECT_NAME}_core)
+
+  catkin_add_gtest(test_uwb_localizer_fuzz test/test_fuzz.cpp)
+  target_link_libraries(test_uwb_localizer_fuzz ${PROJECT_NAME}_core)
+
+  catkin_add_gtest(test_uwb_localizer_smoother test/test_smoother.cpp)
+  target_link_libraries(test_uwb_localizer_smoother ${PROJECT_NAME}_core)
+
+  add_rostest_gtest(test_uwb_localizer_node test/uwb_localizer_node.test test/test_node.cpp)
+  target_include_directories(test_uwb_localizer_node PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_uwb_localizer_node ${catkin_LIBRARIES})
+  add_dependencies(test_uwb_localizer_node ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/bad_anchors.test DEPENDENCIES test_uwb_localizer_node)
+endif()

@@ -1,0 +1,68 @@
+# uwb_localizer_node parameters (private, ~name). Values shown are the defaults except
+# `anchors`, which is required and set here to the paper scenario's layout.
+# Load with: <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml" />
+
+# Anchor antenna positions, map {ID: [x, y, z]} in metres, frame `uwb` (ENU). IDs match
+# landing_msgs/UwbRange.anchor_id (the simulator names them A0, A1, ... in scenario order).
+# Required; the node exits with a fatal error if it is missing, not a map, an entry is not 3
+# finite numbers, or the anchors are fewer than 3 or collinear.
+anchors:
+  A0: [-10.0, -10.0, 0.2]
+  A1: [10.0, -10.0, 2.5]
+  A2: [10.0, 10.0, 0.2]
+  A3: [-10.0, 10.0, 2.5]
+  A4: [0.0, -12.0, 1.5]
+  A5: [0.0, 12.0, 1.0]
+
+# Solver: "ml" (paper eq. 2-7 linear WLS, then Levenberg-Marquardt maximum-likelihood
+# refinement, covariance = inverse Fisher information) or "paper_wls" (the paper's
+# weighted least squares only, covariance (G_a^T Q^-1 G_a)^-1).
+method: ml
+
+# 1-sigma range noise (m) used for ranges whose range_std is 0. > 0.
+default_range_std: 0.10
+
+# frame_id of the published uwb/pose and of the anchor markers.
+frame_id: uwb
+
+# Ranges above this (m) are dropped as absurd. > 0.
+max_range: 100.0
+
+# Messages whose stamp is older than this (s) relative to ros::Time::now() are dropped as
+# stale; 0 disables the check. Zero stamps and stamps not after the last message's are
+# always dropped (out of order).
+max_stamp_age: 1.0
+
+# Outlier / NLOS rejection: chi-square test of the normalised range residuals; on failure
+# the range whose removal leaves the most consistent subset is dropped (leave-one-out
+# consensus), up to max_outliers times while a redundant range remains. If the test still
+# fails, no fix is published for that message.
+reject_outliers: true
+outlier_threshold_sigma: 3.0   # one-sided Gaussian-equivalent threshold of the test (sigmas), > 0
+max_outliers: 2                # >= 0
+
+# An anchor layout whose RMS spread off its best-fit plane is below this (m) is treated as
+# coplanar: z is then known only up to the mirror across the plane. >= 0.
+planarity_tolerance: 0.05
+
+# Coplanar anchors with neither a height prior nor a recent fix: true = take the side above
+# the plane (+z, reported in diagnostics), false = publish no fix.
+assume_above_plane: true
+
+# Nearly coplanar anchors (such as the paper's) leave a mirrored second ML minimum; two
+# minima whose chi-square differs by less than this are ambiguous and the side prior (height,
+# then last fix) chooses; without a prior the lower residual does. >= 0.
+mirror_ambiguity_chi2: 4.0
+
+# The previous fix serves as side prior for this long (s). >= 0.
+last_fix_timeout: 1.0
+
+# Optional height prior: sensor_msgs/Range on topic `height_prior` (remap it, e.g. to
+# mavros/distance_sensor/rangefinder). z (frame uwb) = range + height_prior_offset.
+height_prior_timeout: 0.5      # s, max |stamp difference| to the ranges, >= 0
+height_prior_offset: 0.0       # m, z of the ground under the vehicle in frame uwb minus the sensor-to-tag height
+
+# Constant-velocity Kalman smoothing of the published fix (off: one raw fix per message).
+smoothing: false
+smoothing_acceleration_std: 1.0   # m/s^2, unmodelled acceleration, > 0
+smoothing_reset_timeout: 1.0      # s, a longer gap between fixes restarts the smoother, > 0

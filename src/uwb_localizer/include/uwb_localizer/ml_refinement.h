@@ -1,0 +1,30 @@
+// Maximum-likelihood fix: Levenberg-Marquardt on the range residuals
+// r_i = (|p - a_i| - d_i) / sigma_i, started from a closed-form solution.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "uwb_localizer/range_measurement.h"
+
+namespace uwb_localizer {
+
+struct MlOptions {
+  int max_iterations = 20;
+  double step_tolerance = 1e-6;  // m: stop when an accepted step is shorter
+};
+
+struct MlSolution {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double chi2 = 0.0;  // sum of squared normalised residuals at `position`
+  int iterations = 0;
+};
+
+MlSolution refineMaximumLikelihood(const std::vector<RangeMeasurement>& measurements,
+                                   const Eigen::Vector3d& start, const MlOptions& options);
+
+// Sum of squared normalised range residuals at `position`.
+double rangeChi2(const std::vector<RangeMeasurement>& measurements,
+                 const Eigen::Vector3d& position);
+
+}  // namespace uwb_localizer

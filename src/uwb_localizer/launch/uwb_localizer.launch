@@ -1,0 +1,19 @@
+<!-- One localizer for the vehicle's tag (uwb/ranges -> uwb/pose) and, with pad:=true, a second
+     instance in namespace `pad` for the landing pad's tag (pad/uwb/ranges -> pad/uwb/pose).
+     Include it inside the vehicle namespace. -->
+<launch>
+  <arg name="config" default="$(find uwb_localizer)/config/uwb_localizer.yaml" />
+  <arg name="pad" default="false" />
+  <arg name="height_prior" default="mavros/distance_sensor/rangefinder" />
+
+  <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
+    <rosparam command="load" file="$(arg config)" />
+    <remap from="height_prior" to="$(arg height_prior)" />
+  </node>
+
+  <group ns="pad" if="$(arg pad)">
+    <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
+      <rosparam command="load" file="$(arg config)" />
+    </node>
+  </group>
+</launch>

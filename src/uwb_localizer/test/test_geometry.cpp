@@ -1,0 +1,194 @@
+// Degenerate anchor layouts, the coplanar mirror ambiguity and its priors, the nearly coplanar
+// paper layout, the CRLB/DOP helpers and the raw range screening.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "synthetic_ranges.h"
+#include "uwb_localizer/anchor_geometry.h"
+#include "uwb_localizer/dilution_of_precision.h"
+#include "uwb_localizer/localizer.h"
+#include "uwb_localizer/range_check.h"
+
+namespace uwb_localizer {
+namespace {
+
+using test::paperAnchors;
+using test::rangesTo;
+
+const std::vector<Eigen::Vector3d> kFloorAnchors = {
+    {-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}, {0, -12, 0}};
+
+TEST(Geometry, ClassifiesLayouts) {
+  EXPECT_EQ(analyzeAnchorGeometry(paperAnchors(), 0.05).layout, AnchorLayout::kVolume);
+  const AnchorGeometry floor = analyzeAnchorGeometry(kFloorAnchors, 0.05);
+  EXPECT_EQ(floor.layout, AnchorLayout::kCoplanar);
+  EXPECT_NEAR(floor.axes(2, 2), 1.0, 1e-9);  // normal oriented up
+  EXPECT_EQ(analyzeAnchorGeometry({{0, 0, 0}, {1, 1, 1}, {3, 3, 3}, {-2, -2, -2}}, 0.05).layout,
+            AnchorLayout::kCollinear);
+  EXPECT_EQ(analyzeAnchorGeometry({{1, 2, 3}, {1, 2, 3}}, 0.05).layout, AnchorLayout::kSinglePoint);
+  EXPECT_EQ(analyzeAnchorGeometry({}, 0.05).layout, AnchorLayout::kSinglePoint);
+  // Within tolerance of a plane counts as coplanar.
+  EXPECT_EQ(
+      analyzeAnchorGeometry({{-5, -5, 0.01}, {5, -5, -0.01}, {5, 5, 0.01}, {-5, 5, -0.01}}, 0.05)
+          .layout,
+      AnchorLayout::kCoplanar);
+}
+
+TEST(Geometry, TooFewAnchorsGiveNoFix) {
+  const Localizer localizer;
+  EXPECT_EQ(localizer.solve({}).status, FixStatus::kTooFewAnchors);
+  auto two = rangesTo(paperAnchors(), {1, 2, 3}, 0.1);
+  two.resize(2);
+  EXPECT_EQ(localizer.solve(two).status, FixStatus::kTooFewAnchors);
+}
+
+TEST(Geometry, CollinearAnchorsGiveNoFix) {
+  const std::vector<Eigen::Vector3d> line = {{0, 0, 1}, {5, 0, 1}, {10, 0, 1}, {-7, 0, 1}};
+  const Fix fix = Localizer().solve(rangesTo(line, {2, 3, 4}, 0.1));
+  EXPECT_EQ(fix.status, FixStatus::kCollinearAnchors);
+}
+
+TEST(Geometry, CoplanarAnchorsTakeTheSideOfThePrior) {
+  const Eigen::Vector3d above(2, -3, 3), below(2, -3, -3);
+  const auto ranges = rangesTo(kFloorAnchors, above, 0.1);  // identical for `below`
+  const Localizer localizer;
+
+  const Fix assumed = localizer.solve(ranges);
+  ASSERT_TRUE(assumed.ok());
+  EXPECT_EQ(assumed.layout, AnchorLayout::kCoplanar);
+  EXPECT_EQ(assumed.side_source, SideSource::kAssumedAbove);
+  EXPECT_LT((assumed.position - above).norm(), 1e-6);
+
+  SidePrior height;
+  height.height = -2.5;  // a rangefinder says the tag is below the anchors
+  const Fix from_height = localizer.solve(ranges, height);
+  ASSERT_TRUE(from_height.ok());
+  EXPECT_EQ(from_height.side_source, SideSource::kHeightPrior);
+  EXPECT_LT((from_height.position - below).norm(), 1e-6);
+
+  SidePrior last;
+  last.last_position = Eigen::Vector3d(1.5, -3, -2.0);
+  const Fix from_last = localizer.solve(ranges, last);
+  ASSERT_TRUE(from_last.ok());
+  EXPECT_EQ(from_last.side_source, SideSource::kLastFix);
+  EXPECT_LT((from_last.position - below).norm(), 1e-6);
+
+  LocalizerOptions no_assumption;
+  no_assumption.assume_above_plane = false;
+  EXPECT_EQ(Localizer(no_assumption).solve(ranges).status, FixStatus::kAmbiguousSide);
+}
+
+TEST(Geometry, VerticalAnchorPlaneCannotBeResolvedByHeight) {
+  // Anchors on a wall x = 0: a height cannot tell x > 0 from x < 0, the last fix can.
+  const std::vector<Eigen::Vector3d> wall = {{0, -5, 0}, {0, 5, 0}, {0, 5, 4}, {0, -5, 4}};
+  const Eigen::Vector3d tag(3, 1, 2);
+  const auto ranges = rangesTo(wall, tag, 0.1);
+  SidePrior height;
+  height.height = 2.0;
+  EXPECT_EQ(Localizer().solve(ranges, height).status, FixStatus::kAmbiguousSide);
+  SidePrior last;
+  last.last_position = Eigen::Vector3d(2.5, 1, 2);
+  const Fix fix = Localizer().solve(ranges, last);
+  ASSERT_TRUE(fix.ok());
+  EXPECT_LT((fix.position - tag).norm(), 1e-6);
+}
+
+TEST(Geometry, ThreeAnchorsWithHeightPriorGiveAnUntestedFix) {
+  const std::vector<Eigen::Vector3d> three = {{-10, -10, 0.2}, {10, -10, 2.5}, {0, 12, 1.0}};
+  const Eigen::Vector3d tag(1, 2, 5);
+  SidePrior height;
+  height.height = 4.8;
+  const Fix fix = Localizer().solve(rangesTo(three, tag, 0.1), height);
+  ASSERT_TRUE(fix.ok()) << toString(fix.status);
+  EXPECT_EQ(fix.layout, AnchorLayout::kCoplanar);
+  EXPECT_EQ(fix.side_source, SideSource::kHeightPrior);
+  EXPECT_FALSE(fix.consistency_tested);
+  EXPECT_LT((fix.position - tag).norm(), 1e-6);
+}
+
+TEST(Geometry, CoplanarTagInThePlaneStaysFinite) {
+  // On the anchors' plane the out-of-plane direction is unobservable: the fix must still be
+  // right in-plane and report a huge but finite z variance.
+  const Eigen::Vector3d tag(2, -3, 0);
+  const Fix fix = Localizer().solve(rangesTo(kFloorAnchors, tag, 0.1));
+  ASSERT_TRUE(fix.ok());
+  EXPECT_LT((fix.position - tag).head<2>().norm(), 1e-3);
+  EXPECT_TRUE(fix.covariance.allFinite());
+  EXPECT_GT(fix.covariance(2, 2), 100.0 * fix.covariance(0, 0));
+}
+
+TEST(Geometry, NearlyCoplanarPaperAnchorsUseTheHeightPriorForTheMirrorSide) {
+  // At 3 m the paper's anchors (z 0.2-2.5 m) leave a second ML minimum mirrored across their
+  // mean plane that noise sometimes makes the lower one; a height prior picks the right one.
+  const Eigen::Vector3d tag(2, -3, 3.0);
+  std::mt19937 rng(3);
+  const Localizer localizer;
+  SidePrior height;
+  height.height = 3.1;
+  int mirrored_without = 0, mirrored_with = 0, ambiguous = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const auto ranges = rangesTo(paperAnchors(), tag, 0.1, &rng);
+    const Fix plain = localizer.solve(ranges);
+    const Fix prior = localizer.solve(ranges, height);
+    ASSERT_TRUE(plain.ok() && prior.ok());
+    if (plain.mirror_ambiguous) {
+      ++ambiguous;
+      EXPECT_EQ(plain.side_source, SideSource::kLowerResidual);
+      EXPECT_EQ(prior.side_source, SideSource::kHeightPrior);
+      // Of the two minima the one nearer the prior's height.
+      EXPECT_LE(std::abs(prior.position.z() - *height.height),
+                std::abs(plain.position.z() - *height.height) + 1e-9);
+    }
+    mirrored_without += plain.position.z() < 1.0;
+    mirrored_with += prior.position.z() < 1.0;
+  }
+  EXPECT_GT(ambiguous, 10);
+  EXPECT_LE(mirrored_with, mirrored_without);
+}
+
+TEST(Dop, SymmetricLayoutHasKnownDop) {
+  // Six anchors on the axes around the tag: H^T H = 2 I, so (H^T H)^-1 = I / 2.
+  const std::vector<Eigen::Vector3d> axes = {{5, 0, 0},  {-5, 0, 0}, {0, 5, 0},
+                                             {0, -5, 0}, {0, 0, 5},  {0, 0, -5}};
+  const DilutionOfPrecision dop = dilutionOfPrecision(axes, Eigen::Vector3d::Zero());
+  EXPECT_NEAR(dop.pdop, std::sqrt(1.5), 1e-12);
+  EXPECT_NEAR(dop.hdop, 1.0, 1e-12);
+  EXPECT_NEAR(dop.vdop, std::sqrt(0.5), 1e-12);
+  const Eigen::Matrix3d crlb =
+      cramerRaoBound(rangesTo(axes, Eigen::Vector3d::Zero(), 0.2), Eigen::Vector3d::Zero());
+  EXPECT_TRUE(crlb.isApprox(Eigen::Matrix3d::Identity() * 0.02, 1e-12));
+}
+
+TEST(Dop, PaperLayoutIsPoorInZNearTheAnchorsHeight) {
+  const DilutionOfPrecision low = dilutionOfPrecision(paperAnchors(), {0, 0, 1.3});
+  const DilutionOfPrecision high = dilutionOfPrecision(paperAnchors(), {0, 0, 5.0});
+  EXPECT_GT(low.vdop, 3.0 * low.hdop);
+  EXPECT_GT(low.vdop, 2.0 * high.vdop);
+}
+
+TEST(Dop, UnobservableDirectionIsBoundedNotInfinite) {
+  const Eigen::Matrix3d c = boundedInverse(Eigen::Vector3d(4, 1, 0).asDiagonal(), 1e6);
+  EXPECT_NEAR(c(0, 0), 0.25, 1e-12);
+  EXPECT_NEAR(c(2, 2), 1e6, 1e-3);
+}
+
+TEST(RangeCheck, NamesEachProblem) {
+  EXPECT_EQ(checkRange(5.0, 0.1, 100.0), RangeCheck::kOk);
+  EXPECT_EQ(checkRange(5.0, 0.0, 100.0), RangeCheck::kOk);  // 0 = default std
+  EXPECT_EQ(checkRange(0.0, 0.1, 100.0), RangeCheck::kOk);
+  EXPECT_EQ(checkRange(std::nan(""), 0.1, 100.0), RangeCheck::kNotFinite);
+  EXPECT_EQ(checkRange(INFINITY, 0.1, 100.0), RangeCheck::kNotFinite);
+  EXPECT_EQ(checkRange(-0.5, 0.1, 100.0), RangeCheck::kNegative);
+  EXPECT_EQ(checkRange(150.0, 0.1, 100.0), RangeCheck::kTooLong);
+  EXPECT_EQ(checkRange(5.0, -0.1, 100.0), RangeCheck::kBadStd);
+  EXPECT_EQ(checkRange(5.0, std::nan(""), 100.0), RangeCheck::kBadStd);
+}
+
+}  // namespace
+}  // namespace uwb_localizer
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
