@@ -28,7 +28,8 @@ pkg_check_modules(APRILTAG REQUIRED apriltag)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES tag_servo_core
-  CATKIN_DEPENDS landing_msgs roscpp sensor_msgs
+  CATKIN_DEPENDS cv_bridge diagnostic_msgs diagnostic_updater geometry_msgs image_transport
+    landing_msgs nodelet pluginlib roscpp sensor_msgs tf2 tf2_ros
   DEPENDS EIGEN3 OpenCV VISP
 )
 
@@ -37,12 +38,14 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${VISP_
 
 # ROS-free core: detection, pose, frames, filter.
 add_library(tag_servo_core
+  src/core/attitude_history.cpp
   src/core/camera_model.cpp
   src/core/frames.cpp
   src/core/image_convert.cpp
   src/core/json_output.cpp
   src/core/pad_board.cpp
   src/core/pad_pose.cpp
+  src/core/pad_tracker.cpp
   src/core/roi_predictor.cpp
   src/core/tag_detector.cpp
   src/core/target_filter.cpp
@@ -52,17 +55,33 @@ target_link_libraries(tag_servo_core ${VISP_LIBRARIES} ${OpenCV_LIBRARIES} yaml-
 add_executable(tag_servo_detect src/tools/tag_servo_detect.cpp)
 target_link_libraries(tag_servo_detect tag_servo_core)
 
-install(TARGETS tag_servo_core tag_servo_detect
+# Thin ROS layer: the nodelet and a node that loads it.
+add_library(tag_servo_nodelet src/ros/tag_servo_nodelet.cpp)
+target_link_libraries(tag_servo_nodelet tag_servo_core ${catkin_LIBRARIES})
+add_dependencies(tag_servo_nodelet ${catkin_EXPORTED_TARGETS})
+add_executable(tag_servo_node src/ros/tag_servo_node.cpp)
+target_link_libraries(tag_servo_node ${catkin_LIBRARIES})
+
+install(TARGETS tag_servo_core tag_servo_detect tag_servo_nodelet tag_servo_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_tag_servo_filter test/test_target_filter.cpp)
   target_link_libraries(test_tag_servo_filter tag_servo_core ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_tag_servo_geometry test/test_geometry.cpp)
   target_link_libraries(test_tag_servo_geometry tag_servo_core ${GTEST_MAIN_LIBRARIES})
+
+  # Rendered-image tests need landing_sim's renderer (a test_depend).
+  find_package(landing_sim REQUIRED)
+  add_library(tag_servo_scene src/tools/rendered_scene.cpp)
+  include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS})
+  target_link_libraries(tag_servo_scene tag_servo_core ${landing_sim_LIBRARIES})
+  catkin_add_gtest(test_tag_servo_detection test/test_detection.cpp)
+  target_link_libraries(test_tag_servo_detection tag_servo_scene ${GTEST_MAIN_LIBRARIES})
 endif()

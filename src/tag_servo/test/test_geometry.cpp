@@ -6,6 +6,7 @@
 #include <opencv2/calib3d.hpp>
 #include <vector>
 
+#include "tag_servo/attitude_history.h"
 #include "tag_servo/camera_model.h"
 #include "tag_servo/frames.h"
 #include "tag_servo/image_convert.h"
@@ -233,6 +234,29 @@ TEST(Json, PrintsTheContractFormat) {
   EXPECT_EQ(detectionJson(obs, &pc),
             "{\"id\": 7, \"corners\": [[1, 2], [3, 4], [5, 6], [7.5, 8]], \"pose\": {\"t\": "
             "[0.1, 0, 2], \"q\": [0, 0, 0, 1]}, \"residual\": 0.25}");
+}
+
+}  // namespace
+}  // namespace tag_servo
+
+namespace tag_servo {
+namespace {
+
+TEST(AttitudeHistory, InterpolatesYawAcrossTheWrap) {
+  AttitudeHistory h(2.0);
+  double yaw = 0.0;
+  EXPECT_FALSE(h.yawAt(0.0, &yaw));
+  h.add(0.0, Eigen::Quaterniond(rotationYawPitchRoll(M_PI - 0.1, 0.1, 0.0)));
+  h.add(1.0, Eigen::Quaterniond(rotationYawPitchRoll(-M_PI + 0.1, -0.1, 0.0)));
+  ASSERT_TRUE(h.yawAt(0.5, &yaw));
+  EXPECT_NEAR(std::abs(yaw), M_PI, 1e-9);
+  ASSERT_TRUE(h.yawAt(0.25, &yaw));
+  EXPECT_NEAR(yaw, M_PI - 0.05, 1e-9);
+  EXPECT_FALSE(h.yawAt(1.2, &yaw));  // beyond the newest sample: not known yet
+  EXPECT_FALSE(h.yawAt(-0.5, &yaw));
+  h.add(0.5, Eigen::Quaterniond::Identity());  // out of order: ignored
+  ASSERT_TRUE(h.latestYaw(&yaw));
+  EXPECT_NEAR(yaw, -M_PI + 0.1, 1e-9);
 }
 
 }  // namespace

@@ -65,6 +65,10 @@ vpHomogeneousMatrix refinePose(const CameraModel& cam, const vpHomogeneousMatrix
                                const std::vector<Eigen::Vector3d>& points,
                                const std::vector<Eigen::Vector2d>& pixels);
 
+// The tag pose with its normal reflected about the line of sight: the start of the
+// other planar pose solution (the two normals make equal angles with the ray).
+vpHomogeneousMatrix mirroredAboutLineOfSight(const vpHomogeneousMatrix& cMt);
+
 // Key of `sizes` that applies to every id not listed (as in ViSP).
 constexpr int kAnyTagId = -1;
 

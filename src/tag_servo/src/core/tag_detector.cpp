@@ -4,6 +4,7 @@
 #include <visp3/core/vpPoint.h>
 #include <visp3/vision/vpPose.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -75,6 +76,16 @@ vpHomogeneousMatrix refinePose(const CameraModel& cam, const vpHomogeneousMatrix
   return refined;
 }
 
+vpHomogeneousMatrix mirroredAboutLineOfSight(const vpHomogeneousMatrix& cMt) {
+  const Eigen::Isometry3d T = toEigen(cMt);
+  const Eigen::Vector3d ray = T.translation().normalized();
+  const Eigen::Vector3d n = T.linear().col(2);
+  const Eigen::Vector3d mirrored = 2.0 * n.dot(ray) * ray - n;
+  Eigen::Isometry3d M = T;
+  M.linear() = Eigen::Quaterniond::FromTwoVectors(n, mirrored).toRotationMatrix() * T.linear();
+  return toVisp(M);
+}
+
 TagDetector::TagDetector(const DetectorConfig& config) : config_(config) {
   const std::string why = config.invalidReason();
   if (!why.empty()) throw std::invalid_argument("detector: " + why);
@@ -85,6 +96,9 @@ TagDetector::TagDetector(const DetectorConfig& config) : config_(config) {
   detector_->setAprilTagQuadSigma(static_cast<float>(config.quad_sigma));
   detector_->setAprilTagNbThreads(config.threads);
   detector_->setAprilTagRefineEdges(config.refine_edges);
+  // Tag frame z into the tag (libapriltag's convention, the one PadBoard::tagToPad and
+  // landing_sim's renderer use); ViSP's default turns it 180 deg about x.
+  detector_->setZAlignedWithCameraAxis(true);
 }
 
 std::vector<TagObservation> TagDetector::detect(const vpImage<unsigned char>& image,
@@ -115,9 +129,14 @@ std::vector<TagObservation> TagDetector::detect(const vpImage<unsigned char>& im
   if (!detector_->detect(searched)) return out;
 
   const bool can_pose = camera != nullptr && camera->valid();
-  // The crop's camera: same focal lengths, principal point shifted by the ROI origin.
+  // libapriltag puts the centre of pixel (0, 0) at (0.5, 0.5), ROS and ViSP at (0, 0):
+  // corners are shifted by half a pixel, and the detector's own pose (which uses its
+  // unshifted corners) gets the principal point shifted the other way. The crop's
+  // camera also has its principal point moved by the ROI origin.
+  constexpr double kHalfPixel = 0.5;
   const vpCameraParameters crop_cam =
-      can_pose ? vpCameraParameters(camera->fx, camera->fy, camera->cx - ox, camera->cy - oy)
+      can_pose ? vpCameraParameters(camera->fx, camera->fy, camera->cx + kHalfPixel - ox,
+                                    camera->cy + kHalfPixel - oy)
                : vpCameraParameters();
   const std::vector<int> ids = detector_->getTagsId();
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -127,7 +146,7 @@ std::vector<TagObservation> TagDetector::detect(const vpImage<unsigned char>& im
     if (poly.size() != 4) continue;
     std::vector<Eigen::Vector2d> raw(4);
     for (int k = 0; k < 4; ++k) {
-      raw[k] = {poly[k].get_u() + ox, poly[k].get_v() + oy};
+      raw[k] = {poly[k].get_u() + ox - kHalfPixel, poly[k].get_v() + oy - kHalfPixel};
       obs.corners_raw[k] = raw[k];
     }
     const std::vector<Eigen::Vector2d> ideal = can_pose ? camera->undistort(raw) : raw;
@@ -146,8 +165,13 @@ std::vector<TagObservation> TagDetector::detect(const vpImage<unsigned char>& im
       vpHomogeneousMatrix c_m_t1, c_m_t2;
       double err1 = -1.0, err2 = -1.0;
       if (can_pose && detector_->getPose(i, obs.size, crop_cam, c_m_t1, &c_m_t2, &err1, &err2)) {
+        // ViSP returns the second orthogonal-iteration minimum when apriltag finds one,
+        // else a copy of the first; seed it then from the first mirrored about the
+        // line of sight, where the planar ambiguity puts it.
+        const bool distinct =
+            std::isfinite(err2) && err2 >= 0.0 && rotationDistance(c_m_t1, c_m_t2) > 1e-9;
+        if (!distinct) c_m_t2 = mirroredAboutLineOfSight(c_m_t1);
         for (const auto* cand : {&c_m_t1, &c_m_t2}) {
-          if (cand == &c_m_t2 && !(std::isfinite(err2) && err2 >= 0.0)) continue;
           if (!((*cand)[2][3] > 0.0)) continue;  // behind the camera: not a solution
           PoseCandidate pc;
           pc.cMt = refinePose(*camera, *cand, points, ideal);

@@ -1,0 +1,58 @@
+// One image in, the board's tags and the fused pad pose out: detection inside the
+// ROI predicted from the last detections, full-frame fallback, pose and flip.
+// Shared by the nodelet and the benchmark so both run the same code.
+#pragma once
+
+#include <visp3/core/vpImage.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "tag_servo/camera_model.h"
+#include "tag_servo/pad_board.h"
+#include "tag_servo/pad_pose.h"
+#include "tag_servo/roi_predictor.h"
+#include "tag_servo/tag_detector.h"
+
+namespace tag_servo {
+
+struct TrackerConfig {
+  DetectorConfig detector;
+  PoseConfig pose;
+  RoiConfig roi;
+  bool use_roi = true;
+  std::string invalidReason() const;
+};
+
+struct TrackResult {
+  std::vector<TagObservation> observations;  // every tag found, configured or not
+  bool pad_found = false;
+  PadMeasurement pad;    // valid when pad_found
+  std::string why;       // when !pad_found: why there is no pose
+  Roi roi;               // region searched first (full frame if none)
+  bool roi_hit = false;  // the pad was found inside the ROI, no full-frame search needed
+};
+
+class PadTracker {
+ public:
+  PadTracker(const PadBoard& board, const TrackerConfig& config);  // throws std::invalid_argument
+
+  // stamp: capture time (s), for the ROI prediction. up_cam: unit 'up' in the camera
+  // frame at capture, or null when unknown.
+  TrackResult process(double stamp, const vpImage<unsigned char>& image, const CameraModel& cam,
+                      const Eigen::Vector3d* up_cam);
+
+  void resetTracking() { roi_.clear(); }
+  const PadBoard& board() const { return board_; }
+
+ private:
+  PadBoard board_;
+  TrackerConfig config_;
+  TagDetector detector_;
+  PadPoseEstimator estimator_;
+  RoiPredictor roi_;
+  std::map<int, double> sizes_;
+};
+
+}  // namespace tag_servo

@@ -1,0 +1,518 @@
+// Thin ROS layer over tag_servo_core: images in, tag detections, the pad tf and the
+// filtered, latency-compensated landing target out.
+#include <cv_bridge/cv_bridge.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <image_transport/image_transport.h>
+#include <landing_msgs/LandingTarget.h>
+#include <landing_msgs/TagDetectionArray.h>
+#include <nodelet/nodelet.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Imu.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <opencv2/imgproc.hpp>
+#include <pluginlib/class_list_macros.hpp>
+
+#include "tag_servo/attitude_history.h"
+#include "tag_servo/frames.h"
+#include "tag_servo/image_convert.h"
+#include "tag_servo/pad_tracker.h"
+#include "tag_servo/target_filter.h"
+
+namespace tag_servo {
+namespace {
+
+constexpr double kThrottle = 2.0;  // s between repeats of one warning
+
+// Reads a private parameter with a default and a validity check; throws with a
+// message naming the parameter when the value is unacceptable.
+template <typename T, typename Check>
+T param(const ros::NodeHandle& pnh, const std::string& name, const T& def, Check ok,
+        const char* requirement) {
+  T value = def;
+  pnh.param(name, value, def);
+  if (!ok(value)) {
+    throw std::invalid_argument("~" + name + " " + requirement);
+  }
+  return value;
+}
+
+Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  T.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z)
+                   .normalized()
+                   .toRotationMatrix();
+  return T;
+}
+
+geometry_msgs::Transform toMsg(const Eigen::Isometry3d& T) {
+  geometry_msgs::Transform t;
+  t.translation.x = T.translation().x();
+  t.translation.y = T.translation().y();
+  t.translation.z = T.translation().z();
+  const Eigen::Quaterniond q(T.linear());
+  t.rotation.x = q.x();
+  t.rotation.y = q.y();
+  t.rotation.z = q.z();
+  t.rotation.w = q.w();
+  return t;
+}
+
+geometry_msgs::Pose toPose(const Eigen::Isometry3d& T) {
+  const geometry_msgs::Transform t = toMsg(T);
+  geometry_msgs::Pose p;
+  p.position.x = t.translation.x;
+  p.position.y = t.translation.y;
+  p.position.z = t.translation.z;
+  p.orientation = t.rotation;
+  return p;
+}
+
+}  // namespace
+
+class TagServoNodelet : public nodelet::Nodelet {
+ public:
+  ~TagServoNodelet() override {
+    if (spinner_) spinner_->stop();
+  }
+
+ private:
+  void onInit() override {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    try {
+      readParameters(pnh);
+    } catch (const std::exception& e) {
+      NODELET_FATAL("tag_servo: %s", e.what());
+      throw;
+    }
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+
+    detections_pub_ = nh.advertise<landing_msgs::TagDetectionArray>("tag_servo/detections", 10);
+    target_pub_ = nh.advertise<landing_msgs::LandingTarget>("tag_servo/target", 10);
+    image_transport::ImageTransport it(nh);
+    debug_pub_ = it.advertise("tag_servo/debug_image", 1);
+
+    imu_sub_ = nh.subscribe("mavros/imu/data", 50, &TagServoNodelet::onImu, this);
+    velocity_sub_ = nh.subscribe("mavros/local_position/velocity_local", 50,
+                                 &TagServoNodelet::onVelocity, this);
+    info_sub_ = nh.subscribe("camera/camera_info", 5, &TagServoNodelet::onCameraInfo, this);
+
+    // Detection runs on its own queue and thread so that it never delays the
+    // fixed-rate target timer, IMU or velocity callbacks.
+    ros::NodeHandle image_nh(nh);
+    image_nh.setCallbackQueue(&image_queue_);
+    image_transport::ImageTransport image_it(image_nh);
+    image_sub_ =
+        image_it.subscribe("camera/image_raw", 5, &TagServoNodelet::onImage, this,
+                           image_transport::TransportHints("raw", ros::TransportHints(), pnh));
+    spinner_ = std::make_unique<ros::AsyncSpinner>(1, &image_queue_);
+    spinner_->start();
+
+    diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh);
+    diagnostics_->setHardwareID("tag_servo");
+    diagnostics_->add("tag detection and target filter", this, &TagServoNodelet::diagnose);
+    timer_ = nh.createTimer(ros::Duration(1.0 / target_rate_hz_), &TagServoNodelet::onTimer, this);
+    NODELET_INFO("tag_servo: %zu board tag(s) of %s, target at %.0f Hz", board_.tags.size(),
+                 board_.family.c_str(), target_rate_hz_);
+  }
+
+  void readParameters(const ros::NodeHandle& pnh) {
+    const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+    const auto non_negative = [](double v) { return v >= 0.0 && std::isfinite(v); };
+    const std::string board_file = param<std::string>(
+        pnh, "board_file", "", [](const std::string&) { return true; }, "");
+    TrackerConfig tc;
+    tc.detector.family = param<std::string>(
+        pnh, "tag_family", "tag36h11", [](const std::string&) { return true; }, "");
+    if (board_file.empty()) {
+      PadTag tag;
+      tag.id = param<int>(
+          pnh, "tag_id", 0, [](int v) { return v >= 0; }, "must be >= 0");
+      tag.size = param<double>(pnh, "tag_size", 0.38, positive, "must be > 0 (m)");
+      board_.family = tc.detector.family;
+      board_.tags = {tag};
+    } else {
+      board_ = loadPadBoard(board_file);  // throws with the file's problem
+      tc.detector.family = board_.family;
+    }
+    tc.detector.decimate = param<double>(
+        pnh, "decimate", 2.0, [](double v) { return v >= 1.0; }, "must be >= 1");
+    tc.detector.quad_sigma = param<double>(pnh, "quad_sigma", 0.0, non_negative, "must be >= 0");
+    tc.detector.threads = param<int>(
+        pnh, "threads", 1, [](int v) { return v >= 1; }, "must be >= 1");
+    tc.detector.refine_edges = param<bool>(
+        pnh, "refine_edges", true, [](bool) { return true; }, "");
+    tc.use_roi = param<bool>(
+        pnh, "use_roi", true, [](bool) { return true; }, "");
+    tc.roi.margin = param<double>(pnh, "roi_margin", 0.5, non_negative, "must be >= 0");
+    tc.roi.margin_px = param<int>(
+        pnh, "roi_margin_px", 16, [](int v) { return v >= 0; }, "must be >= 0");
+    tc.roi.max_age_s = param<double>(pnh, "roi_max_age", 0.5, positive, "must be > 0 (s)");
+    tc.pose.flip_residual_ratio = param<double>(
+        pnh, "flip_residual_ratio", 3.0, [](double v) { return v >= 1.0; }, "must be >= 1");
+    tc.pose.flip_residual_px =
+        param<double>(pnh, "flip_residual_px", 0.5, non_negative, "must be >= 0 (px)");
+    tc.pose.max_tilt_deg = param<double>(
+        pnh, "max_tilt_deg", 35.0, [](double v) { return v > 0.0 && v <= 90.0; },
+        "must be in (0, 90] (deg)");
+    tc.pose.max_residual_px =
+        param<double>(pnh, "max_residual_px", 3.0, positive, "must be > 0 (px)");
+    tc.pose.pixel_noise_px =
+        param<double>(pnh, "pixel_noise_px", 0.5, positive, "must be > 0 (px)");
+    tracker_ = std::make_unique<PadTracker>(board_, tc);  // validates the combination
+
+    FilterConfig fc;
+    fc.accel_noise = param<double>(pnh, "accel_noise", 0.1, positive, "must be > 0");
+    fc.initial_velocity_std =
+        param<double>(pnh, "initial_velocity_std", 1.0, positive, "must be > 0 (m/s)");
+    fc.gate_chi2 = param<double>(pnh, "gate_chi2", 16.27, positive, "must be > 0");
+    fc.max_rejections = param<int>(
+        pnh, "max_rejections", 4, [](int v) { return v >= 1; }, "must be >= 1");
+    fc.history_s = param<double>(pnh, "history", 1.5, positive, "must be > 0 (s)");
+    fc.reset_timeout_s = param<double>(pnh, "reset_timeout", 2.0, positive, "must be > 0 (s)");
+    filter_ = std::make_unique<TargetFilter>(fc);
+    history_s_ = fc.history_s;
+
+    visibility_timeout_ =
+        param<double>(pnh, "visibility_timeout", 1.0, positive, "must be > 0 (s)");
+    target_rate_hz_ = param<double>(
+        pnh, "target_rate", 50.0, [](double v) { return v >= 30.0 && v <= 1000.0; },
+        "must be in [30, 1000] (Hz)");
+    base_frame_ = param<std::string>(
+        pnh, "base_frame", "base_link", [](const std::string& s) { return !s.empty(); },
+        "must not be empty");
+    stabilized_frame_ = param<std::string>(
+        pnh, "stabilized_frame", "base_stabilized", [](const std::string& s) { return !s.empty(); },
+        "must not be empty");
+    camera_frame_ = param<std::string>(
+        pnh, "camera_frame", "camera_optical_frame",
+        [](const std::string& s) { return !s.empty(); }, "must not be empty");
+    pad_frame_ = param<std::string>(
+        pnh, "pad_frame", "landing_pad", [](const std::string& s) { return !s.empty(); },
+        "must not be empty");
+    publish_stabilized_tf_ = param<bool>(
+        pnh, "publish_stabilized_tf", true, [](bool) { return true; }, "");
+    attitude_ = AttitudeHistory(history_s_ + 1.0);
+  }
+
+  // --- inputs on the default queue ---------------------------------------------------
+
+  void onImu(const sensor_msgs::ImuConstPtr& msg) {
+    const auto& o = msg->orientation;
+    const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+    if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 0.1) {
+      NODELET_WARN_THROTTLE(kThrottle, "tag_servo: IMU orientation is not a unit quaternion");
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      attitude_.add(msg->header.stamp.toSec(), q);
+    }
+    if (publish_stabilized_tf_) {
+      geometry_msgs::TransformStamped tf;
+      tf.header.stamp = msg->header.stamp;
+      tf.header.frame_id = base_frame_;
+      tf.child_frame_id = stabilized_frame_;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = stabilizedInBody(q).toRotationMatrix();
+      tf.transform = toMsg(T);
+      tf_broadcaster_.sendTransform(tf);
+    }
+  }
+
+  void onVelocity(const geometry_msgs::TwistStampedConstPtr& msg) {
+    const Eigen::Vector3d v(msg->twist.linear.x, msg->twist.linear.y, msg->twist.linear.z);
+    if (!v.allFinite()) {
+      NODELET_WARN_THROTTLE(kThrottle, "tag_servo: vehicle velocity is not finite; ignored");
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    // velocity_local is ENU (frame map), the filter's level-frame axes.
+    filter_->addVehicleVelocity(msg->header.stamp.toSec(), v);
+  }
+
+  void onCameraInfo(const sensor_msgs::CameraInfoConstPtr& msg) {
+    CameraModel cam;
+    cam.width = static_cast<int>(msg->width);
+    cam.height = static_cast<int>(msg->height);
+    // Rectified images (P) are not expected from a raw camera; K and D describe it.
+    cam.fx = msg->K[0];
+    cam.fy = msg->K[4];
+    cam.cx = msg->K[2];
+    cam.cy = msg->K[5];
+    if (!msg->D.empty() && msg->distortion_model != "plumb_bob" &&
+        msg->distortion_model != "rational_polynomial") {
+      NODELET_WARN_THROTTLE(kThrottle, "tag_servo: unsupported distortion model '%s'",
+                            msg->distortion_model.c_str());
+      std::lock_guard<std::mutex> lock(mutex_);
+      camera_valid_ = false;
+      camera_problem_ = "unsupported distortion model " + msg->distortion_model;
+      return;
+    }
+    cam.distortion = msg->D;
+    std::lock_guard<std::mutex> lock(mutex_);
+    camera_ = cam;
+    camera_problem_ = cam.invalidReason();
+    camera_valid_ = camera_problem_.empty();
+  }
+
+  // --- images on their own queue ---------------------------------------------------
+
+  void onImage(const sensor_msgs::ImageConstPtr& msg) {
+    landing_msgs::TagDetectionArray out;
+    out.header = msg->header;
+    if (out.header.frame_id.empty()) out.header.frame_id = camera_frame_;
+    process(*msg, &out);
+    // Every processed image is acknowledged, with or without tags (lockstep protocol).
+    detections_pub_.publish(out);
+  }
+
+  void problem(const std::string& what) {
+    NODELET_WARN_THROTTLE(kThrottle, "tag_servo: %s", what.c_str());
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_problem_ = what;
+    last_problem_wall_ = ros::WallTime::now();
+  }
+
+  void process(const sensor_msgs::Image& msg, landing_msgs::TagDetectionArray* out) {
+    ++images_;
+    RawImage raw{
+        msg.data.data(), msg.data.size(), static_cast<int>(msg.width), static_cast<int>(msg.height),
+        msg.step,        msg.encoding,    msg.is_bigendian != 0};
+    const std::string bad_image = toMono8(raw, mono_);
+    if (!bad_image.empty()) return problem(bad_image);
+
+    CameraModel cam;
+    std::string no_camera;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (camera_valid_) {
+        cam = camera_;
+      } else {
+        no_camera = camera_problem_.empty() ? "no camera_info received yet"
+                                            : "camera_info unusable: " + camera_problem_;
+      }
+    }
+    if (!no_camera.empty()) return problem(no_camera);
+    if (cam.width != static_cast<int>(msg.width) || cam.height != static_cast<int>(msg.height)) {
+      return problem("camera_info size " + std::to_string(cam.width) + "x" +
+                     std::to_string(cam.height) + " differs from the image's");
+    }
+    const ros::Time stamp = msg.header.stamp;
+    Eigen::Isometry3d T_bs_cam;
+    try {
+      // The camera in base_stabilized at the capture stamp: static mount plus the
+      // IMU's roll and pitch at that instant (eq. 9-10).
+      T_bs_cam = toEigen(
+          tf_buffer_->lookupTransform(stabilized_frame_, out->header.frame_id, stamp).transform);
+    } catch (const tf2::TransformException& e) {
+      return problem(std::string("no transform camera -> base_stabilized at the image stamp: ") +
+                     e.what());
+    }
+    double yaw = 0.0;
+    bool have_yaw = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      have_yaw = attitude_.yawAt(stamp.toSec(), &yaw);
+    }
+    if (!have_yaw) return problem("no IMU attitude at the image stamp");
+    const Eigen::Vector3d up = upInCamera(T_bs_cam);
+    const TrackResult r = tracker_->process(stamp.toSec(), mono_, cam, &up);
+    if (r.roi_hit) ++roi_hits_;
+
+    for (const auto& obs : r.observations) {
+      if (board_.find(obs.id) == nullptr) {
+        problem("tag " + std::to_string(obs.id) + " seen but not configured; ignored");
+        continue;
+      }
+      landing_msgs::TagDetection d;
+      d.id = obs.id;
+      d.family = board_.family;
+      d.size = obs.size;
+      for (int k = 0; k < 4; ++k) {
+        d.corners[2 * k] = obs.corners[k].x();
+        d.corners[2 * k + 1] = obs.corners[k].y();
+      }
+      for (const auto& tp : r.pad.tags) {
+        if (r.pad_found && tp.id == obs.id) {
+          d.pose_valid = true;
+          d.pose = toPose(tag_servo::toEigen(tp.cMt));
+          d.reprojection_error = tp.residual_px;
+          d.reprojection_error_alt = tp.residual_alt_px;
+        }
+      }
+      out->detections.push_back(d);
+    }
+    if (!r.pad_found) {
+      if (!out->detections.empty()) problem("board tags seen but no pose: " + r.why);
+      publishDebug(msg, r);
+      return;
+    }
+    ++pads_;
+    const Eigen::Isometry3d T_cam_pad = tag_servo::toEigen(r.pad.cMp);
+    // Eq. 9: pad centre in base_stabilized; then about z into the level frame.
+    const Eigen::Matrix3d R_level_bs = yawRotation(yaw);
+    PositionMeasurement m;
+    m.stamp = stamp.toSec();
+    m.position = R_level_bs * cameraToBody(T_bs_cam, T_cam_pad.translation());
+    const Eigen::Matrix3d R = R_level_bs * T_bs_cam.linear();
+    m.covariance = R * r.pad.covariance_cam * R.transpose();
+    TargetFilter::Result result;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      result = filter_->addMeasurement(m);
+      ++results_[static_cast<int>(result)];
+    }
+    if (result != TargetFilter::Result::kFused && result != TargetFilter::Result::kStarted) {
+      problem(std::string("detection ") + TargetFilter::name(result));
+    }
+    geometry_msgs::TransformStamped tf;
+    tf.header.stamp = stamp;
+    tf.header.frame_id = out->header.frame_id;
+    tf.child_frame_id = pad_frame_;
+    tf.transform = toMsg(T_cam_pad);
+    tf_broadcaster_.sendTransform(tf);
+    publishDebug(msg, r);
+  }
+
+  void publishDebug(const sensor_msgs::Image& msg, const TrackResult& r) {
+    if (debug_pub_.getNumSubscribers() == 0) return;  // drawing costs: only when watched
+    cv::Mat gray(mono_.getHeight(), mono_.getWidth(), CV_8UC1, mono_.bitmap);
+    cv::Mat bgr;
+    cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+    if (!r.roi.fullFrame()) {
+      cv::rectangle(bgr, cv::Rect(r.roi.x, r.roi.y, r.roi.width, r.roi.height),
+                    cv::Scalar(255, 128, 0), 1);
+    }
+    for (const auto& obs : r.observations) {
+      const bool used = board_.find(obs.id) != nullptr;
+      const cv::Scalar colour = used ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 0, 255);
+      for (int k = 0; k < 4; ++k) {
+        const auto& a = obs.corners_raw[k];
+        const auto& b = obs.corners_raw[(k + 1) % 4];
+        cv::line(bgr, cv::Point2d(a.x(), a.y()), cv::Point2d(b.x(), b.y()), colour, 2);
+      }
+      cv::putText(bgr, std::to_string(obs.id),
+                  cv::Point2d(obs.corners_raw[0].x(), obs.corners_raw[0].y()),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.5, colour, 1);
+    }
+    debug_pub_.publish(cv_bridge::CvImage(msg.header, "bgr8", bgr).toImageMsg());
+  }
+
+  // --- fixed-rate output -----------------------------------------------------------
+
+  void onTimer(const ros::TimerEvent&) {
+    diagnostics_->update();
+    const ros::Time now = ros::Time::now();
+    if (now.isZero()) return;  // simulated clock not started
+    FilterState s;
+    double yaw = 0.0, last = 0.0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (filter_->expire(now.toSec())) {
+        tracker_->resetTracking();
+        NODELET_INFO("tag_servo: pad lost for longer than ~reset_timeout; estimate dropped");
+      }
+      if (!filter_->predict(now.toSec(), &s) || !attitude_.latestYaw(&yaw)) return;
+      last = filter_->lastFusedStamp();
+    }
+    // Level frame -> base_stabilized (the heading now).
+    const Eigen::Matrix3d R = yawRotation(yaw).transpose();
+    Eigen::Matrix<double, 6, 6> Rb = Eigen::Matrix<double, 6, 6>::Zero();
+    Rb.topLeftCorner<3, 3>() = R;
+    Rb.bottomRightCorner<3, 3>() = R;
+    const Eigen::Matrix<double, 6, 1> x = Rb * s.x;
+    const Eigen::Matrix<double, 6, 6> P = Rb * s.P * Rb.transpose();
+    landing_msgs::LandingTarget t;
+    t.header.stamp = now;
+    t.header.frame_id = stabilized_frame_;
+    t.age = now.toSec() - last;
+    t.visible = t.age <= visibility_timeout_;
+    t.position.x = x(0);
+    t.position.y = x(1);
+    t.position.z = x(2);
+    t.velocity.x = x(3);
+    t.velocity.y = x(4);
+    t.velocity.z = x(5);
+    for (int i = 0; i < 6; ++i) {
+      for (int j = 0; j < 6; ++j) t.covariance[6 * i + j] = P(i, j);
+    }
+    target_pub_.publish(t);
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const bool recent = !last_problem_.empty() &&
+                        (ros::WallTime::now() - last_problem_wall_).toSec() < 2.0 * kThrottle;
+    if (!camera_valid_) {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                   camera_problem_.empty() ? "no camera_info" : camera_problem_);
+    } else if (recent) {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, last_problem_);
+    } else {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                   filter_->initialised() ? "tracking" : "searching");
+    }
+    stat.add("images processed", images_.load());
+    stat.add("pad poses", pads_.load());
+    stat.add("ROI hits", roi_hits_.load());
+    for (int i = 0; i < kResults; ++i) {
+      stat.add(std::string("filter: ") + TargetFilter::name(static_cast<TargetFilter::Result>(i)),
+               results_[i]);
+    }
+    stat.add("last problem", last_problem_);
+  }
+
+  static constexpr int kResults = 7;
+
+  // Parameters and core objects.
+  PadBoard board_;
+  std::unique_ptr<PadTracker> tracker_;  // used by the image thread only
+  std::unique_ptr<TargetFilter> filter_;
+  AttitudeHistory attitude_{2.5};
+  double history_s_ = 1.5;
+  double visibility_timeout_ = 1.0;
+  double target_rate_hz_ = 50.0;
+  std::string base_frame_, stabilized_frame_, camera_frame_, pad_frame_;
+  bool publish_stabilized_tf_ = true;
+
+  // Shared between the image thread and the default queue.
+  std::mutex mutex_;
+  CameraModel camera_;
+  bool camera_valid_ = false;
+  std::string camera_problem_;
+  std::string last_problem_;
+  ros::WallTime last_problem_wall_;
+  int results_[kResults] = {};
+  std::atomic<int> images_{0}, pads_{0}, roi_hits_{0};
+  vpImage<unsigned char> mono_;  // image thread only
+
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  ros::Publisher detections_pub_, target_pub_;
+  image_transport::Publisher debug_pub_;
+  ros::Subscriber imu_sub_, velocity_sub_, info_sub_;
+  image_transport::Subscriber image_sub_;
+  ros::Timer timer_;
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+  ros::CallbackQueue image_queue_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;
+};
+
+}  // namespace tag_servo
+
+PLUGINLIB_EXPORT_CLASS(tag_servo::TagServoNodelet, nodelet::Nodelet)
