@@ -30,10 +30,14 @@ add_library(landing_sim_render src/pad_renderer.cpp src/camera_model.cpp)
 target_include_directories(landing_sim_render PRIVATE ${APRILTAG_INCLUDE_DIRS})
 target_link_libraries(landing_sim_render PUBLIC ${VISP_LIBRARIES} PRIVATE ${APRILTAG_LIBRARIES} ${APRILTAG_UTILS_LIBRARY})
 
-install(TARGETS landing_sim_render
+# Render cost per frame beside vpImageSimulator's on the same texture (make bench).
+add_executable(landing_sim_render_bench bench/render_bench.cpp)
+target_link_libraries(landing_sim_render_bench landing_sim_render)
+
+install(TARGETS landing_sim_render landing_sim_render_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # The simulated world: scenario parsing, vehicle and autopilot emulation, UWB,
 # rangefinder, faults, landing judge, and the camera sensor built on the renderer.
 add_library(landing_sim_core

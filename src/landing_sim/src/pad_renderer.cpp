@@ -1,8 +1,10 @@
 // Ray-casting renderer of the landing pad. Each pixel's ray is intersected with
-// the pad plane and the ground plane (an exact planar homography per plane, as
-// vpImageSimulator computes), and the texture is sampled with trilinear mip-mapping
-// sized to the pixel's footprint on the plane, so that a tag seen from far away is
-// area-averaged like a real sensor does, instead of aliasing.
+// the pad plane and the ground plane (the exact planar homography per plane that
+// vpImageSimulator computes too), and the texture is sampled with trilinear
+// mip-mapping sized to the pixel's footprint on the plane, so that a tag seen from
+// far away is area-averaged like a real sensor does instead of aliasing (ViSP's
+// vpImageSimulator samples bilinearly at every distance, draws one quad and no
+// ground, and costs more per pad pixel: see landing_sim_render_bench).
 #include "landing_sim/pad_renderer.h"
 
 #include <apriltag/apriltag.h>
@@ -14,7 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
+#include <cstring>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -22,39 +24,66 @@
 namespace landing_sim {
 namespace {
 
+// log2(x) for x > 0 within 0.005: exponent from the float's bits, a quadratic for
+// the mantissa. std::log2 per pixel would dominate the render cost; the error only
+// nudges the blend weight between two mip levels.
+inline float fastLog2(float x) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const float exponent = static_cast<float>(static_cast<int>((bits >> 23) & 0xff) - 128);
+  bits = (bits & 0x007fffffu) | 0x3f800000u;  // mantissa m in [1, 2)
+  float m;
+  std::memcpy(&m, &bits, sizeof m);
+  return exponent + (-0.34484843f * m + 2.02466578f) * m - 0.67487759f;  // fit + 1
+}
+
+inline int floorToInt(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < i);
+}
+
 // A mip-mapped grey texture on a plane. Level 0 texel (col, row) covers plane
 // coordinates x in x0 + [col, col+1] / texels_per_m, y in y0 - [row, row+1] / texels_per_m
-// (rows run towards -y, as an image seen from above with +y up).
+// (rows run towards -y, as an image seen from above with +y up). A wrapping
+// (tiling) texture must have power-of-two sides.
 class MipTexture {
  public:
   MipTexture(int width, int height, std::vector<std::uint8_t> level0, double texels_per_m,
              double x0, double y0, bool wrap)
       : texels_per_m_(texels_per_m),
-        log2_texels_per_m_(std::log2(texels_per_m)),
+        log2_texels_per_m_(static_cast<float>(std::log2(texels_per_m))),
         x0_(x0),
         y0_(y0),
-        wrap_(wrap) {
+        mean_(0.f) {
+    if (wrap && ((width & (width - 1)) != 0 || (height & (height - 1)) != 0))
+      throw std::logic_error("MipTexture: a tiling texture needs power-of-two sides");
     levels_.push_back(Level{width, height, std::move(level0)});
     while (levels_.back().w > 1 || levels_.back().h > 1) levels_.push_back(halve(levels_.back()));
-    const Level& top = levels_.back();
-    mean_ = top.px[0];
+    mean_ = levels_.back().px[0];
   }
 
+  int width() const { return levels_[0].w; }
+  int height() const { return levels_[0].h; }
+  const std::uint8_t* level0() const { return levels_[0].px.data(); }
+
   // Grey level at plane point (x, y) for a pixel whose footprint on the plane is
-  // sqrt(footprint2) metres.
-  float sample(double x, double y, double footprint2) const {
-    const float lod = 0.5f * std::log2(static_cast<float>(footprint2) + 1e-30f) +
-                      static_cast<float>(log2_texels_per_m_);
+  // 2^log2_footprint metres: trilinear between the two mip levels whose texels
+  // bracket the footprint. kWrap must match the texture's wrap flag (it is a
+  // template argument so that the per-pixel path has no branch on it).
+  template <bool kWrap>
+  float sample(double x, double y, float log2_footprint) const {
+    const float lod = log2_footprint + log2_texels_per_m_;
     const double col = (x - x0_) * texels_per_m_;
     const double row = (y0_ - y) * texels_per_m_;
-    if (lod <= 0.f) return bilinear(levels_[0], col - 0.5, row - 0.5);
+    if (lod <= 0.f) return bilinear<kWrap>(levels_[0], col - 0.5, row - 0.5);
     const int top = static_cast<int>(levels_.size()) - 1;
     if (lod >= static_cast<float>(top)) return mean_;
     const int l = static_cast<int>(lod);
     const float f = lod - static_cast<float>(l);
     const double scale = 1.0 / static_cast<double>(1 << l);
-    const float a = bilinear(levels_[l], col * scale - 0.5, row * scale - 0.5);
-    const float b = bilinear(levels_[l + 1], col * scale * 0.5 - 0.5, row * scale * 0.5 - 0.5);
+    const float a = bilinear<kWrap>(levels_[l], col * scale - 0.5, row * scale - 0.5);
+    const float b =
+        bilinear<kWrap>(levels_[l + 1], col * scale * 0.5 - 0.5, row * scale * 0.5 - 0.5);
     return a + f * (b - a);
   }
 
@@ -81,25 +110,29 @@ class MipTexture {
 
   // Bilinear interpolation at texel-centre coordinates (c, r): texel (0, 0) has its
   // centre at (0, 0). Clamps to the edge, or wraps for a tiling texture.
+  template <bool kWrap>
   float bilinear(const Level& lv, double c, double r) const {
-    if (wrap_) {
-      c -= std::floor(c / lv.w) * lv.w;
-      r -= std::floor(r / lv.h) * lv.h;
+    int c0, r0, c1, r1;
+    float fc, fr;
+    if (kWrap) {
+      if (!(std::abs(c) < 1e9 && std::abs(r) < 1e9)) return mean_;
+      c0 = floorToInt(c);
+      r0 = floorToInt(r);
+      fc = static_cast<float>(c - c0);
+      fr = static_cast<float>(r - r0);
+      c1 = (c0 + 1) & (lv.w - 1);
+      r1 = (r0 + 1) & (lv.h - 1);
+      c0 &= lv.w - 1;
+      r0 &= lv.h - 1;
     } else {
       c = std::min(std::max(c, 0.0), static_cast<double>(lv.w - 1));
       r = std::min(std::max(r, 0.0), static_cast<double>(lv.h - 1));
-    }
-    int c0 = static_cast<int>(c), r0 = static_cast<int>(r);
-    const float fc = static_cast<float>(c - c0), fr = static_cast<float>(r - r0);
-    int c1 = c0 + 1, r1 = r0 + 1;
-    if (wrap_) {
-      c0 %= lv.w;  // c may round up to exactly w
-      r0 %= lv.h;
-      c1 %= lv.w;
-      r1 %= lv.h;
-    } else {
-      c1 = std::min(c1, lv.w - 1);
-      r1 = std::min(r1, lv.h - 1);
+      c0 = static_cast<int>(c);
+      r0 = static_cast<int>(r);
+      fc = static_cast<float>(c - c0);
+      fr = static_cast<float>(r - r0);
+      c1 = std::min(c0 + 1, lv.w - 1);
+      r1 = std::min(r0 + 1, lv.h - 1);
     }
     const std::uint8_t* row0 = &lv.px[static_cast<std::size_t>(r0) * lv.w];
     const std::uint8_t* row1 = &lv.px[static_cast<std::size_t>(r1) * lv.w];
@@ -109,9 +142,10 @@ class MipTexture {
   }
 
   std::vector<Level> levels_;
-  double texels_per_m_, log2_texels_per_m_, x0_, y0_;
-  bool wrap_;
-  float mean_ = 0.f;
+  double texels_per_m_;
+  float log2_texels_per_m_;
+  double x0_, y0_;
+  float mean_;
 };
 
 // The tag families the renderer can draw, by the names ViSP and the scenario use.
@@ -222,6 +256,120 @@ PlaneView planeView(const vpHomogeneousMatrix& cMx) {
   return p;
 }
 
+// Pixels [u0, u1) x [v0, v1) that can see the pad, so that the pad-plane ray test is
+// skipped elsewhere: the projected square's bounding box (plus a pixel), or the
+// whole image when a corner is behind the camera (its projection is not bounded).
+struct PixelBox {
+  int u0 = 0, u1 = 0, v0 = 0, v1 = 0;
+};
+
+PixelBox padBox(const vpCameraParameters& cam, const vpHomogeneousMatrix& cMp, double half,
+                int width, int height) {
+  double umin = HUGE_VAL, umax = -HUGE_VAL, vmin = HUGE_VAL, vmax = -HUGE_VAL;
+  for (double sx : {-1.0, 1.0}) {
+    for (double sy : {-1.0, 1.0}) {
+      double c[3];
+      for (int i = 0; i < 3; ++i) c[i] = cMp[i][0] * sx * half + cMp[i][1] * sy * half + cMp[i][3];
+      if (c[2] <= 1e-6) return PixelBox{0, width, 0, height};
+      const double u = cam.get_u0() + cam.get_px() * c[0] / c[2];
+      const double v = cam.get_v0() + cam.get_py() * c[1] / c[2];
+      umin = std::min(umin, u);
+      umax = std::max(umax, u);
+      vmin = std::min(vmin, v);
+      vmax = std::max(vmax, v);
+    }
+  }
+  auto clampTo = [](double x, int hi) {
+    return static_cast<int>(std::min(std::max(x, 0.0), static_cast<double>(hi)));
+  };
+  return PixelBox{clampTo(std::floor(umin) - 1, width), clampTo(std::ceil(umax) + 2, width),
+                  clampTo(std::floor(vmin) - 1, height), clampTo(std::ceil(vmax) + 2, height)};
+}
+
+// Where a pixel's ray meets a plane: plane point (x, y), depth s along the optical
+// axis (the ray is ((u - u0)/px, (v - v0)/py, 1) in the camera, so s is the same for
+// every plane), and log2 of the pixel's footprint on the plane, in metres.
+struct RayHit {
+  double x, y, s;
+  float log2_footprint;
+};
+
+// Pixels are processed in spans of kSpan along a row. The hit is exact at both ends
+// of a span; inside it is interpolated linearly when the span's depth ratio r keeps
+// the interpolation error, 4 |r - 1| / (r + 1) px at mid-span for 8 px, below 1/32
+// px, else computed exactly per pixel (steep views, the horizon, plane edges).
+constexpr int kSpan = 8;
+constexpr double kMaxSpanDepthChange = 1.0 / 64.0;
+
+class PlaneRays {
+ public:
+  PlaneRays(const PlaneView& plane, double ipx, double ipy) : p_(plane) {
+    rotate(ipx, 0.0, 0.0, a_);
+    rotate(0.0, ipy, 0.0, b_);
+  }
+
+  void startRow(double xc0, double yc) {
+    rotate(xc0, yc, 1.0, d0_);
+    u0_ = -2 * kSpan;  // no previous span on this row
+  }
+
+  void startSpan(int u0) {
+    if (u0 == u0_ + kSpan) {  // starts where the previous span ended: reuse that hit
+      ok0_ = ok1_;
+      h0_ = h1_;
+    } else {
+      ok0_ = exact(u0, h0_);
+    }
+    u0_ = u0;
+    ok1_ = exact(u0 + kSpan, h1_);
+    linear_ =
+        ok0_ && ok1_ && std::abs(h1_.s - h0_.s) <= kMaxSpanDepthChange * std::min(h0_.s, h1_.s);
+    if (linear_) {
+      const double k = 1.0 / kSpan;
+      step_ = RayHit{(h1_.x - h0_.x) * k, (h1_.y - h0_.y) * k, (h1_.s - h0_.s) * k,
+                     (h1_.log2_footprint - h0_.log2_footprint) * static_cast<float>(k)};
+    }
+  }
+
+  // Hit of the span's k-th pixel; false when its ray misses the textured side.
+  bool hit(int k, RayHit& h) const {
+    if (!linear_) return exact(u0_ + k, h);
+    h = RayHit{h0_.x + k * step_.x, h0_.y + k * step_.y, h0_.s + k * step_.s,
+               h0_.log2_footprint + k * step_.log2_footprint};
+    return true;
+  }
+
+ private:
+  void rotate(double x, double y, double z, double* out) const {
+    const double* r = p_.r;
+    out[0] = r[0] * x + r[1] * y + r[2] * z;
+    out[1] = r[3] * x + r[4] * y + r[5] * z;
+    out[2] = r[6] * x + r[7] * y + r[8] * z;
+  }
+
+  // X = o + s d with s = -o_z / d_z; the footprint is the longer of |dX/du| and
+  // |dX/dv|, where dX/du = s (a - (a_z / d_z) d), a = dd/du (b = dd/dv likewise).
+  bool exact(int u, RayHit& h) const {
+    const double d[3] = {d0_[0] + u * a_[0], d0_[1] + u * a_[1], d0_[2] + u * a_[2]};
+    if (!p_.visible || !(d[2] < 0.0)) return false;
+    const double inv_dz = 1.0 / d[2];
+    const double s = -p_.o[2] * inv_dz;
+    const double ka = a_[2] * inv_dz, kb = b_[2] * inv_dz;
+    const double ux = s * (a_[0] - ka * d[0]), uy = s * (a_[1] - ka * d[1]);
+    const double vx = s * (b_[0] - kb * d[0]), vy = s * (b_[1] - kb * d[1]);
+    const double f2 = std::max(ux * ux + uy * uy, vx * vx + vy * vy);
+    h = RayHit{p_.o[0] + s * d[0], p_.o[1] + s * d[1], s,
+               0.5f * fastLog2(static_cast<float>(f2) + 1e-30f)};
+    return true;
+  }
+
+  const PlaneView& p_;
+  double a_[3], b_[3], d0_[3];  // dd/du, dd/dv, and d at u = 0 of the current row
+  int u0_ = 0;
+  RayHit h0_{}, h1_{}, step_{};
+  bool ok0_ = false, ok1_ = false, linear_ = false;
+};
+
 void checkInputs(const vpCameraParameters& cam, const vpHomogeneousMatrix& cMp,
                  const vpHomogeneousMatrix& cMg) {
   for (const vpHomogeneousMatrix* m : {&cMp, &cMg})
@@ -331,6 +479,13 @@ PadRenderer::~PadRenderer() = default;
 
 const Board& PadRenderer::board() const { return impl_->board; }
 
+vpImage<unsigned char> PadRenderer::padTexture() const {
+  const MipTexture& t = impl_->pad;
+  vpImage<unsigned char> out(static_cast<unsigned>(t.height()), static_cast<unsigned>(t.width()));
+  std::copy(t.level0(), t.level0() + out.getSize(), out.bitmap);
+  return out;
+}
+
 vpHomogeneousMatrix PadRenderer::tagToPad(std::size_t i) const {
   if (i >= impl_->board.tags.size())
     throw std::out_of_range("PadRenderer::tagToPad: no tag " + std::to_string(i));
@@ -351,62 +506,34 @@ void PadRenderer::render(const vpCameraParameters& cam, const vpHomogeneousMatri
   const PlaneView ground = planeView(cMg);
   const double half = impl_->board.pad_size / 2.0;
   const double ipx = 1.0 / cam.get_px(), ipy = 1.0 / cam.get_py();
-  // Ray direction of pixel (u, v) in camera coordinates: ((u - u0)/px, (v - v0)/py, 1),
-  // so the ray parameter s of a hit is its depth along the optical axis, the same
-  // for both planes.
-  auto rotate = [](const double* r, double x, double y, double z, double* out) {
-    out[0] = r[0] * x + r[1] * y + r[2] * z;
-    out[1] = r[3] * x + r[4] * y + r[5] * z;
-    out[2] = r[6] * x + r[7] * y + r[8] * z;
-  };
-  double pa[3], pb[3], ga[3], gb[3];  // d(direction)/du and d/dv in each plane's frame
-  rotate(pad.r, ipx, 0, 0, pa);
-  rotate(pad.r, 0, ipy, 0, pb);
-  rotate(ground.r, ipx, 0, 0, ga);
-  rotate(ground.r, 0, ipy, 0, gb);
+  PlaneRays pad_rays(pad, ipx, ipy), ground_rays(ground, ipx, ipy);
 
-  // Footprint on a plane of one pixel: |dX/du|, |dX/dv| with X = o + s d,
-  // s = -o_z / d_z, hence dX/du = s (a - (a_z / d_z) d).
-  auto footprint2 = [](double s, const double* d, double inv_dz, const double* a, const double* b) {
-    const double ka = a[2] * inv_dz, kb = b[2] * inv_dz;
-    const double ux = s * (a[0] - ka * d[0]), uy = s * (a[1] - ka * d[1]);
-    const double vx = s * (b[0] - kb * d[0]), vy = s * (b[1] - kb * d[1]);
-    return std::max(ux * ux + uy * uy, vx * vx + vy * vy);
-  };
-
-  const unsigned width = image.getWidth(), height = image.getHeight();
-  for (unsigned v = 0; v < height; ++v) {
-    const double yc = (v - cam.get_v0()) * ipy;
-    const double xc0 = -cam.get_u0() * ipx;
-    double dp[3], dg[3];
-    rotate(pad.r, xc0, yc, 1.0, dp);
-    rotate(ground.r, xc0, yc, 1.0, dg);
+  const int width = static_cast<int>(image.getWidth());
+  const int height = static_cast<int>(image.getHeight());
+  const PixelBox pad_box = pad.visible ? padBox(cam, cMp, half, width, height) : PixelBox{};
+  for (int v = 0; v < height; ++v) {
+    const double xc0 = -cam.get_u0() * ipx, yc = (v - cam.get_v0()) * ipy;
+    pad_rays.startRow(xc0, yc);
+    ground_rays.startRow(xc0, yc);
+    const bool pad_row = v >= pad_box.v0 && v < pad_box.v1;
     unsigned char* row = image[v];
-    for (unsigned u = 0; u < width; ++u) {
-      float value = kSkyGrey;
-      double s_pad = HUGE_VAL;
-      if (pad.visible && dp[2] < 0.0) {
-        const double inv_dz = 1.0 / dp[2];
-        const double s = -pad.o[2] * inv_dz;
-        const double x = pad.o[0] + s * dp[0], y = pad.o[1] + s * dp[1];
-        if (std::abs(x) <= half && std::abs(y) <= half) {
-          s_pad = s;
-          value = impl_->pad.sample(x, y, footprint2(s, dp, inv_dz, pa, pb));
+    for (int u0 = 0; u0 < width; u0 += kSpan) {
+      const int n = std::min(kSpan, width - u0);
+      const bool pad_span = pad_row && u0 + n > pad_box.u0 && u0 < pad_box.u1;
+      if (pad_span) pad_rays.startSpan(u0);
+      ground_rays.startSpan(u0);
+      for (int k = 0; k < n; ++k) {
+        float value = kSkyGrey;
+        double s_pad = HUGE_VAL;
+        RayHit h;
+        if (pad_span && pad_rays.hit(k, h) && std::abs(h.x) <= half && std::abs(h.y) <= half) {
+          s_pad = h.s;
+          value = impl_->pad.sample<false>(h.x, h.y, h.log2_footprint);
         }
-      }
-      if (ground.visible && dg[2] < 0.0) {
-        const double inv_dz = 1.0 / dg[2];
-        const double s = -ground.o[2] * inv_dz;
         // The pad wins ties: in the single-plane call the ground is the pad plane.
-        if (s < s_pad * (1.0 - 1e-9)) {
-          const double x = ground.o[0] + s * dg[0], y = ground.o[1] + s * dg[1];
-          value = impl_->ground.sample(x, y, footprint2(s, dg, inv_dz, ga, gb));
-        }
-      }
-      row[u] = static_cast<unsigned char>(value + 0.5f);
-      for (int k = 0; k < 3; ++k) {
-        dp[k] += pa[k];
-        dg[k] += ga[k];
+        if (ground_rays.hit(k, h) && h.s < s_pad * (1.0 - 1e-9))
+          value = impl_->ground.sample<true>(h.x, h.y, h.log2_footprint);
+        row[u0 + k] = static_cast<unsigned char>(value + 0.5f);
       }
     }
   }

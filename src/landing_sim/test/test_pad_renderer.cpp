@@ -162,17 +162,33 @@ TEST_F(PaperTag, PoseRecoveredTilted20DegAt2m) { expectPosesRecovered(20.0 * kDe
 
 TEST_F(PaperTag, EdgesLandWhereTheGeometryPutsThem) {
   // Along an image row crossing the tag's black border, the area-averaged intensity
-  // profile integrates to the sub-pixel position of the black square's left and
-  // right edges; they must sit where the pinhole projection puts them.
-  for (double height : {0.5, 1.0, 2.0, 3.0}) {
-    const vpHomogeneousMatrix cMp = cameraInPad(height, 0.0, 0.0, 0.013, 0.007).inverse();
+  // profile integrates to the sub-pixel position where the row crosses the black
+  // square's left and right edges; they must sit where the pinhole projection puts
+  // them. Tilted views (rows stay parallel to pad x) check the interpolated spans.
+  struct View {
+    double height, tilt_deg;
+  };
+  for (const View& view : {View{0.5, 0}, View{1, 0}, View{2, 0}, View{3, 0}, View{1, 25},
+                           View{2, 25}, View{1.5, 40}}) {
+    const vpHomogeneousMatrix pMc =
+        cameraInPad(view.height, view.tilt_deg * kDeg, 0.0, 0.013, 0.007);
+    const vpHomogeneousMatrix cMp = pMc.inverse();
     vpImage<unsigned char> image(480, 640);
     renderer_.render(camera_.intrinsics(), cMp, image);
-    const vpImagePoint left = project(camera_.intrinsics(), cMp, -0.19, -0.17);
-    const vpImagePoint right = project(camera_.intrinsics(), cMp, 0.19, -0.17);
-    const double bit_px = 0.0475 * camera_.intrinsics().get_px() / height;
+    const vpCameraParameters& cam = camera_.intrinsics();
+    // The row through the bottom black border, and the pad y it sees.
+    const unsigned v = static_cast<unsigned>(std::lround(project(cam, cMp, 0.0, -0.17).get_v()));
+    vpColVector ray(3);
+    ray[0] = 0.0;
+    ray[1] = (v - cam.get_v0()) / cam.get_py();
+    ray[2] = 1.0;
+    const vpColVector d = pMc.getRotationMatrix() * ray;
+    const double y_row = pMc[1][3] - pMc[2][3] / d[2] * d[1];
+    ASSERT_NEAR(y_row, -0.17, 0.01);
+    const vpImagePoint left = project(cam, cMp, -0.19, y_row);
+    const vpImagePoint right = project(cam, cMp, 0.19, y_row);
+    const double bit_px = (right.get_u() - left.get_u()) / 8.0;
     const int half = std::min(6, static_cast<int>(bit_px) - 1);  // stay on the white border
-    const unsigned v = static_cast<unsigned>(std::lround(left.get_v()));
     auto blackness = [&](int u) {
       return (double(kPadWhite) - image[v][u]) / (kPadWhite - kTagBlack);
     };
@@ -180,12 +196,14 @@ TEST_F(PaperTag, EdgesLandWhereTheGeometryPutsThem) {
               l1 = static_cast<int>(left.get_u()) + half;
     double sum = 0.0;
     for (int u = l0; u <= l1; ++u) sum += blackness(u);
-    EXPECT_NEAR(l1 + 0.5 - sum, left.get_u(), 0.05) << "height " << height;
+    EXPECT_NEAR(l1 + 0.5 - sum, left.get_u(), 0.05)
+        << "height " << view.height << " tilt " << view.tilt_deg;
     const int r0 = static_cast<int>(right.get_u()) - half,
               r1 = static_cast<int>(right.get_u()) + half;
     sum = 0.0;
     for (int u = r0; u <= r1; ++u) sum += blackness(u);
-    EXPECT_NEAR(r0 - 0.5 + sum, right.get_u(), 0.05) << "height " << height;
+    EXPECT_NEAR(r0 - 0.5 + sum, right.get_u(), 0.05)
+        << "height " << view.height << " tilt " << view.tilt_deg;
   }
 }
 

@@ -61,8 +61,10 @@ class CameraModel {
   }
 
   // Adds zero-mean Gaussian noise of `std_grey` grey levels to every pixel, rounds to
-  // the nearest level and clamps to 0..255. std_grey <= 0 leaves the image as is;
-  // a non-finite std_grey throws std::invalid_argument.
+  // the nearest level and clamps to 0..255. The Gaussian is drawn by inverse CDF to
+  // 2^-16 probability resolution (16 random bits per pixel, tails end at 4.3 std):
+  // ~1 ms per 640x480 frame. Deterministic for a given rng state. std_grey <= 0
+  // leaves the image as is; a non-finite std_grey throws std::invalid_argument.
   static void addGaussianNoise(vpImage<unsigned char>& image, double std_grey, std::mt19937& rng);
 
  private:

@@ -74,6 +74,10 @@ class PadRenderer {
 
   const Board& board() const;
 
+  // The generated pad texture at full resolution (row 0 = the pad's +y edge,
+  // column 0 = its -x edge), e.g. to print it or to feed vpImageSimulator.
+  vpImage<unsigned char> padTexture() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
