@@ -20,6 +20,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES landing_sim_render landing_sim_core
   CATKIN_DEPENDS roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
+    landing_msgs mavros_msgs
   DEPENDS VISP)
 
 include_directories(include ${VISP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${catkin_INCLUDE_DIRS})
@@ -47,7 +48,21 @@ add_library(landing_sim_core
   src/landing_judge.cpp src/simulation.cpp src/camera_sensor.cpp)
 target_link_libraries(landing_sim_core PUBLIC landing_sim_render PRIVATE yaml-cpp)
 
-install(TARGETS landing_sim_core
+# Simulated seconds per wall second with rendering (make bench).
+add_executable(landing_sim_bench bench/landing_sim_bench.cpp)
+target_link_libraries(landing_sim_bench landing_sim_core)
+# The scenario files live in the repository's launch/ (the package dir is a symlink).
+get_filename_component(landing_sim_real_dir ${PROJECT_SOURCE_DIR} REALPATH)
+set(landing_sim_scenario_dir ${landing_sim_real_dir}/../../launch/config/scenarios)
+target_compile_definitions(landing_sim_bench PRIVATE
+  LANDING_SIM_PAPER_SCENARIO="${landing_sim_scenario_dir}/paper.yaml")
+
+# The ROS layer: /clock, mavros interface, camera, UWB, tf, markers, result.
+add_executable(landing_sim_node src/ros/landing_sim_node.cpp)
+target_link_libraries(landing_sim_node landing_sim_core ${catkin_LIBRARIES})
+add_dependencies(landing_sim_node ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS landing_sim_core landing_sim_bench landing_sim_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -63,12 +78,18 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 if(CATKIN_ENABLE_TESTING)
-  # Tests of landing_sim_core; the scenario files live in the repository's launch/.
-  get_filename_component(landing_sim_real_dir ${PROJECT_SOURCE_DIR} REALPATH)
+  # Tests of landing_sim_core.
   foreach(what dynamics scenario uwb_model autopilot landing_judge simulation)
     catkin_add_gtest(test_landing_sim_${what} test/test_${what}.cpp)
     target_link_libraries(test_landing_sim_${what} landing_sim_core ${GTEST_MAIN_LIBRARIES})
   endforeach()
   target_compile_definitions(test_landing_sim_scenario PRIVATE
-    LANDING_SIM_SCENARIO_DIR="${landing_sim_real_dir}/../../launch/config/scenarios")
+    LANDING_SIM_SCENARIO_DIR="${landing_sim_scenario_dir}")
+
+  # The node driven through mavros' interface by a scripted pilot.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_landing_sim_scripted_landing test/scripted_landing.test
+    test/test_scripted_landing.cpp)
+  target_link_libraries(test_landing_sim_scripted_landing ${catkin_LIBRARIES})
+  add_dependencies(test_landing_sim_scripted_landing landing_sim_node ${catkin_EXPORTED_TARGETS})
 endif()

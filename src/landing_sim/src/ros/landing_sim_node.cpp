@@ -1,0 +1,567 @@
+// landing_sim_node: the thin ROS layer over landing_sim_core. Owns /clock, speaks
+// mavros' topics and services, publishes the rendered camera (stamped at capture,
+// delivered latency_s later), UWB ranges, tf, ground truth, rviz markers and the
+// landing result. Lockstep protocol and time conventions: docs/integration.md.
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <geometry_msgs/TwistStamped.h>
+#include <image_transport/image_transport.h>
+#include <landing_msgs/LandingResult.h>
+#include <landing_msgs/TagDetectionArray.h>
+#include <landing_msgs/UwbRangeArray.h>
+#include <mavros_msgs/CommandBool.h>
+#include <mavros_msgs/ExtendedState.h>
+#include <mavros_msgs/SetMode.h>
+#include <mavros_msgs/State.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/Range.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "landing_sim/camera_sensor.h"
+#include "landing_sim/simulation.h"
+
+namespace landing_sim {
+namespace {
+
+geometry_msgs::Point toPoint(const Eigen::Vector3d& v) {
+  geometry_msgs::Point p;
+  p.x = v.x();
+  p.y = v.y();
+  p.z = v.z();
+  return p;
+}
+
+geometry_msgs::Vector3 toVector(const Eigen::Vector3d& v) {
+  geometry_msgs::Vector3 p;
+  p.x = v.x();
+  p.y = v.y();
+  p.z = v.z();
+  return p;
+}
+
+geometry_msgs::Quaternion toQuaternion(const Eigen::Quaterniond& q) {
+  geometry_msgs::Quaternion m;
+  m.x = q.x();
+  m.y = q.y();
+  m.z = q.z();
+  m.w = q.w();
+  return m;
+}
+
+geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::string& parent,
+                                          const std::string& child, const Eigen::Vector3d& t,
+                                          const Eigen::Quaterniond& q) {
+  geometry_msgs::TransformStamped m;
+  m.header.stamp = stamp;
+  m.header.frame_id = parent;
+  m.child_frame_id = child;
+  m.transform.translation = toVector(t);
+  m.transform.rotation = toQuaternion(q);
+  return m;
+}
+
+geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::string& parent,
+                                          const std::string& child, const vpHomogeneousMatrix& m) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
+  }
+  return transform(stamp, parent, child, Eigen::Vector3d(m[0][3], m[1][3], m[2][3]),
+                   Eigen::Quaterniond(r));
+}
+
+// Fires at multiples of 1 / rate of simulated time.
+class RateGate {
+ public:
+  explicit RateGate(double rate_hz) : period_(1.0 / rate_hz) {}
+  bool due(double t) {
+    if (t + 1e-9 < next_) return false;
+    next_ = (std::floor((t + 1e-9) / period_) + 1.0) * period_;
+    return true;
+  }
+
+ private:
+  double period_;
+  double next_ = 0.0;
+};
+
+template <typename T>
+T positiveParam(ros::NodeHandle& pnh, const std::string& name, T fallback, bool allow_zero) {
+  T v = fallback;
+  pnh.param(name, v, fallback);
+  if (!std::isfinite(static_cast<double>(v)) || v < 0 || (!allow_zero && v == 0)) {
+    ROS_ERROR_STREAM("~" << name << " must be " << (allow_zero ? ">= 0" : "> 0") << ", got " << v
+                         << "; using " << fallback);
+    return fallback;
+  }
+  return v;
+}
+
+class SimNode {
+ public:
+  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const Scenario& scenario)
+      : nh_(nh),
+        scenario_(scenario),
+        physics_rate_hz_(positiveParam(pnh, "physics_rate_hz", 200.0, false)),
+        sim_(scenario, physics_rate_hz_),
+        camera_(scenario, sim_.faults()),
+        it_(nh) {
+    real_time_factor_ = positiveParam(pnh, "real_time_factor", 0.0, true);
+    pnh.param("lockstep", lockstep_, true);
+    lockstep_timeout_s_ = positiveParam(pnh, "lockstep_timeout_s", 0.5, false);
+    control_rate_hz_ = positiveParam(pnh, "control_rate_hz", 30.0, false);
+    pnh.param("exit_on_result", exit_on_result_, true);
+    wait_for_stack_s_ = positiveParam(pnh, "wait_for_stack_s", 30.0, true);
+    linger_s_ = positiveParam(pnh, "linger_s", 2.0, true);
+    clock_start_s_ = positiveParam(pnh, "clock_start_s", 100.0, false);
+    imu_gate_ = RateGate(positiveParam(pnh, "imu_rate_hz", 100.0, false));
+    telemetry_gate_ = RateGate(positiveParam(pnh, "telemetry_rate_hz", 30.0, false));
+    marker_gate_ = RateGate(positiveParam(pnh, "marker_rate_hz", 5.0, false));
+
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);  // global by definition
+    state_pub_ = nh_.advertise<mavros_msgs::State>("mavros/state", 10, true);
+    extended_pub_ = nh_.advertise<mavros_msgs::ExtendedState>("mavros/extended_state", 10);
+    imu_pub_ = nh_.advertise<sensor_msgs::Imu>("mavros/imu/data", 50);
+    pose_pub_ = nh_.advertise<geometry_msgs::PoseStamped>("mavros/local_position/pose", 20);
+    velocity_pub_ =
+        nh_.advertise<geometry_msgs::TwistStamped>("mavros/local_position/velocity_local", 20);
+    range_pub_ = nh_.advertise<sensor_msgs::Range>("mavros/distance_sensor/rangefinder", 20);
+    uwb_pub_ = nh_.advertise<landing_msgs::UwbRangeArray>("uwb/ranges", 20);
+    pad_uwb_pub_ = nh_.advertise<landing_msgs::UwbRangeArray>("pad/uwb/ranges", 20);
+    marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("sim/markers", 2);
+    result_pub_ = nh_.advertise<landing_msgs::LandingResult>("sim/landing_result", 1, true);
+    camera_pub_ = it_.advertiseCamera("camera/image_raw", 5);
+    setpoint_sub_ = nh_.subscribe("mavros/setpoint_velocity/cmd_vel", 20, &SimNode::onSetpoint,
+                                  this, ros::TransportHints().tcpNoDelay());
+    detections_sub_ = nh_.subscribe("tag_servo/detections", 20, &SimNode::onDetections, this,
+                                    ros::TransportHints().tcpNoDelay());
+    arming_srv_ = nh_.advertiseService("mavros/cmd/arming", &SimNode::onArming, this);
+    mode_srv_ = nh_.advertiseService("mavros/set_mode", &SimNode::onSetMode, this);
+    publishStaticTransforms();
+  }
+
+  int run() {
+    waitForStack();
+    const ros::WallTime wall_start = ros::WallTime::now();
+    while (ros::ok() && !sim_.finished()) {
+      ros::getGlobalCallbackQueue()->callAvailable();
+      sim_.step();
+      const double t = sim_.time();
+      publishClock(t);
+      logAutopilotEvents();
+      publishSensors(t);
+      publishTelemetry(t);
+      waitForControl(t);
+      if (real_time_factor_ > 0.0) {
+        const ros::WallTime target = wall_start + ros::WallDuration(t / real_time_factor_);
+        const ros::WallDuration ahead = target - ros::WallTime::now();
+        if (ahead > ros::WallDuration(0)) ahead.sleep();
+      }
+    }
+    if (!ros::ok()) return 0;
+    publishResult();
+    linger();
+    return 0;
+  }
+
+ private:
+  // Holds the clock at the start until a setpoint publisher (the stack) appears, so
+  // that start-up time is not flown as hover time; gives up after wait_for_stack_s.
+  void waitForStack() {
+    const ros::WallTime start = ros::WallTime::now();
+    publishState(stamp(0.0));
+    while (ros::ok() && setpoint_sub_.getNumPublishers() == 0) {
+      if ((ros::WallTime::now() - start).toSec() >= wait_for_stack_s_) {
+        ROS_WARN("no publisher on mavros/setpoint_velocity/cmd_vel after %.0f s; starting anyway",
+                 wait_for_stack_s_);
+        break;
+      }
+      publishClock(0.0);
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+    }
+    publishClock(0.0);
+  }
+
+  ros::Time stamp(double t) const { return ros::Time(clock_start_s_ + t); }
+
+  void publishClock(double t) {
+    rosgraph_msgs::Clock c;
+    c.clock = stamp(t);
+    clock_pub_.publish(c);
+  }
+
+  void logAutopilotEvents() {
+    for (const AutopilotEvent& e : sim_.takeAutopilotEvents()) {
+      ROS_INFO_STREAM("autopilot: " << e.text << " at t=" << e.time << " s");
+      state_changed_ = true;
+    }
+  }
+
+  void onSetpoint(const geometry_msgs::TwistStamped::ConstPtr& msg) {
+    const Eigen::Vector3d v(msg->twist.linear.x, msg->twist.linear.y, msg->twist.linear.z);
+    if (!v.allFinite() || !std::isfinite(msg->twist.angular.z)) {
+      ROS_WARN_THROTTLE(1.0, "ignoring a non-finite velocity setpoint");
+      return;
+    }
+    sim_.onSetpoint(v, msg->twist.angular.z);
+    last_setpoint_stamp_ = std::max(last_setpoint_stamp_, msg->header.stamp);
+    control_lockstep_active_ = true;
+  }
+
+  void onDetections(const landing_msgs::TagDetectionArray::ConstPtr& msg) {
+    last_detection_stamp_ = std::max(last_detection_stamp_, msg->header.stamp);
+    detection_lockstep_active_ = true;
+  }
+
+  bool onArming(mavros_msgs::CommandBool::Request& req, mavros_msgs::CommandBool::Response& res) {
+    std::string why;
+    res.success = sim_.requestArming(req.value, &why);
+    res.result = res.success ? 0 : 4;  // MAV_RESULT_ACCEPTED / MAV_RESULT_FAILED
+    if (!why.empty()) ROS_WARN_STREAM("arming request: " << why);
+    logAutopilotEvents();
+    return true;
+  }
+
+  bool onSetMode(mavros_msgs::SetMode::Request& req, mavros_msgs::SetMode::Response& res) {
+    std::string why;
+    res.mode_sent = sim_.requestMode(req.custom_mode, &why);
+    if (!why.empty()) ROS_WARN_STREAM("set_mode " << req.custom_mode << ": " << why);
+    logAutopilotEvents();
+    return true;
+  }
+
+  // Waits (wall clock) for `done`, serving callbacks; false on timeout.
+  template <typename Done>
+  bool waitFor(Done done) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(lockstep_timeout_s_);
+    while (ros::ok() && !done()) {
+      if (ros::WallTime::now() > deadline) return false;
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
+    }
+    return true;
+  }
+
+  // Lockstep (b) of docs/integration.md, relaxed so that the phase of the stack's
+  // timer does not matter: at tick k / control_rate_hz, wait for a setpoint stamped
+  // after the previous tick. A timer of that rate fires exactly once in that window
+  // once the clock has reached the tick, so this never waits on a clock that the
+  // simulator itself is holding back; a stamp >= tick (the documented rule) passes too.
+  void waitForControl(double t) {
+    if (!lockstep_ || !control_lockstep_active_) return;
+    const double period = 1.0 / control_rate_hz_;
+    if (t + 1e-9 < next_control_tick_) return;
+    const ros::Time window_start = stamp(std::max(0.0, next_control_tick_ - period));
+    const ros::Time tick = stamp(next_control_tick_);
+    next_control_tick_ = (std::floor((t + 1e-9) / period) + 1.0) * period;
+    if (!waitFor([&] { return last_setpoint_stamp_ > window_start; })) {
+      ROS_WARN_THROTTLE(5.0,
+                        "lockstep: no setpoint stamped >= %.3f within %.2f s; not waiting for "
+                        "setpoints until the next one arrives",
+                        tick.toSec(), lockstep_timeout_s_);
+      control_lockstep_active_ = false;
+    }
+  }
+
+  void publishSensors(double t) {
+    if (auto epoch = sim_.takeUwbEpoch()) {
+      uwb_pub_.publish(uwbMessage(epoch->time, epoch->vehicle_tag, "uwb_tag"));
+      pad_uwb_pub_.publish(uwbMessage(epoch->time, epoch->pad_tag, "pad_uwb_tag"));
+    }
+    if (auto r = sim_.takeRangefinder()) publishRange(*r);
+    if (auto capture = sim_.takeCameraCapture()) camera_.capture(*capture);
+    for (const CameraFrame& f : camera_.popDue(t)) publishFrame(f);
+  }
+
+  landing_msgs::UwbRangeArray uwbMessage(double t, const std::vector<UwbRangeSample>& samples,
+                                         const std::string& frame) const {
+    landing_msgs::UwbRangeArray m;
+    m.header.stamp = stamp(t);
+    m.header.frame_id = frame;
+    for (const UwbRangeSample& s : samples) {
+      landing_msgs::UwbRange r;
+      r.anchor_id = anchorId(s.anchor);
+      r.range = s.range;
+      r.range_std = scenario_.uwb.range_std;
+      r.quality = std::numeric_limits<float>::quiet_NaN();
+      m.ranges.push_back(r);
+    }
+    return m;
+  }
+
+  void publishRange(const RangefinderReading& r) {
+    sensor_msgs::Range m;
+    m.header.stamp = stamp(r.time);
+    m.header.frame_id = "rangefinder";
+    m.radiation_type = sensor_msgs::Range::INFRARED;
+    m.field_of_view = 0.05;
+    m.min_range = scenario_.autopilot.rangefinder_min;
+    m.max_range = scenario_.autopilot.rangefinder_max;
+    m.range = r.range ? *r.range : std::numeric_limits<float>::infinity();  // REP 117: no return
+    range_pub_.publish(m);
+  }
+
+  void publishFrame(const CameraFrame& f) {
+    const ros::Time capture = stamp(f.capture_time);
+    sensor_msgs::ImagePtr img(new sensor_msgs::Image);
+    img->header.stamp = capture;
+    img->header.frame_id = "camera_optical_frame";
+    img->height = f.image.getHeight();
+    img->width = f.image.getWidth();
+    img->encoding = "mono8";
+    img->step = img->width;
+    img->data.assign(f.image.bitmap, f.image.bitmap + f.image.getSize());
+    sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo(cameraInfo()));
+    info->header = img->header;
+    camera_pub_.publish(img, info);
+    if (lockstep_ && detection_lockstep_active_ && camera_pub_.getNumSubscribers() > 0 &&
+        detections_sub_.getNumPublishers() > 0) {
+      if (!waitFor([&] { return last_detection_stamp_ >= capture; })) {
+        ROS_WARN_THROTTLE(5.0,
+                          "lockstep: no tag_servo/detections for the image stamped %.3f within "
+                          "%.2f s; not waiting for detections until the next one arrives",
+                          capture.toSec(), lockstep_timeout_s_);
+        detection_lockstep_active_ = false;
+      }
+    }
+  }
+
+  sensor_msgs::CameraInfo cameraInfo() const {
+    const vpCameraParameters& k = camera_.model().intrinsics();
+    sensor_msgs::CameraInfo c;
+    c.width = scenario_.camera.width;
+    c.height = scenario_.camera.height;
+    c.distortion_model = "plumb_bob";
+    c.D.assign(5, 0.0);
+    c.K = {k.get_px(), 0, k.get_u0(), 0, k.get_py(), k.get_v0(), 0, 0, 1};
+    c.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    c.P = {k.get_px(), 0, k.get_u0(), 0, 0, k.get_py(), k.get_v0(), 0, 0, 0, 1, 0};
+    return c;
+  }
+
+  void publishTelemetry(double t) {
+    const ros::Time now = stamp(t);
+    const VehicleState& v = sim_.vehicle();
+    const Eigen::Quaterniond q = v.orientation();
+    if (imu_gate_.due(t)) {
+      sensor_msgs::Imu imu;
+      imu.header.stamp = now;
+      imu.header.frame_id = "base_link";
+      imu.orientation = toQuaternion(q);
+      imu.angular_velocity = toVector(v.angular_velocity);
+      const Eigen::Vector3d specific_force =
+          q.conjugate() * (v.thrust_accel + Eigen::Vector3d(0, 0, kGravity));
+      imu.linear_acceleration = toVector(specific_force);
+      for (int i : {0, 4, 8}) {
+        imu.orientation_covariance[i] = 1e-6;
+        imu.angular_velocity_covariance[i] = 1e-6;
+        imu.linear_acceleration_covariance[i] = 1e-4;
+      }
+      imu_pub_.publish(imu);
+    }
+    if (telemetry_gate_.due(t)) {
+      geometry_msgs::PoseStamped pose;
+      pose.header.stamp = now;
+      pose.header.frame_id = "map";
+      pose.pose.position = toPoint(sim_.estimator().position());
+      pose.pose.orientation = toQuaternion(q);
+      pose_pub_.publish(pose);
+      geometry_msgs::TwistStamped vel;
+      vel.header = pose.header;
+      vel.twist.linear = toVector(sim_.estimator().velocity());
+      vel.twist.angular = toVector(q * v.angular_velocity);
+      velocity_pub_.publish(vel);
+      const PadState& pad = sim_.pad();
+      tf_.sendTransform(
+          {transform(now, "map", "base_link", sim_.estimator().position(), q),
+           transform(now, "world", "base_link_gt", v.position, q),
+           transform(now, "world", "pad_gt", pad.position,
+                     Eigen::Quaterniond(Eigen::AngleAxisd(pad.yaw, Eigen::Vector3d::UnitZ())))});
+      ++telemetry_count_;
+      if (state_changed_ || telemetry_count_ % 3 == 0) publishState(now);  // 10 Hz + on change
+    }
+    if (marker_gate_.due(t)) publishMarkers(now);
+  }
+
+  void publishState(const ros::Time& now) {
+    state_changed_ = false;
+    mavros_msgs::State s;
+    s.header.stamp = now;
+    s.connected = true;
+    s.armed = sim_.autopilot().armed();
+    s.guided = sim_.autopilot().mode() == "OFFBOARD";
+    s.manual_input = false;
+    s.mode = sim_.autopilot().mode();
+    s.system_status = s.armed ? 4 : 3;  // MAV_STATE_ACTIVE / MAV_STATE_STANDBY
+    state_pub_.publish(s);
+    mavros_msgs::ExtendedState e;
+    e.header.stamp = now;
+    e.vtol_state = mavros_msgs::ExtendedState::VTOL_STATE_MC;
+    e.landed_state = sim_.landed() ? mavros_msgs::ExtendedState::LANDED_STATE_ON_GROUND
+                                   : mavros_msgs::ExtendedState::LANDED_STATE_IN_AIR;
+    extended_pub_.publish(e);
+  }
+
+  void publishStaticTransforms() {
+    const ros::Time t0 = stamp(0.0);
+    const Eigen::Quaterniond id = Eigen::Quaterniond::Identity();
+    static_tf_.sendTransform(
+        {transform(t0, "world", "uwb", Eigen::Vector3d::Zero(), id),
+         transform(t0, "world", "map", scenario_.vehicle.start, id),
+         transform(t0, "base_link", "camera_link", camera_.model().baseToCameraLink()),
+         transform(t0, "camera_link", "camera_optical_frame", CameraModel::cameraLinkToOptical()),
+         // REP 117 ranger frame: x along the beam, here body -z.
+         transform(t0, "base_link", "rangefinder", Eigen::Vector3d::Zero(),
+                   Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY())))});
+  }
+
+  void publishMarkers(const ros::Time& now) {
+    const VehicleState& v = sim_.vehicle();
+    trajectory_.push_back(toPoint(v.position));
+    if (trajectory_.size() > 2000) trajectory_.pop_front();
+    visualization_msgs::MarkerArray a;
+    auto marker = [&](int id, int type, const std::string& ns) {
+      visualization_msgs::Marker m;
+      m.header.stamp = now;
+      m.header.frame_id = "world";
+      m.ns = ns;
+      m.id = id;
+      m.type = type;
+      m.action = visualization_msgs::Marker::ADD;
+      m.pose.orientation.w = 1.0;
+      m.color.a = 1.0;
+      return m;
+    };
+    const PadState& pad = sim_.pad();
+    auto p = marker(0, visualization_msgs::Marker::CUBE, "pad");
+    p.pose.position = toPoint(pad.position - Eigen::Vector3d(0, 0, 0.01));
+    p.pose.orientation =
+        toQuaternion(Eigen::Quaterniond(Eigen::AngleAxisd(pad.yaw, Eigen::Vector3d::UnitZ())));
+    p.scale.x = p.scale.y = scenario_.platform.size;
+    p.scale.z = 0.02;
+    p.color.r = p.color.g = p.color.b = 0.9;
+    a.markers.push_back(p);
+    auto anchors = marker(1, visualization_msgs::Marker::SPHERE_LIST, "anchors");
+    anchors.scale.x = anchors.scale.y = anchors.scale.z = 0.3;
+    anchors.color.r = 1.0;
+    anchors.color.g = 0.5;
+    for (const Eigen::Vector3d& an : scenario_.uwb.anchors) anchors.points.push_back(toPoint(an));
+    a.markers.push_back(anchors);
+    auto body = marker(2, visualization_msgs::Marker::CUBE, "vehicle");
+    body.pose.position = toPoint(v.position);
+    body.pose.orientation = toQuaternion(v.orientation());
+    body.scale.x = body.scale.y = 0.5;
+    body.scale.z = 0.1;
+    body.color.b = 1.0;
+    a.markers.push_back(body);
+    auto trail = marker(3, visualization_msgs::Marker::LINE_STRIP, "trajectory");
+    trail.scale.x = 0.03;
+    trail.color.g = 1.0;
+    trail.points.assign(trajectory_.begin(), trajectory_.end());
+    a.markers.push_back(trail);
+    marker_pub_.publish(a);
+  }
+
+  void publishResult() {
+    const LandingOutcome& o = sim_.outcome();
+    landing_msgs::LandingResult r;
+    r.header.stamp = stamp(o.end_time);
+    r.header.frame_id = "pad_gt";
+    r.success = o.success;
+    r.reason = o.reason;
+    r.error_x = o.error_x;
+    r.error_y = o.error_y;
+    r.touchdown_speed = o.touchdown_speed;
+    r.flight_time = o.flight_time;
+    result_pub_.publish(r);
+    ROS_INFO("landing result: %s (%s), error (%.3f, %.3f) m, touchdown %.2f m/s, flight %.1f s",
+             o.success ? "success" : "failure", o.reason.c_str(), o.error_x, o.error_y,
+             o.touchdown_speed, o.flight_time);
+  }
+
+  // Keeps the clock (and state) going for linger_s of wall time so that the
+  // latched result reaches everyone, then shuts down if asked to.
+  void linger() {
+    const ros::WallTime start = ros::WallTime::now();
+    const double t0 = sim_.time();
+    ros::WallRate rate(100.0);
+    while (ros::ok()) {
+      const double elapsed = (ros::WallTime::now() - start).toSec();
+      if (exit_on_result_ && elapsed >= linger_s_) break;
+      publishClock(t0 + elapsed);
+      if (static_cast<int>(elapsed * 100) % 10 == 0) publishState(stamp(t0 + elapsed));
+      ros::getGlobalCallbackQueue()->callAvailable();
+      rate.sleep();
+    }
+    ros::shutdown();
+  }
+
+  ros::NodeHandle nh_;
+  Scenario scenario_;
+  double physics_rate_hz_;
+  Simulation sim_;
+  CameraSensor camera_;
+  image_transport::ImageTransport it_;
+  double real_time_factor_ = 0.0;
+  bool lockstep_ = true;
+  double lockstep_timeout_s_ = 0.5;
+  double control_rate_hz_ = 30.0;
+  bool exit_on_result_ = true;
+  double linger_s_ = 2.0;
+  double wait_for_stack_s_ = 30.0;
+  double clock_start_s_ = 100.0;
+  RateGate imu_gate_{100.0}, telemetry_gate_{30.0}, marker_gate_{5.0};
+  ros::Publisher clock_pub_, state_pub_, extended_pub_, imu_pub_, pose_pub_, velocity_pub_,
+      range_pub_, uwb_pub_, pad_uwb_pub_, marker_pub_, result_pub_;
+  image_transport::CameraPublisher camera_pub_;
+  ros::Subscriber setpoint_sub_, detections_sub_;
+  ros::ServiceServer arming_srv_, mode_srv_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  ros::Time last_setpoint_stamp_, last_detection_stamp_;
+  bool control_lockstep_active_ = false;  // a setpoint has arrived since the last timeout
+  bool detection_lockstep_active_ = true;
+  double next_control_tick_ = 0.0;
+  bool state_changed_ = true;
+  long telemetry_count_ = 0;
+  std::deque<geometry_msgs::Point> trajectory_;
+};
+
+}  // namespace
+}  // namespace landing_sim
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "landing_sim");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  std::string path;
+  if (!pnh.getParam("scenario", path)) {
+    ROS_FATAL("~scenario (path of a scenario YAML file) is required");
+    return 1;
+  }
+  try {
+    landing_sim::Scenario scenario = landing_sim::loadScenario(path);
+    int seed = -1;
+    pnh.param("seed", seed, -1);
+    if (seed >= 0) scenario.seed = static_cast<std::uint64_t>(seed);
+    ROS_INFO("landing_sim: scenario %s, seed %llu", path.c_str(),
+             static_cast<unsigned long long>(scenario.seed));
+    landing_sim::SimNode node(nh, pnh, scenario);
+    return node.run();
+  } catch (const std::exception& e) {
+    ROS_FATAL("landing_sim: %s", e.what());
+    return 1;
+  }
+}
