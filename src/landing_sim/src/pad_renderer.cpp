@@ -75,15 +75,20 @@ class MipTexture {
     const float lod = log2_footprint + log2_texels_per_m_;
     const double col = (x - x0_) * texels_per_m_;
     const double row = (y0_ - y) * texels_per_m_;
-    if (lod <= 0.f) return bilinear<kWrap>(levels_[0], col - 0.5, row - 0.5);
+    if (lod <= 0.25f) return bilinear<kWrap>(levels_[0], col - 0.5, row - 0.5);
     const int top = static_cast<int>(levels_.size()) - 1;
     if (lod >= static_cast<float>(top)) return mean_;
     const int l = static_cast<int>(lod);
-    const float f = lod - static_cast<float>(l);
+    // Blend the two levels only across the middle half of each octave and take the
+    // nearer level alone elsewhere ("brilinear"): half the texel fetches, and the
+    // filter stays symmetric, so edges do not move.
+    const float f = (lod - static_cast<float>(l) - 0.25f) * 2.f;
     const double scale = 1.0 / static_cast<double>(1 << l);
-    const float a = bilinear<kWrap>(levels_[l], col * scale - 0.5, row * scale - 0.5);
+    if (f <= 0.f) return bilinear<kWrap>(levels_[l], col * scale - 0.5, row * scale - 0.5);
     const float b =
         bilinear<kWrap>(levels_[l + 1], col * scale * 0.5 - 0.5, row * scale * 0.5 - 0.5);
+    if (f >= 1.f) return b;
+    const float a = bilinear<kWrap>(levels_[l], col * scale - 0.5, row * scale - 0.5);
     return a + f * (b - a);
   }
 
