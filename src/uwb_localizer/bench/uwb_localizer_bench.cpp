@@ -17,6 +17,7 @@ using uwb_localizer::Fix;
 using uwb_localizer::Localizer;
 using uwb_localizer::LocalizerOptions;
 using uwb_localizer::RangeMeasurement;
+using uwb_localizer::SidePrior;
 using uwb_localizer::SolverMethod;
 
 constexpr int kFixes = 10000;
@@ -24,6 +25,7 @@ constexpr double kSigma = 0.10;             // m
 constexpr double kNlosBias = 1.5;           // m
 constexpr double kNlosShare = 0.10;         // of fixes with one biased range
 constexpr double kRangefinderSigma = 0.05;  // m
+constexpr double kRateHz = 10.0;            // of the tracked trajectory
 constexpr unsigned kSeed = 20171;
 
 struct Trial {
@@ -34,57 +36,64 @@ struct Trial {
   double rangefinder_height = 0.0;  // m, true height + rangefinder noise
 };
 
-std::vector<Trial> makeTrials() {
+// Positions either independent and uniform over the flight volume of a landing (over the pad
+// area, 0.3-5 m up), or consecutive 10 Hz samples of a trajectory sweeping the same volume.
+std::vector<Trial> makeTrials(bool trajectory) {
   const std::vector<Eigen::Vector3d> anchors = {{-10, -10, 0.2}, {10, -10, 2.5}, {10, 10, 0.2},
                                                 {-10, 10, 2.5},  {0, -12, 1.5},  {0, 12, 1.0}};
   std::mt19937_64 rng(kSeed);
-  // The flight volume of a landing: over the pad area, from near the ground to 5 m.
   std::uniform_real_distribution<double> xy(-8.0, 8.0), z(0.3, 5.0), unit(0.0, 1.0);
-  std::normal_distribution<double> noise(0.0, kSigma);
+  std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_int_distribution<size_t> pick(0, anchors.size() - 1);
   std::vector<Trial> trials(kFixes);
-  for (auto& t : trials) {
-    t.truth = Eigen::Vector3d(xy(rng), xy(rng), z(rng));
+  for (int k = 0; k < kFixes; ++k) {
+    Trial& t = trials[k];
+    const double time = k / kRateHz;
+    t.truth = trajectory
+                  ? Eigen::Vector3d(8.0 * std::sin(0.011 * time), 8.0 * std::sin(0.017 * time),
+                                    2.65 + 2.35 * std::sin(0.029 * time))
+                  : Eigen::Vector3d(xy(rng), xy(rng), z(rng));
     for (const auto& a : anchors) {
       RangeMeasurement m;
       m.anchor = a;
       m.sigma = kSigma;
-      m.range = (t.truth - a).norm() + noise(rng);
+      m.range = (t.truth - a).norm() + kSigma * normal(rng);
       t.clean.push_back(m);
     }
     t.nlos = t.clean;
     if (unit(rng) < kNlosShare) t.nlos[pick(rng)].range += kNlosBias;
     t.crlb_trace = uwb_localizer::cramerRaoBound(t.clean, t.truth).trace();
-    t.rangefinder_height = t.truth.z() + kRangefinderSigma * noise(rng) / kSigma;
+    t.rangefinder_height = t.truth.z() + kRangefinderSigma * normal(rng);
   }
   return trials;
 }
 
+// What the solver gets to choose between mirror minima (see LocalizerOptions).
+enum class Prior { kNone, kRangefinder, kLastFix };
+
 struct Result {
-  double rmse = 0.0;
-  double p95 = 0.0;
+  double rmse_over_crlb = 0.0;  // sqrt(sum |e|^2 / sum trace(CRLB))
+  double p95 = 0.0;             // m
   double us_per_fix = 0.0;
   int failures = 0;
 };
 
-// `height_prior`: give the solver the rangefinder height to choose between mirror minima.
 Result run(const Localizer& localizer, const std::vector<Trial>& trials, bool nlos,
-           bool height_prior = false) {
+           Prior prior_kind) {
   std::vector<Fix> fixes(trials.size());
-  std::vector<uwb_localizer::SidePrior> priors(trials.size());
-  if (height_prior) {
-    for (size_t i = 0; i < trials.size(); ++i) priors[i].height = trials[i].rangefinder_height;
-  }
+  SidePrior prior;
   const auto start = std::chrono::steady_clock::now();
   for (size_t i = 0; i < trials.size(); ++i) {
-    fixes[i] = localizer.solve(nlos ? trials[i].nlos : trials[i].clean, priors[i]);
+    if (prior_kind == Prior::kRangefinder) prior.height = trials[i].rangefinder_height;
+    fixes[i] = localizer.solve(nlos ? trials[i].nlos : trials[i].clean, prior);
+    if (prior_kind == Prior::kLastFix && fixes[i].ok()) prior.last_position = fixes[i].position;
   }
   const auto stop = std::chrono::steady_clock::now();
   Result r;
   r.us_per_fix = std::chrono::duration<double, std::micro>(stop - start).count() /
                  static_cast<double>(trials.size());
   std::vector<double> errors;
-  double sum_sq = 0.0;
+  double sum_sq = 0.0, crlb_sum = 0.0;
   for (size_t i = 0; i < trials.size(); ++i) {
     if (!fixes[i].ok()) {
       ++r.failures;
@@ -93,9 +102,10 @@ Result run(const Localizer& localizer, const std::vector<Trial>& trials, bool nl
     const double e = (fixes[i].position - trials[i].truth).norm();
     errors.push_back(e);
     sum_sq += e * e;
+    crlb_sum += trials[i].crlb_trace;
   }
   if (errors.empty()) return r;
-  r.rmse = std::sqrt(sum_sq / static_cast<double>(errors.size()));
+  r.rmse_over_crlb = std::sqrt(sum_sq / crlb_sum);
   std::sort(errors.begin(), errors.end());
   r.p95 = errors[static_cast<size_t>(0.95 * static_cast<double>(errors.size() - 1))];
   return r;
@@ -108,50 +118,64 @@ Localizer makeLocalizer(SolverMethod method, bool reject) {
   return Localizer(options);
 }
 
+void printCase(const char* name, const Result& ml_clean, const Result& ml_nlos,
+               const Result& paper_clean, const Result& paper_nlos) {
+  std::printf("%s_ml_rmse_over_crlb: %.4f ratio (baseline paper_wls: %.4f ratio; target <= 1.05)\n",
+              name, ml_clean.rmse_over_crlb, paper_clean.rmse_over_crlb);
+  std::printf("%s_ml_p95_clean: %.4f m (baseline paper_wls: %.4f m)\n", name, ml_clean.p95,
+              paper_clean.p95);
+  std::printf("%s_ml_p95_nlos: %.4f m (baseline paper_wls: %.4f m)\n", name, ml_nlos.p95,
+              paper_nlos.p95);
+  std::printf(
+      "%s_ml_p95_nlos_over_clean: %.4f ratio (baseline paper_wls: %.4f ratio; target <= 1.3)\n",
+      name, ml_nlos.p95 / ml_clean.p95, paper_nlos.p95 / paper_clean.p95);
+  std::printf("%s_ml_failed_fixes: %d count (baseline paper_wls: %d count)\n", name,
+              ml_clean.failures + ml_nlos.failures, paper_clean.failures + paper_nlos.failures);
+}
+
 }  // namespace
 
 int main() {
-  const std::vector<Trial> trials = makeTrials();
-  double crlb_sum = 0.0;
-  for (const auto& t : trials) crlb_sum += t.crlb_trace;
-  const double crlb_rms = std::sqrt(crlb_sum / static_cast<double>(trials.size()));
-
-  // Baseline: the paper's solver as published (no outlier handling).
+  // Baseline: the paper's solver as published (no outlier handling, no prior needed).
   const Localizer paper = makeLocalizer(SolverMethod::kPaperWls, false);
-  // This package's default: ML refinement with residual test + leave-one-out consensus.
+  // This package's default: ML refinement, residual test + leave-one-out consensus.
   const Localizer ml = makeLocalizer(SolverMethod::kMaximumLikelihood, true);
   const Localizer ml_plain = makeLocalizer(SolverMethod::kMaximumLikelihood, false);
 
-  const Result paper_clean = run(paper, trials, false), paper_nlos = run(paper, trials, true);
-  const Result ml_clean = run(ml, trials, false), ml_nlos = run(ml, trials, true);
-  const Result plain_clean = run(ml_plain, trials, false), plain_nlos = run(ml_plain, trials, true);
-  const Result prior_clean = run(ml, trials, false, true), prior_nlos = run(ml, trials, true, true);
+  std::printf("fixes: %d count per case (paper scenario anchors, sigma %.2f m, seed %u)\n", kFixes,
+              kSigma, kSeed);
+  const std::vector<Trial> independent = makeTrials(false);
+  double crlb_sum = 0.0;
+  for (const auto& t : independent) crlb_sum += t.crlb_trace;
+  std::printf("independent_sqrt_trace_crlb_rms: %.4f m\n",
+              std::sqrt(crlb_sum / static_cast<double>(independent.size())));
 
-  std::printf("fixes: %d count (anchors: paper scenario, sigma %.2f m, seed %u)\n", kFixes, kSigma,
-              kSeed);
-  std::printf("sqrt_trace_crlb_rms: %.4f m\n", crlb_rms);
-  std::printf("ml_rmse_over_crlb: %.4f ratio (baseline paper_wls: %.4f ratio; target <= 1.05)\n",
-              ml_clean.rmse / crlb_rms, paper_clean.rmse / crlb_rms);
-  std::printf("ml_no_rejection_rmse_over_crlb: %.4f ratio (baseline paper_wls: %.4f ratio)\n",
-              plain_clean.rmse / crlb_rms, paper_clean.rmse / crlb_rms);
+  // Independent fixes, no prior at all: each fix must choose its mirror side alone.
+  const Result paper_clean = run(paper, independent, false, Prior::kNone);
+  const Result paper_nlos = run(paper, independent, true, Prior::kNone);
+  const Result ml_clean = run(ml, independent, false, Prior::kNone);
+  const Result ml_nlos = run(ml, independent, true, Prior::kNone);
+  printCase("independent_no_prior", ml_clean, ml_nlos, paper_clean, paper_nlos);
+  const Result plain_nlos = run(ml_plain, independent, true, Prior::kNone);
   std::printf(
-      "ml_height_prior_rmse_over_crlb: %.4f ratio (baseline paper_wls: %.4f ratio; rangefinder "
-      "sigma %.2f m picks the mirror side)\n",
-      prior_clean.rmse / crlb_rms, paper_clean.rmse / crlb_rms, kRangefinderSigma);
-  std::printf("ml_height_prior_p95_nlos_over_clean: %.4f ratio (baseline paper_wls: %.4f ratio)\n",
-              prior_nlos.p95 / prior_clean.p95, paper_nlos.p95 / paper_clean.p95);
-  std::printf("ml_rmse: %.4f m (baseline paper_wls: %.4f m)\n", ml_clean.rmse, paper_clean.rmse);
-  std::printf("ml_p95_clean: %.4f m (baseline paper_wls: %.4f m)\n", ml_clean.p95, paper_clean.p95);
-  std::printf("ml_p95_nlos: %.4f m (baseline paper_wls: %.4f m; ml without rejection: %.4f m)\n",
-              ml_nlos.p95, paper_nlos.p95, plain_nlos.p95);
-  std::printf(
-      "ml_p95_nlos_over_clean: %.4f ratio (baseline paper_wls: %.4f ratio; target <= 1.3)\n",
-      ml_nlos.p95 / ml_clean.p95, paper_nlos.p95 / paper_clean.p95);
+      "independent_no_prior_ml_without_rejection_p95_nlos: %.4f m (baseline paper_wls: "
+      "%.4f m)\n",
+      plain_nlos.p95, paper_nlos.p95);
+
+  // Independent fixes with a rangefinder height as side prior.
+  printCase("independent_rangefinder", run(ml, independent, false, Prior::kRangefinder),
+            run(ml, independent, true, Prior::kRangefinder), paper_clean, paper_nlos);
+
+  // A 10 Hz trajectory through the same volume, each fix's side prior the previous fix (what
+  // the node does without a rangefinder).
+  const std::vector<Trial> tracked = makeTrials(true);
+  printCase("trajectory_last_fix", run(ml, tracked, false, Prior::kLastFix),
+            run(ml, tracked, true, Prior::kLastFix), run(paper, tracked, false, Prior::kNone),
+            run(paper, tracked, true, Prior::kNone));
+
   std::printf("ml_solve_time_clean: %.3f us/fix (baseline paper_wls: %.3f us/fix; target < 20)\n",
               ml_clean.us_per_fix, paper_clean.us_per_fix);
-  std::printf("ml_solve_time_nlos: %.3f us/fix (baseline paper_wls: %.3f us/fix)\n",
+  std::printf("ml_solve_time_nlos: %.3f us/fix (baseline paper_wls: %.3f us/fix; target < 20)\n",
               ml_nlos.us_per_fix, paper_nlos.us_per_fix);
-  std::printf("ml_failed_fixes: %d count (clean), %d count (nlos) (baseline paper_wls: %d, %d)\n",
-              ml_clean.failures, ml_nlos.failures, paper_clean.failures, paper_nlos.failures);
   return 0;
 }

@@ -6,17 +6,25 @@
 
 namespace uwb_localizer {
 
+namespace {
+
+// Adds u u^T / sigma^2 of one range, u the unit vector from the anchor to the position.
+void addRangeInformation(const Eigen::Vector3d& position, const Eigen::Vector3d& anchor,
+                         double sigma, Eigen::Matrix3d* information) {
+  const Eigen::Vector3d d = position - anchor;
+  const double norm = d.norm();
+  // At an anchor the direction is undefined and the range carries no direction information.
+  if (!(norm > 1e-9)) return;
+  const Eigen::Vector3d u = d / norm;
+  information->noalias() += u * u.transpose() / (sigma * sigma);
+}
+
+}  // namespace
+
 Eigen::Matrix3d fisherInformation(const std::vector<RangeMeasurement>& measurements,
                                   const Eigen::Vector3d& position) {
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
-  for (const auto& m : measurements) {
-    const Eigen::Vector3d d = position - m.anchor;
-    const double norm = d.norm();
-    // At an anchor the direction is undefined and the range carries no direction information.
-    if (!(norm > 1e-9)) continue;
-    const Eigen::Vector3d u = d / norm;
-    information += u * u.transpose() / (m.sigma * m.sigma);
-  }
+  for (const auto& m : measurements) addRangeInformation(position, m.anchor, m.sigma, &information);
   return information;
 }
 
@@ -34,12 +42,9 @@ Eigen::Matrix3d cramerRaoBound(const std::vector<RangeMeasurement>& measurements
 
 DilutionOfPrecision dilutionOfPrecision(const std::vector<Eigen::Vector3d>& anchors,
                                         const Eigen::Vector3d& position, double max_variance) {
-  std::vector<RangeMeasurement> unit(anchors.size());
-  for (size_t i = 0; i < anchors.size(); ++i) {
-    unit[i].anchor = anchors[i];
-    unit[i].sigma = 1.0;
-  }
-  const Eigen::Matrix3d c = cramerRaoBound(unit, position, max_variance);
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  for (const auto& a : anchors) addRangeInformation(position, a, 1.0, &information);
+  const Eigen::Matrix3d c = boundedInverse(information, max_variance);
   DilutionOfPrecision dop;
   dop.hdop = std::sqrt(c(0, 0) + c(1, 1));
   dop.vdop = std::sqrt(c(2, 2));

@@ -143,7 +143,6 @@ Fix Localizer::solveSubset(const std::vector<RangeMeasurement>& all, const std::
   fix.layout = geometry.layout;
 
   Eigen::Vector3d start;
-  bool have_linear_covariance = false;
   if (geometry.layout == AnchorLayout::kVolume) {
     const LinearSolution linear = solvePaperWls(measurements, geometry);
     if (!linear.valid) {
@@ -151,8 +150,7 @@ Fix Localizer::solveSubset(const std::vector<RangeMeasurement>& all, const std::
       return fix;
     }
     start = linear.position;
-    fix.covariance = linear.covariance;
-    have_linear_covariance = true;
+    fix.covariance = linear.covariance;  // kept by describe() for paper_wls
   } else if (geometry.layout == AnchorLayout::kCoplanar) {
     const PlanarSolution planar = solvePlanarWls(measurements, geometry);
     if (!planar.valid) {
@@ -182,26 +180,33 @@ Fix Localizer::solveSubset(const std::vector<RangeMeasurement>& all, const std::
     fix.position = ml.position;
     fix.iterations = ml.iterations;
   }
-  // The ML fix is efficient, so its covariance is the inverse Fisher information at the fix;
-  // the paper's estimator keeps its own first-order covariance where it has one.
-  if (options_.method == SolverMethod::kMaximumLikelihood || !have_linear_covariance) {
-    fix.covariance = cramerRaoBound(measurements, fix.position, options_.max_variance);
-  }
-
-  double sum_sq = 0.0;
-  for (const auto& m : measurements) {
-    const double e = (fix.position - m.anchor).norm() - m.range;
-    sum_sq += e * e;
-  }
-  fix.residual_rms = std::sqrt(sum_sq / static_cast<double>(measurements.size()));
   fix.chi2 = rangeChi2(measurements, fix.position);
   fix.dof = static_cast<int>(measurements.size()) - 3;
   fix.consistency_tested = fix.dof > 0;
-  fix.dop = dilutionOfPrecision(anchors, fix.position, options_.max_variance);
-  fix.status = fix.position.allFinite() && fix.covariance.allFinite()
-                   ? FixStatus::kOk
-                   : FixStatus::kNumericalFailure;
+  fix.status = fix.position.allFinite() ? FixStatus::kOk : FixStatus::kNumericalFailure;
   return fix;
+}
+
+void Localizer::describe(const std::vector<RangeMeasurement>& all, Fix* fix) const {
+  std::vector<RangeMeasurement> measurements;
+  std::vector<Eigen::Vector3d> anchors;
+  for (int i : fix->used) {
+    measurements.push_back(all[i]);
+    anchors.push_back(all[i].anchor);
+  }
+  // The ML fix is efficient, so its covariance is the inverse Fisher information at the fix;
+  // the paper's estimator keeps its own first-order covariance where it has one.
+  if (options_.method == SolverMethod::kMaximumLikelihood || fix->layout != AnchorLayout::kVolume) {
+    fix->covariance = cramerRaoBound(measurements, fix->position, options_.max_variance);
+  }
+  double sum_sq = 0.0;
+  for (const auto& m : measurements) {
+    const double e = (fix->position - m.anchor).norm() - m.range;
+    sum_sq += e * e;
+  }
+  fix->residual_rms = std::sqrt(sum_sq / static_cast<double>(measurements.size()));
+  fix->dop = dilutionOfPrecision(anchors, fix->position, options_.max_variance);
+  if (!fix->covariance.allFinite()) fix->status = FixStatus::kNumericalFailure;
 }
 
 Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
@@ -209,7 +214,10 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
   std::vector<int> subset(measurements.size());
   for (size_t i = 0; i < subset.size(); ++i) subset[i] = static_cast<int>(i);
   Fix fix = solveSubset(measurements, subset, prior);
-  if (!options_.reject_outliers) return fix;
+  if (!options_.reject_outliers) {
+    if (fix.ok()) describe(measurements, &fix);
+    return fix;
+  }
 
   const auto fails_test = [this](const Fix& f) {
     return f.consistency_tested && f.chi2 > chi2Threshold(f.dof, options_.outlier_threshold_sigma);
@@ -237,6 +245,7 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
     subset = fix.used;
   }
   fix.rejected = rejected;
+  if (fix.ok()) describe(measurements, &fix);
   if (fix.ok() && fails_test(fix)) fix.status = FixStatus::kInconsistent;
   return fix;
 }

@@ -98,9 +98,12 @@ class Localizer {
             const SidePrior& prior = SidePrior()) const;
 
  private:
-  // One solve on a subset (no rejection); fills position/covariance/status/chi2.
+  // One solve on a subset (no rejection): position, status, chi2 (and the linear covariance
+  // for paper_wls).
   Fix solveSubset(const std::vector<RangeMeasurement>& all, const std::vector<int>& subset,
                   const SidePrior& prior) const;
+  // Covariance, residual RMS and DOP of a chosen fix.
+  void describe(const std::vector<RangeMeasurement>& all, Fix* fix) const;
   // ML from `start` and, for nearly coplanar anchors, from its mirror; picks a minimum.
   MlSolution refine(const std::vector<RangeMeasurement>& measurements,
                     const AnchorGeometry& geometry, const Eigen::Vector3d& start,

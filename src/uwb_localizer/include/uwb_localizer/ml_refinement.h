@@ -11,7 +11,10 @@ namespace uwb_localizer {
 
 struct MlOptions {
   int max_iterations = 20;
-  double step_tolerance = 1e-6;  // m: stop when an accepted step is shorter
+  double step_tolerance = 1e-5;  // m: stop when an accepted step is shorter
+  // Stop when an accepted step lowers chi2 by less than this share of it (near the minimum
+  // Gauss-Newton converges quadratically, so this costs no accuracy at range noise scale).
+  double cost_tolerance = 1e-10;
 };
 
 struct MlSolution {

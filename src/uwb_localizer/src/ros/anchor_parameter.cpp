@@ -18,13 +18,32 @@ bool toDouble(XmlRpc::XmlRpcValue& v, double* out) {
   return std::isfinite(*out);
 }
 
+const char* typeName(const XmlRpc::XmlRpcValue& v) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return "a bool";
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return "an int";
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return "a double";
+    case XmlRpc::XmlRpcValue::TypeString:
+      return "a string";
+    case XmlRpc::XmlRpcValue::TypeArray:
+      return "a list";
+    case XmlRpc::XmlRpcValue::TypeStruct:
+      return "a map";
+    default:
+      return "another type";
+  }
+}
+
 }  // namespace
 
 bool parseAnchors(XmlRpc::XmlRpcValue& value, std::vector<NamedAnchor>* anchors,
                   std::string* error) {
   anchors->clear();
   if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-    *error = "must be a map {ID: [x, y, z], ...}";
+    *error = std::string("must be a map {ID: [x, y, z], ...}, got ") + typeName(value);
     return false;
   }
   for (auto it = value.begin(); it != value.end(); ++it) {
@@ -35,7 +54,9 @@ bool parseAnchors(XmlRpc::XmlRpcValue& value, std::vector<NamedAnchor>* anchors,
     for (int k = 0; ok && k < 3; ++k) ok = toDouble(xyz[k], &anchor.position[k]);
     if (!ok) {
       std::ostringstream s;
-      s << "entry '" << anchor.id << "' must be a list of 3 finite numbers [x, y, z] (m)";
+      s << "entry '" << anchor.id << "' must be a list of 3 finite numbers [x, y, z] (m), got "
+        << typeName(xyz);
+      if (xyz.getType() == XmlRpc::XmlRpcValue::TypeArray) s << " of " << xyz.size();
       *error = s.str();
       return false;
     }
