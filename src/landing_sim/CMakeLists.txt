@@ -34,8 +34,11 @@ target_link_libraries(landing_sim_render PUBLIC ${VISP_LIBRARIES} PRIVATE ${APRI
 # Render cost per frame beside vpImageSimulator's on the same texture (make bench).
 add_executable(landing_sim_render_bench bench/render_bench.cpp)
 target_link_libraries(landing_sim_render_bench landing_sim_render)
+# Writes one rendered frame to an image file, to look at what the camera sees.
+add_executable(landing_sim_render_demo src/tools/render_demo.cpp)
+target_link_libraries(landing_sim_render_demo landing_sim_render)
 
-install(TARGETS landing_sim_render landing_sim_render_bench
+install(TARGETS landing_sim_render landing_sim_render_bench landing_sim_render_demo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

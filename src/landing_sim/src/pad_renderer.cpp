@@ -423,6 +423,9 @@ void validateBoard(const Board& board, double texture_px_per_m,
                                   " (with its white border) reaches past the pad's edge");
     for (std::size_t j = 0; j < i; ++j) {
       const BoardTag& o = board.tags[j];
+      if (o.id == t.id)
+        throw std::invalid_argument("PadRenderer: tag id " + std::to_string(t.id) +
+                                    " appears twice on the board");
       const double ho = printedSize(patterns[j], o.size) / 2.0;
       if (std::abs(t.x - o.x) < h + ho - 1e-9 && std::abs(t.y - o.y) < h + ho - 1e-9)
         throw std::invalid_argument("PadRenderer: tags " + std::to_string(o.id) + " and " +

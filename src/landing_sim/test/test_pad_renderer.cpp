@@ -338,6 +338,11 @@ TEST(PadRendererBoard, RejectsBadBoardsAndPoses) {
   b = Board{};
   b.tags.push_back({1, 0.1, 0.1, 0.0});  // overlaps tag 0
   EXPECT_THROW(PadRenderer{b}, std::invalid_argument);
+  b.pad_size = 1.0;
+  b.tags = {{3, 0.1, 0.3, 0.3}, {3, 0.1, -0.3, -0.3}};  // the same id twice
+  EXPECT_THROW(PadRenderer{b}, std::invalid_argument);
+  b.tags[1].id = 4;
+  EXPECT_NO_THROW(PadRenderer{b});
   b = Board{};
   b.tags[0].size = NAN;
   EXPECT_THROW(PadRenderer{b}, std::invalid_argument);

@@ -45,7 +45,7 @@ class PadRenderer {
   // texture_px_per_m: resolution of the generated pad texture. Throws
   // std::invalid_argument naming the problem for an unknown family, an id outside
   // the family, a non-positive size, a tag (with its white border) reaching past
-  // the pad's edge or overlapping another tag.
+  // the pad's edge, overlapping another tag or repeating its id.
   explicit PadRenderer(const Board& board, double texture_px_per_m = 1500.0);
   ~PadRenderer();
   PadRenderer(const PadRenderer&) = delete;
