@@ -62,6 +62,10 @@ last_fix_timeout: 1.0
 height_prior_timeout: 0.5      # s, max |stamp difference| to the ranges, >= 0
 height_prior_offset: 0.0       # m, z of the ground under the vehicle in frame uwb minus the sensor-to-tag height
 
+# A fixed height (m, frame uwb) used as side prior when no recent height_prior message exists,
+# e.g. the pad's tag height for the `pad` instance; .nan (or unset) = none.
+static_height_prior: .nan
+
 # Constant-velocity Kalman smoothing of the published fix (off: one raw fix per message).
 smoothing: false
 smoothing_acceleration_std: 1.0   # m/s^2, unmodelled acceleration, > 0

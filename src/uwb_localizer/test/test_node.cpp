@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <landing_msgs/UwbRangeArray.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Range.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <Eigen/Core>
@@ -201,6 +202,61 @@ TEST_F(Node, PartlyBadMessageIsSolvedFromItsGoodRanges) {
   EXPECT_NEAR(p.x, tag.x(), 1e-3);
   EXPECT_NEAR(p.y, tag.y(), 1e-3);
   EXPECT_NEAR(p.z, tag.z(), 1e-3);
+}
+
+TEST(NodeFloor, CoplanarAnchorsTakeTheSideFromTheHeightPriorTopic) {
+  ros::NodeHandle nh("/floor");
+  std::vector<geometry_msgs::PoseWithCovarianceStamped> poses;
+  ros::Subscriber sub = nh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+      "uwb/pose", 10,
+      [&](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) { poses.push_back(*m); });
+  ros::Publisher ranges = nh.advertise<landing_msgs::UwbRangeArray>("uwb/ranges", 10);
+  ros::Publisher height = nh.advertise<sensor_msgs::Range>("height_prior", 10);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+  while ((ranges.getNumSubscribers() == 0 || height.getNumSubscribers() == 0 ||
+          sub.getNumPublishers() == 0) &&
+         ros::WallTime::now() < deadline) {
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_GT(height.getNumSubscribers(), 0u);
+  const std::vector<Eigen::Vector3d> floor = {
+      {-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}, {0, -12, 0}};
+  const Eigen::Vector3d below(2, -3, -2.5);
+  const auto epochTo = [&](const ros::Time& stamp) {
+    landing_msgs::UwbRangeArray msg;
+    msg.header.stamp = stamp;
+    for (size_t i = 0; i < floor.size(); ++i) {
+      landing_msgs::UwbRange r;
+      r.anchor_id = "F" + std::to_string(i);
+      r.range = (below - floor[i]).norm();
+      msg.ranges.push_back(r);
+    }
+    return msg;
+  };
+  // No prior and assume_above_plane false: ambiguous, so no fix.
+  ranges.publish(epochTo(ros::Time::now()));
+  ros::WallDuration(0.5).sleep();
+  ros::spinOnce();
+  EXPECT_TRUE(poses.empty());
+  // A rangefinder reading of 2.5 m with offset -5 m puts the tag at z = -2.5 (below).
+  sensor_msgs::Range h;
+  h.header.stamp = ros::Time::now();
+  h.min_range = 0.1;
+  h.max_range = 10.0;
+  h.range = 2.5;
+  height.publish(h);
+  ros::WallDuration(0.1).sleep();
+  const ros::Time stamp = ros::Time::now();
+  ranges.publish(epochTo(stamp));
+  const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (poses.empty() && ros::WallTime::now() < wait) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_EQ(poses.size(), 1u);
+  EXPECT_EQ(poses[0].header.stamp, stamp);
+  EXPECT_NEAR(poses[0].pose.pose.position.z, below.z(), 1e-4);
+  EXPECT_NEAR(poses[0].pose.pose.position.x, below.x(), 1e-4);
 }
 
 // --- BadConfig: see bad_anchors.test.

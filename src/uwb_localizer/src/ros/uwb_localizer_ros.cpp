@@ -95,6 +95,9 @@ bool UwbLocalizerRos::readParameters() {
       readParam<double>(
           pnh_, "height_prior_offset", &height_prior_offset_,
           [](const double& v) { return std::isfinite(v); }, "finite m") &&
+      readParam<double>(
+          pnh_, "static_height_prior", &static_height_prior_,
+          [](const double& v) { return !std::isinf(v); }, "finite m, or NaN/unset for none") &&
       readParam(pnh_, "smoothing", &smoothing_, kAnyBool, "bool") &&
       readParam(pnh_, "smoothing_acceleration_std", &smoother_options_.acceleration_std, kPositive,
                 "> 0 m/s^2") &&
@@ -204,6 +207,8 @@ SidePrior UwbLocalizerRos::sidePrior(const ros::Time& stamp) const {
   SidePrior prior;
   if (height_prior_ && std::abs((stamp - height_prior_stamp_).toSec()) <= height_prior_timeout_) {
     prior.height = height_prior_;
+  } else if (std::isfinite(static_height_prior_)) {
+    prior.height = static_height_prior_;
   }
   if (last_fix_position_ && (stamp - last_fix_stamp_).toSec() <= last_fix_timeout_) {
     prior.last_position = last_fix_position_;

@@ -8,6 +8,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Range.h>
 
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -55,6 +56,7 @@ class UwbLocalizerRos {
   double last_fix_timeout_ = 1.0;
   double height_prior_timeout_ = 0.5;
   double height_prior_offset_ = 0.0;
+  double static_height_prior_ = std::numeric_limits<double>::quiet_NaN();
   bool smoothing_ = false;
   SmootherOptions smoother_options_;
 
