@@ -65,8 +65,12 @@ class FakeWorld {
     pad_ += Eigen::Vector3d(kPadSpeed, 0.0, 0.0) * dt;
     const bool obeying = armed_ && mode_ == "OFFBOARD" && t - last_cmd_ < 0.5;
     if (!contact_) {
-      const Eigen::Vector3d desired = obeying ? cmd_ : Eigen::Vector3d::Zero();
-      velocity_ += (desired - velocity_) * std::min(1.0, dt / kTau);
+      if (armed_) {
+        const Eigen::Vector3d desired = obeying ? cmd_ : Eigen::Vector3d::Zero();
+        velocity_ += (desired - velocity_) * std::min(1.0, dt / kTau);
+      } else if (started_at >= 0.0) {
+        velocity_.z() -= 9.81 * dt;  // motors off in the air: it drops
+      }
       position_ += velocity_ * dt;
       if (position_.z() <= pad_.z()) {
         contact_ = true;
@@ -94,7 +98,8 @@ class FakeWorld {
   }
 
   // Observations.
-  std::vector<double> cmd_times;
+  std::vector<double> cmd_times;   // receipt, s since the test started
+  std::vector<double> cmd_stamps;  // header stamps, s (the nodelet's clock)
   std::vector<double> set_mode_times, arm_times, disarm_times;
   std::vector<StatusSample> statuses;
   int out_of_limits = 0;
@@ -122,6 +127,7 @@ class FakeWorld {
   void onCmd(const geometry_msgs::TwistStamped::ConstPtr& msg) {
     const double t = now();
     cmd_times.push_back(t);
+    cmd_stamps.push_back(msg->header.stamp.toSec());
     last_cmd_ = t;
     cmd_ = Eigen::Vector3d(msg->twist.linear.x, msg->twist.linear.y, msg->twist.linear.z);
     const bool ok = cmd_.allFinite() && cmd_.head<2>().norm() <= max_h_ + 1e-6 &&
@@ -284,12 +290,15 @@ std::string scenario() {
 
 void expectCommonInvariants(const FakeWorld& world) {
   EXPECT_EQ(world.out_of_limits, 0) << "setpoints outside the limits or badly stamped";
-  // Streamed at >= 20 Hz over the whole run (the nodelet's timer runs at 30 Hz).
-  const double end = world.cmd_times.back();
-  EXPECT_GE(rateBetween(world.cmd_times, world.cmd_times.front(), end), 20.0);
-  for (double from = world.cmd_times.front(); from + 1.0 < end; from += 1.0) {
-    EXPECT_GE(rateBetween(world.cmd_times, from, from + 1.0), 20.0) << "at t = " << from;
+  // Streamed at >= 20 Hz in every second of the run (the timer runs at 30 Hz; the
+  // stamps are the nodelet's own publish times), without a gap mavros would notice.
+  const std::vector<double>& stamps = world.cmd_stamps;
+  for (double from = stamps.front(); from + 1.0 < stamps.back(); from += 1.0) {
+    EXPECT_GE(rateBetween(stamps, from, from + 1.0), 20.0) << "at t = " << from;
   }
+  double max_gap = 0.0;
+  for (size_t i = 1; i < stamps.size(); ++i) max_gap = std::max(max_gap, stamps[i] - stamps[i - 1]);
+  EXPECT_LT(max_gap, 0.1);
   // Handshake: OFFBOARD and arming only after start; OFFBOARD succeeded.
   ASSERT_FALSE(world.set_mode_times.empty());
   EXPECT_GE(world.set_mode_times.front(), world.started_at);
@@ -305,6 +314,7 @@ TEST(LandingFsmNodelet, Scenario) {
 
   if (which == "nominal") {
     run(world, 40.0, [&] { return world.state() == "DONE"; });
+    run(world, 1.0, [&] { return world.contact_; });  // disarmed just above the pad: drops
     const auto seq = world.sequence();
     EXPECT_TRUE(
         contains(seq, {"IDLE", "UWB_GUIDANCE", "TRACKING", "DESCENDING", "TOUCHDOWN", "DONE"}))
@@ -325,6 +335,7 @@ TEST(LandingFsmNodelet, Scenario) {
     run(world, 1.5, [] { return false; });
     world.camera_cut = false;
     run(world, 40.0, [&] { return world.state() == "DONE" || world.state() == "HOLD"; });
+    run(world, 1.0, [&] { return world.contact_; });
     const auto seq = world.sequence();
     EXPECT_TRUE(contains(
         seq, {"DESCENDING", "UWB_GUIDANCE", "TRACKING", "DESCENDING", "TOUCHDOWN", "DONE"}))

@@ -41,6 +41,16 @@ TEST(Pid, IntegralIsClampedAndDoesNotWindUpWhileSaturated) {
   EXPECT_DOUBLE_EQ(small.integralTerm(), 0.4);
 }
 
+TEST(Pid, IntegratesOnlyInsideTheZone) {
+  PidGains g = gains(0.0, 1.0, 0.0);
+  g.integral_zone = 0.2;
+  Pid pid(g);
+  for (int k = 0; k < 10; ++k) pid.update(0.5, 0.0, 0.1);  // approach: outside the zone
+  EXPECT_DOUBLE_EQ(pid.integralTerm(), 0.0);
+  for (int k = 0; k < 10; ++k) pid.update(0.1, 0.0, 0.1);
+  EXPECT_NEAR(pid.integralTerm(), 0.1, 1e-12);
+}
+
 TEST(Pid, RecoversAtOnceWhenTheErrorReverses) {
   // Without anti-windup 10 s of saturation would leave a 10 m/s integral that holds
   // the output at the limit long after the error changed sign.

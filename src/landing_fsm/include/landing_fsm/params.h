@@ -14,6 +14,10 @@ struct PidGains {
   double integral_limit = 0.0;  // m/s, |ki * integral| never exceeds this (anti-windup)
   double output_limit = 0.0;    // m/s, |u| limit of this axis
   double d_filter_tau = 0.0;    // s, time constant of the derivative's low-pass (0 = none)
+  // m, integrate only while |e| is inside this zone ("integral separation"): the
+  // large errors of the approach must not charge an integral that the pad-velocity
+  // feed-forward makes unnecessary and that would then bias the landing point.
+  double integral_zone = 1e9;
 };
 
 enum class ControllerType { kPid, kVispPbvs };
@@ -46,8 +50,8 @@ struct Params {
 
   // Tracking (paper eq. 20-22) and descent.
   ControllerType controller = ControllerType::kPid;
-  PidGains pid_xy{1.2, 0.1, 0.05, 0.3, 2.5, 0.1};
-  PidGains pid_z{1.0, 0.0, 0.0, 0.0, 1.0, 0.1};
+  PidGains pid_xy{1.2, 0.1, 0.05, 0.3, 2.5, 0.1, 0.05};
+  PidGains pid_z{1.0, 0.0, 0.0, 0.0, 1.0, 0.1, 0.3};
   double pbvs_gain_zero = 2.0;            // 1/s, vpAdaptiveGain at zero error
   double pbvs_gain_inf = 0.8;             // 1/s, vpAdaptiveGain at large error
   double pbvs_gain_slope = 8.0;           // gain slope at zero error

@@ -22,6 +22,7 @@ class Checker {
     nonNegative((p + "integral_limit").c_str(), g.integral_limit);
     positive((p + "output_limit").c_str(), g.output_limit);
     nonNegative((p + "d_filter_tau").c_str(), g.d_filter_tau);
+    positive((p + "integral_zone").c_str(), g.integral_zone);
   }
   void require(bool ok, const std::string& message) {
     if (!ok && error_.empty()) error_ = message;

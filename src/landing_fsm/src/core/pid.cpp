@@ -46,7 +46,8 @@ double Pid::update(double setpoint, double measurement, double dt, double feedfo
   const double candidate = integral_term_ + gains_.ki * error * dt;
   const double trial = unsaturated_without_i + candidate;
   const bool saturating = std::abs(trial) > gains_.output_limit && trial * error > 0.0;
-  if (!saturating) integral_term_ = clampAbs(candidate, gains_.integral_limit);
+  const bool in_zone = std::abs(error) <= gains_.integral_zone;
+  if (!saturating && in_zone) integral_term_ = clampAbs(candidate, gains_.integral_limit);
 
   output_ = clampAbs(unsaturated_without_i + integral_term_, gains_.output_limit);
   return output_;

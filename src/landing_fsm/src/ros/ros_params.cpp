@@ -88,9 +88,10 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
 }
 
 void applyConfig(const LandingFsmConfig& c, Params* p) {
-  p->pid_xy = {c.kp_xy,           c.ki_xy,          c.kd_xy, c.integral_limit_xy,
-               c.output_limit_xy, c.d_filter_tau_xy};
-  p->pid_z = {c.kp_z, c.ki_z, c.kd_z, c.integral_limit_z, c.output_limit_z, c.d_filter_tau_z};
+  p->pid_xy = PidGains{c.kp_xy,           c.ki_xy,           c.kd_xy,           c.integral_limit_xy,
+                       c.output_limit_xy, c.d_filter_tau_xy, c.integral_zone_xy};
+  p->pid_z = PidGains{c.kp_z,           c.ki_z,           c.kd_z,           c.integral_limit_z,
+                      c.output_limit_z, c.d_filter_tau_z, c.integral_zone_z};
   p->feedforward_gain = c.feedforward_gain;
   p->pbvs_gain_zero = c.pbvs_gain_zero;
   p->pbvs_gain_inf = c.pbvs_gain_inf;
@@ -131,12 +132,14 @@ LandingFsmConfig toConfig(const Params& p) {
   c.integral_limit_xy = p.pid_xy.integral_limit;
   c.output_limit_xy = p.pid_xy.output_limit;
   c.d_filter_tau_xy = p.pid_xy.d_filter_tau;
+  c.integral_zone_xy = p.pid_xy.integral_zone;
   c.kp_z = p.pid_z.kp;
   c.ki_z = p.pid_z.ki;
   c.kd_z = p.pid_z.kd;
   c.integral_limit_z = p.pid_z.integral_limit;
   c.output_limit_z = p.pid_z.output_limit;
   c.d_filter_tau_z = p.pid_z.d_filter_tau;
+  c.integral_zone_z = p.pid_z.integral_zone;
   c.feedforward_gain = p.feedforward_gain;
   c.pbvs_gain_zero = p.pbvs_gain_zero;
   c.pbvs_gain_inf = p.pbvs_gain_inf;
