@@ -71,17 +71,35 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
+# Rendered scenes (landing_sim's renderer, a test_depend) for the tests and the bench.
+find_package(landing_sim QUIET)
+if(landing_sim_FOUND)
+  include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS} ${APRILTAG_INCLUDE_DIRS})
+  add_library(tag_servo_scene src/tools/rendered_scene.cpp)
+  target_link_libraries(tag_servo_scene tag_servo_core ${landing_sim_LIBRARIES})
+  add_executable(tag_servo_bench src/tools/tag_servo_bench.cpp)
+  target_link_libraries(tag_servo_bench tag_servo_scene ${APRILTAG_LIBRARIES})
+endif()
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_tag_servo_filter test/test_target_filter.cpp)
   target_link_libraries(test_tag_servo_filter tag_servo_core ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_tag_servo_geometry test/test_geometry.cpp)
   target_link_libraries(test_tag_servo_geometry tag_servo_core ${GTEST_MAIN_LIBRARIES})
 
-  # Rendered-image tests need landing_sim's renderer (a test_depend).
-  find_package(landing_sim REQUIRED)
-  add_library(tag_servo_scene src/tools/rendered_scene.cpp)
-  include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS})
-  target_link_libraries(tag_servo_scene tag_servo_core ${landing_sim_LIBRARIES})
+  if(NOT landing_sim_FOUND)
+    message(FATAL_ERROR "tag_servo's tests need landing_sim's renderer (landing_sim_render)")
+  endif()
   catkin_add_gtest(test_tag_servo_detection test/test_detection.cpp)
   target_link_libraries(test_tag_servo_detection tag_servo_scene ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_tag_servo_cli test/test_cli.cpp)
+  target_link_libraries(test_tag_servo_cli tag_servo_scene ${OpenCV_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(test_tag_servo_cli PRIVATE
+    TAG_SERVO_DETECT="$<TARGET_FILE:tag_servo_detect>")
+  add_dependencies(test_tag_servo_cli tag_servo_detect)
+
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_tag_servo_nodelet test/tag_servo_nodelet.test test/test_nodelet.cpp)
+  target_link_libraries(test_tag_servo_nodelet tag_servo_scene ${catkin_LIBRARIES})
+  add_dependencies(test_tag_servo_nodelet tag_servo_node tag_servo_nodelet)
 endif()

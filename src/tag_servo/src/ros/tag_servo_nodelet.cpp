@@ -18,6 +18,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
@@ -280,11 +281,17 @@ class TagServoNodelet : public nodelet::Nodelet {
     detections_pub_.publish(out);
   }
 
+  // Throttled per distinct message, so that one recurring problem does not hide another.
   void problem(const std::string& what) {
-    NODELET_WARN_THROTTLE(kThrottle, "tag_servo: %s", what.c_str());
+    const ros::WallTime now = ros::WallTime::now();
     std::lock_guard<std::mutex> lock(mutex_);
+    auto it = warned_.find(what);
+    if (it == warned_.end() || (now - it->second).toSec() >= kThrottle) {
+      NODELET_WARN("tag_servo: %s", what.c_str());
+      warned_[what] = now;
+    }
     last_problem_ = what;
-    last_problem_wall_ = ros::WallTime::now();
+    last_problem_wall_ = now;
   }
 
   void process(const sensor_msgs::Image& msg, landing_msgs::TagDetectionArray* out) {
@@ -496,6 +503,7 @@ class TagServoNodelet : public nodelet::Nodelet {
   std::string camera_problem_;
   std::string last_problem_;
   ros::WallTime last_problem_wall_;
+  std::map<std::string, ros::WallTime> warned_;
   int results_[kResults] = {};
   std::atomic<int> images_{0}, pads_{0}, roi_hits_{0};
   vpImage<unsigned char> mono_;  // image thread only

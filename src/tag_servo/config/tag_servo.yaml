@@ -1,0 +1,44 @@
+# tag_servo nodelet / tag_servo_node private parameters (~name), with their defaults.
+# Units: m, s, rad unless the name says deg or px.
+
+# --- landing board -------------------------------------------------------------------
+board_file: ""            # YAML board (see landing_board.yaml); empty = the single tag below
+tag_family: tag36h11      # tag36h11, tag25h9, tag16h5, tagCircle21h7, tagStandard41h12 (board_file overrides)
+tag_id: 0                 # id of the single landing tag (when board_file is empty)
+tag_size: 0.38            # m, black-square edge of the single landing tag
+
+# --- detector (vpDetectorAprilTag) ---------------------------------------------------
+decimate: 2.0             # quad decimation >= 1: faster; 1 finds smaller (farther) tags
+quad_sigma: 0.0           # px, Gaussian blur before quad detection (0 = none; helps noisy images)
+threads: 1                # detector threads
+refine_edges: true        # snap quad edges to image gradients (sub-pixel corners)
+
+# --- ROI tracking ----------------------------------------------------------------------
+use_roi: true             # search the region predicted from the last detections first
+roi_margin: 0.5           # fraction of the predicted board box added on every side
+roi_margin_px: 16         # px added on every side on top of roi_margin
+roi_max_age: 0.5          # s, older detections do not predict a ROI (full frame)
+
+# --- pose and flip resolution --------------------------------------------------------
+flip_residual_ratio: 3.0  # a planar solution is plausible if residual <= ratio * best + flip_residual_px;
+flip_residual_px: 0.5     # px   ... among plausible ones the one with the pad normal closest to up wins
+max_tilt_deg: 35.0        # deg, reject poses whose pad normal is further than this from up (IMU)
+max_residual_px: 3.0      # px, reject fused poses with a larger RMS corner reprojection error
+pixel_noise_px: 0.5       # px, corner noise floor of the measurement covariance model
+
+# --- Kalman filter (paper eq. 11-19) -------------------------------------------------
+accel_noise: 0.1          # m/s^2/sqrt(Hz), white-acceleration density of the pad's relative motion
+initial_velocity_std: 1.0 # m/s, relative velocity uncertainty when the filter (re)starts
+gate_chi2: 16.27          # Mahalanobis gate on the 3-D innovation (chi-square, 3 dof, 99.9 %)
+max_rejections: 4         # consecutive gated detections that restart the filter on the newest
+history: 1.5              # s, detections captured longer ago than the newest minus this are stale
+reset_timeout: 2.0        # s without a fused detection: the estimate is dropped (publishing stops)
+
+# --- output --------------------------------------------------------------------------
+visibility_timeout: 1.0   # s, LandingTarget.visible while the last fused capture is younger
+target_rate: 50.0         # Hz, tag_servo/target timer rate, in [30, 1000]
+base_frame: base_link             # body frame the IMU attitude is for
+stabilized_frame: base_stabilized # published as base_link -> base_stabilized; target frame
+camera_frame: camera_optical_frame  # used when an image's header.frame_id is empty
+pad_frame: landing_pad    # child frame of the published camera -> pad transform
+publish_stabilized_tf: true  # publish base_link -> base_stabilized from mavros/imu/data

@@ -1,0 +1,291 @@
+// tag_servo_bench: detection speed, pose accuracy and filter benefit on rendered
+// 640x480 frames with sensor noise (landing_sim's renderer and paper camera).
+// Every figure is printed beside the baseline measured in the same run, one
+// "name: value unit" per line.
+#include <apriltag/apriltag.h>
+#include <apriltag/apriltag_pose.h>
+#include <apriltag/tag36h11.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <random>
+#include <vector>
+
+#include "rendered_scene.h"
+#include "tag_servo/frames.h"
+#include "tag_servo/pad_tracker.h"
+#include "tag_servo/target_filter.h"
+
+namespace tag_servo {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kNoise = 2.0;      // grey levels, the scenario default
+constexpr double kPadSpeed = 0.3;   // m/s
+constexpr double kFrameDt = 0.125;  // s, 8 Hz
+
+struct Frame {
+  double stamp;
+  double height;
+  vpHomogeneousMatrix pMc;
+  vpImage<unsigned char> image;
+  Eigen::Vector3d up;
+};
+
+// Per height, 24 frames at 8 Hz of a pad drifting at 0.3 m/s under a vehicle that
+// sways by a few degrees: what the camera sees while tracking.
+std::vector<Frame> trackingFrames(const RenderedScene& scene, double height, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> start(-0.15, 0.15);
+  const double x0 = start(rng) * height, y0 = start(rng) * height;
+  std::vector<Frame> frames;
+  for (int k = 0; k < 24; ++k) {
+    Frame f;
+    f.stamp = k * kFrameDt;
+    f.height = height;
+    const double roll = 4 * kDeg * std::sin(1.3 * f.stamp),
+                 pitch = 5 * kDeg * std::cos(0.9 * f.stamp);
+    f.pMc = scene.cameraInPad(
+        RenderedScene::bodyInPad(x0 - kPadSpeed * f.stamp, y0, height, roll, pitch, 0.2));
+    scene.render(f.pMc, kNoise, rng, f.image);
+    f.up = RenderedScene::upInCamera(f.pMc);
+    frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
+double horizontalError(const Frame& f, const vpHomogeneousMatrix& cMp) {
+  const Eigen::Isometry3d pTc = toEigen(f.pMc);
+  const Eigen::Vector3d d =
+      pTc.linear() * (toEigen(cMp).translation() - pTc.inverse().translation());
+  return d.head<2>().norm();
+}
+
+double normalError(const Frame& f, const vpHomogeneousMatrix& cMt) {
+  // Tag z points into the pad: its normal is -z; the true normal is up.
+  return padTilt(cMt, f.up);
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The plain library (what apriltag_ros wraps): full-frame detection and its pose.
+class PlainApriltag {
+ public:
+  explicit PlainApriltag(double decimate) {
+    family_ = tag36h11_create();
+    detector_ = apriltag_detector_create();
+    apriltag_detector_add_family(detector_, family_);
+    detector_->quad_decimate = static_cast<float>(decimate);
+    detector_->quad_sigma = 0.0f;
+    detector_->nthreads = 1;
+    detector_->refine_edges = 1;
+  }
+  ~PlainApriltag() {
+    apriltag_detector_destroy(detector_);
+    tag36h11_destroy(family_);
+  }
+  int detectAndPose(const vpImage<unsigned char>& image, const CameraModel& cam, double size) {
+    image_u8_t im{static_cast<int32_t>(image.getWidth()), static_cast<int32_t>(image.getHeight()),
+                  static_cast<int32_t>(image.getWidth()), image.bitmap};
+    zarray_t* detections = apriltag_detector_detect(detector_, &im);
+    const int n = zarray_size(detections);
+    for (int i = 0; i < n; ++i) {
+      apriltag_detection_t* det = nullptr;
+      zarray_get(detections, i, &det);
+      apriltag_detection_info_t info{det, size, cam.fx, cam.fy, cam.cx, cam.cy};
+      apriltag_pose_t pose;
+      estimate_tag_pose(&info, &pose);
+      // Debian's libapriltag does not export matd_destroy(); a matd_t is one calloc'ed
+      // block (flexible array member), which is all matd_destroy() frees.
+      std::free(pose.R);
+      std::free(pose.t);
+    }
+    apriltag_detections_destroy(detections);
+    return n;
+  }
+
+ private:
+  apriltag_family_t* family_;
+  apriltag_detector_t* detector_;
+};
+
+double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+void benchDetection() {
+  RenderedScene scene{landing_sim::Board()};
+  const CameraModel cam = scene.camera();
+  TrackerConfig roi_config;  // the node's defaults
+  TrackerConfig full_config = roi_config;
+  full_config.use_roi = false;
+  const double heights[] = {1.0, 2.0, 4.0, 6.0, 8.0};
+
+  double t_full = 0.0, t_roi = 0.0, t_plain = 0.0;
+  int frames_total = 0, plain_found = 0, full_found = 0, roi_found = 0, roi_hits = 0;
+  std::printf("# per height: %d frames each, pad drifting at 0.3 m/s, noise %.0f grey levels\n", 24,
+              kNoise);
+  for (double decimate : {2.0, 1.0}) {
+    roi_config.detector.decimate = full_config.detector.decimate = decimate;
+    t_full = t_roi = t_plain = 0.0;
+    frames_total = plain_found = full_found = roi_found = roi_hits = 0;
+    PlainApriltag plain(decimate);
+    for (double h : heights) {
+      const std::vector<Frame> frames = trackingFrames(scene, h, static_cast<unsigned>(h * 10));
+      PadTracker full(scene.board(), full_config), roi(scene.board(), roi_config);
+      std::vector<double> err, err_nograv;
+      int flips = 0, flips_nograv = 0, poses = 0;
+      for (const Frame& f : frames) {
+        auto a = std::chrono::steady_clock::now();
+        plain_found += plain.detectAndPose(f.image, cam, 0.38) > 0;
+        auto b = std::chrono::steady_clock::now();
+        const TrackResult rf = full.process(f.stamp, f.image, cam, &f.up);
+        auto c = std::chrono::steady_clock::now();
+        const TrackResult rr = roi.process(f.stamp, f.image, cam, &f.up);
+        auto d = std::chrono::steady_clock::now();
+        t_plain += seconds(a, b);
+        t_full += seconds(b, c);
+        t_roi += seconds(c, d);
+        ++frames_total;
+        full_found += rf.pad_found;
+        roi_found += rr.pad_found;
+        roi_hits += rr.roi_hit;
+        if (rr.pad_found) {
+          ++poses;
+          err.push_back(horizontalError(f, rr.pad.cMp));
+          if (normalError(f, rr.pad.tags[0].cMt) > 10 * kDeg) ++flips;
+        }
+        // Baseline: the same candidates, lowest residual, no attitude.
+        for (const auto& obs : rr.observations) {
+          if (obs.candidates.empty()) continue;
+          const int k = chooseFlip(obs.candidates, nullptr, roi_config.pose);
+          if (k < 0) continue;
+          const vpHomogeneousMatrix cMp =
+              obs.candidates[k].cMt * scene.board().tagToPad(scene.board().tags[0]).inverse();
+          err_nograv.push_back(horizontalError(f, cMp));
+          if (normalError(f, obs.candidates[k].cMt) > 10 * kDeg) ++flips_nograv;
+        }
+      }
+      if (decimate == 1.0) {
+        const double n = static_cast<double>(frames.size());
+        std::printf("accuracy_h%.0fm_detected: %.0f %%\n", h, 100.0 * poses / n);
+        std::printf(
+            "accuracy_h%.0fm_median_horizontal_error: %.2f %% of height (%.1f mm; target <= 0.5 "
+            "%%)\n",
+            h, 100.0 * median(err) / h, 1000.0 * median(err));
+        std::printf(
+            "accuracy_h%.0fm_flipped: %.1f %% of frames (baseline lowest residual without IMU: "
+            "%.1f %%, median error %.2f %% of height; target < 1 %%)\n",
+            h, 100.0 * flips / n, 100.0 * flips_nograv / n, 100.0 * median(err_nograv) / h);
+      }
+    }
+    const double n = frames_total;
+    std::printf(
+        "detect_pose_decimate%.0f_plain_libapriltag_full_frame: %.2f ms/frame (found %.0f %%)\n",
+        decimate, 1000.0 * t_plain / n, 100.0 * plain_found / n);
+    std::printf("detect_pose_decimate%.0f_tag_servo_full_frame: %.2f ms/frame (found %.0f %%)\n",
+                decimate, 1000.0 * t_full / n, 100.0 * full_found / n);
+    std::printf(
+        "detect_pose_decimate%.0f_tag_servo_roi_tracking: %.2f ms/frame (found %.0f %%, ROI hits "
+        "%.0f %%)\n",
+        decimate, 1000.0 * t_roi / n, 100.0 * roi_found / n, 100.0 * roi_hits / n);
+    std::printf("detect_pose_decimate%.0f_roi_over_plain: %.2f x (target <= 0.3 x)\n", decimate,
+                t_roi / t_plain);
+  }
+}
+
+// Paper stream: 8 Hz vision delivered 0.37 s late, pad at 0.3 m/s, the vehicle
+// following it with a swaying velocity it knows (velocity_local).
+void benchFilter() {
+  RenderedScene scene{landing_sim::Board()};
+  const CameraModel cam = scene.camera();
+  const double latency = 0.37, height = 3.0, duration = 20.0, out_dt = 0.02;
+  auto vehicleVel = [](double t) {
+    return Eigen::Vector3d(kPadSpeed + 0.25 * std::sin(2 * M_PI * t / 5.0),
+                           0.15 * std::sin(2 * M_PI * t / 7.0), 0.0);
+  };
+  auto vehiclePos = [height](double t) {  // integral of vehicleVel, starting 0.5 m behind the pad
+    return Eigen::Vector3d(
+        -0.5 + kPadSpeed * t + 0.25 * 5.0 / (2 * M_PI) * (1 - std::cos(2 * M_PI * t / 5.0)),
+        0.15 * 7.0 / (2 * M_PI) * (1 - std::cos(2 * M_PI * t / 7.0)), height);
+  };
+  auto padPos = [](double t) { return Eigen::Vector3d(kPadSpeed * t, 0.0, 0.0); };
+  auto relative = [&](double t) { return Eigen::Vector3d(padPos(t) - vehiclePos(t)); };
+
+  TrackerConfig config;
+  PadTracker tracker(scene.board(), config);
+  TargetFilter filter{FilterConfig()};
+  std::mt19937 rng(5);
+  std::deque<PositionMeasurement> in_flight;
+  bool have_raw = false;
+  Eigen::Vector3d raw = Eigen::Vector3d::Zero();
+  double sq_filter = 0.0, sq_raw = 0.0, next_capture = 0.0;
+  int n = 0, fused = 0, captured = 0;
+  for (double now = 0.0; now <= duration; now += out_dt) {
+    filter.addVehicleVelocity(now, vehicleVel(now));
+    while (next_capture <= now + 1e-9) {
+      const double t = next_capture;
+      next_capture += kFrameDt;
+      // The pad frame has world axes (yaw 0): level frame = pad frame axes.
+      const double roll = 3 * kDeg * std::sin(1.1 * t), pitch = 4 * kDeg * std::sin(0.7 * t);
+      const Eigen::Vector3d rel = relative(t);
+      const vpHomogeneousMatrix pMc =
+          scene.cameraInPad(RenderedScene::bodyInPad(-rel.x(), -rel.y(), height, roll, pitch, 0.0));
+      Frame f;
+      scene.render(pMc, kNoise, rng, f.image);
+      f.up = RenderedScene::upInCamera(pMc);
+      const TrackResult r = tracker.process(t, f.image, cam, &f.up);
+      ++captured;
+      if (!r.pad_found) continue;
+      // Eq. 9 with the (known) camera attitude: pad centre in the level frame.
+      const Eigen::Isometry3d bsTc =
+          Eigen::Isometry3d(Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ())) *
+          toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
+                  scene.simCamera().baseToOptical());
+      PositionMeasurement m;
+      m.stamp = t;
+      m.position = cameraToBody(bsTc, toEigen(r.pad.cMp).translation());
+      m.covariance = bsTc.linear() * r.pad.covariance_cam * bsTc.linear().transpose();
+      in_flight.push_back(m);
+    }
+    while (!in_flight.empty() && in_flight.front().stamp + latency <= now + 1e-9) {
+      const auto result = filter.addMeasurement(in_flight.front());
+      fused += result == TargetFilter::Result::kFused || result == TargetFilter::Result::kStarted;
+      raw = in_flight.front().position;
+      have_raw = true;
+      in_flight.pop_front();
+    }
+    FilterState s;
+    if (now >= 3.0 && have_raw && filter.predict(now, &s)) {
+      const Eigen::Vector3d truth = relative(now);
+      sq_filter += (s.x.head<2>() - truth.head<2>()).squaredNorm();
+      sq_raw += (raw.head<2>() - truth.head<2>()).squaredNorm();
+      ++n;
+    }
+  }
+  const double rms_filter = std::sqrt(sq_filter / n), rms_raw = std::sqrt(sq_raw / n);
+  std::printf(
+      "# paper stream: 8 Hz, %.2f s latency, pad 0.3 m/s, vehicle swaying, 3 m, %d frames, %d "
+      "fused\n",
+      latency, captured, fused);
+  std::printf("target_rms_raw_latest_detection: %.1f cm (baseline)\n", 100.0 * rms_raw);
+  std::printf("target_rms_filtered_latency_compensated: %.1f cm\n", 100.0 * rms_filter);
+  std::printf("target_rms_improvement: %.1f x (target >= 3 x)\n", rms_raw / rms_filter);
+}
+
+}  // namespace
+}  // namespace tag_servo
+
+int main() {
+  tag_servo::benchDetection();
+  tag_servo::benchFilter();
+  return 0;
+}
