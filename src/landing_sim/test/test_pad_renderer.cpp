@@ -291,6 +291,14 @@ TEST_F(PaperTag, GrazingViewShowsHorizonAndBelowPlaneShowsSky) {
   for (unsigned j = 0; j < image.getWidth(); ++j) ground += image[479][j] != kSkyGrey;
   EXPECT_GT(ground, 600);
 
+  // Low over the pad's centre, looking level: half the pad lies behind the camera
+  // (its projection is unbounded); the bottom rows still see the pad's white margin.
+  const vpHomogeneousMatrix low =
+      vpHomogeneousMatrix(0, 0.05, 0.15, 0, 0, 0) * vpHomogeneousMatrix(0, 0, 0, -M_PI / 2, 0, 0);
+  renderer_.render(camera_.intrinsics(), low.inverse(), image);
+  EXPECT_EQ(image[479][320], kPadWhite);
+  EXPECT_EQ(image[0][320], kSkyGrey);
+
   // Camera under the pad plane, looking up: neither textured side is visible.
   renderer_.render(camera_.intrinsics(), cameraInPad(-2.0, 0.0, 0.0).inverse(), image);
   for (unsigned i = 0; i < image.getSize(); ++i) ASSERT_EQ(image.bitmap[i], kSkyGrey);
