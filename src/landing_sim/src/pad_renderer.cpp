@@ -77,7 +77,7 @@ class MipTexture {
     const double row = (y0_ - y) * texels_per_m_;
     if (lod <= 0.25f) return bilinear<kWrap>(levels_[0], col - 0.5, row - 0.5);
     const int top = static_cast<int>(levels_.size()) - 1;
-    if (lod >= static_cast<float>(top)) return mean_;
+    if (!(lod < static_cast<float>(top))) return mean_;  // also catches NaN
     const int l = static_cast<int>(lod);
     // Blend the two levels only across the middle half of each octave and take the
     // nearer level alone elsewhere ("brilinear"): half the texel fetches, and the
