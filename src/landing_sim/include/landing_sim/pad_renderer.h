@@ -68,8 +68,10 @@ class PadRenderer {
   void render(const vpCameraParameters& cam, const vpHomogeneousMatrix& cMp,
               const vpHomogeneousMatrix& cMg, vpImage<unsigned char>& image) const;
 
-  // Pose of tag i's frame (ViSP/AprilTag convention: origin at tag centre, x right,
-  // y down in the tag image, z into the tag) in the pad frame.
+  // Pose of tag i's frame (libapriltag's convention: origin at tag centre, x right,
+  // y down in the tag image, z into the tag) in the pad frame. vpDetectorAprilTag
+  // reports this frame after setZAlignedWithCameraAxis(true); by default it reports
+  // it turned 180 deg about x (z out of the tag).
   vpHomogeneousMatrix tagToPad(std::size_t i) const;
 
   const Board& board() const;
