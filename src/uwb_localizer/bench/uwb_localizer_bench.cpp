@@ -2,9 +2,9 @@
 // accuracy against the Cramer-Rao bound, robustness to an NLOS range and solve time, with the
 // paper's linear WLS (eq. 2-7) as the baseline measured in the same run.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -26,6 +26,7 @@ constexpr double kNlosBias = 1.5;           // m
 constexpr double kNlosShare = 0.10;         // of fixes with one biased range
 constexpr double kRangefinderSigma = 0.05;  // m
 constexpr double kRateHz = 10.0;            // of the tracked trajectory
+constexpr int kTimingPasses = 5;
 constexpr unsigned kSeed = 20171;
 
 struct Trial {
@@ -71,6 +72,12 @@ std::vector<Trial> makeTrials(bool trajectory) {
 // What the solver gets to choose between mirror minima (see LocalizerOptions).
 enum class Prior { kNone, kRangefinder, kLastFix };
 
+double threadCpuMicroseconds() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e6 * static_cast<double>(t.tv_sec) + 1e-3 * static_cast<double>(t.tv_nsec);
+}
+
 struct Result {
   double rmse_over_crlb = 0.0;  // sqrt(sum |e|^2 / sum trace(CRLB))
   double p95 = 0.0;             // m
@@ -81,17 +88,21 @@ struct Result {
 Result run(const Localizer& localizer, const std::vector<Trial>& trials, bool nlos,
            Prior prior_kind) {
   std::vector<Fix> fixes(trials.size());
-  SidePrior prior;
-  const auto start = std::chrono::steady_clock::now();
-  for (size_t i = 0; i < trials.size(); ++i) {
-    if (prior_kind == Prior::kRangefinder) prior.height = trials[i].rangefinder_height;
-    fixes[i] = localizer.solve(nlos ? trials[i].nlos : trials[i].clean, prior);
-    if (prior_kind == Prior::kLastFix && fixes[i].ok()) prior.last_position = fixes[i].position;
-  }
-  const auto stop = std::chrono::steady_clock::now();
   Result r;
-  r.us_per_fix = std::chrono::duration<double, std::micro>(stop - start).count() /
-                 static_cast<double>(trials.size());
+  // The machine is shared: time is the thread's CPU time (not counting preemption), the
+  // fastest of a few identical passes.
+  r.us_per_fix = 1e300;
+  for (int pass = 0; pass < kTimingPasses; ++pass) {
+    SidePrior prior;
+    const double start = threadCpuMicroseconds();
+    for (size_t i = 0; i < trials.size(); ++i) {
+      if (prior_kind == Prior::kRangefinder) prior.height = trials[i].rangefinder_height;
+      fixes[i] = localizer.solve(nlos ? trials[i].nlos : trials[i].clean, prior);
+      if (prior_kind == Prior::kLastFix && fixes[i].ok()) prior.last_position = fixes[i].position;
+    }
+    r.us_per_fix = std::min(r.us_per_fix,
+                            (threadCpuMicroseconds() - start) / static_cast<double>(trials.size()));
+  }
   std::vector<double> errors;
   double sum_sq = 0.0, crlb_sum = 0.0;
   for (size_t i = 0; i < trials.size(); ++i) {
@@ -173,6 +184,8 @@ int main() {
             run(ml, tracked, true, Prior::kLastFix), run(paper, tracked, false, Prior::kNone),
             run(paper, tracked, true, Prior::kNone));
 
+  std::printf("timing: thread CPU time, fastest of %d passes over the %d independent fixes\n",
+              kTimingPasses, kFixes);
   std::printf("ml_solve_time_clean: %.3f us/fix (baseline paper_wls: %.3f us/fix; target < 20)\n",
               ml_clean.us_per_fix, paper_clean.us_per_fix);
   std::printf("ml_solve_time_nlos: %.3f us/fix (baseline paper_wls: %.3f us/fix; target < 20)\n",

@@ -94,9 +94,9 @@ int sideFromPrior(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Side
 
 MlSolution Localizer::refine(const std::vector<RangeMeasurement>& measurements,
                              const AnchorGeometry& geometry, const Eigen::Vector3d& start,
-                             const SidePrior& prior, Fix* fix) const {
+                             const SidePrior& prior, bool search_mirror, Fix* fix) const {
   const MlSolution direct = refineMaximumLikelihood(measurements, start, options_.ml);
-  const bool nearly_flat = geometry.layout == AnchorLayout::kVolume &&
+  const bool nearly_flat = search_mirror && geometry.layout == AnchorLayout::kVolume &&
                            geometry.spread(2) < options_.mirror_check_flatness * geometry.spread(1);
   if (!nearly_flat) return direct;
   // The range cost is nearly symmetric about the anchors' best-fit plane, so the minimum
@@ -124,7 +124,7 @@ MlSolution Localizer::refine(const std::vector<RangeMeasurement>& measurements,
 }
 
 Fix Localizer::solveSubset(const std::vector<RangeMeasurement>& all, const std::vector<int>& subset,
-                           const SidePrior& prior) const {
+                           const SidePrior& prior, bool search_mirror) const {
   Fix fix;
   fix.used = subset;
   std::vector<RangeMeasurement> measurements;
@@ -176,7 +176,7 @@ Fix Localizer::solveSubset(const std::vector<RangeMeasurement>& all, const std::
 
   fix.position = start;
   if (options_.method == SolverMethod::kMaximumLikelihood) {
-    const MlSolution ml = refine(measurements, geometry, start, prior, &fix);
+    const MlSolution ml = refine(measurements, geometry, start, prior, search_mirror, &fix);
     fix.position = ml.position;
     fix.iterations = ml.iterations;
   }
@@ -213,7 +213,7 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
                      const SidePrior& prior) const {
   std::vector<int> subset(measurements.size());
   for (size_t i = 0; i < subset.size(); ++i) subset[i] = static_cast<int>(i);
-  Fix fix = solveSubset(measurements, subset, prior);
+  Fix fix = solveSubset(measurements, subset, prior, true);
   if (!options_.reject_outliers) {
     if (fix.ok()) describe(measurements, &fix);
     return fix;
@@ -224,7 +224,8 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
   };
   // Leave-one-out consensus: while the residual test fails, drop the range whose removal
   // leaves the most consistent subset. A subset must keep a redundant range (dof >= 1), or
-  // it would pass any test and the choice would be arbitrary.
+  // it would pass any test and the choice would be arbitrary. Candidates are ranked without
+  // the mirror search, which only the chosen subset gets.
   std::vector<int> rejected;
   while (fix.ok() && fails_test(fix) && static_cast<int>(rejected.size()) < options_.max_outliers &&
          static_cast<int>(subset.size()) - 1 - 3 >= 1) {
@@ -233,16 +234,16 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
     for (size_t k = 0; k < subset.size(); ++k) {
       std::vector<int> candidate = subset;
       candidate.erase(candidate.begin() + static_cast<long>(k));
-      Fix f = solveSubset(measurements, candidate, prior);
+      Fix f = solveSubset(measurements, candidate, prior, false);
       if (f.ok() && f.dof >= 1 && (best_index < 0 || f.chi2 < best.chi2)) {
         best = std::move(f);
         best_index = subset[k];
       }
     }
     if (best_index < 0) break;
-    fix = std::move(best);
     rejected.push_back(best_index);
-    subset = fix.used;
+    subset = best.used;
+    fix = solveSubset(measurements, subset, prior, true);
   }
   fix.rejected = rejected;
   if (fix.ok()) describe(measurements, &fix);

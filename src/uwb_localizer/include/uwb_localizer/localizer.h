@@ -99,15 +99,16 @@ class Localizer {
 
  private:
   // One solve on a subset (no rejection): position, status, chi2 (and the linear covariance
-  // for paper_wls).
+  // for paper_wls). `search_mirror`: also look for the mirrored ML minimum (see refine()).
   Fix solveSubset(const std::vector<RangeMeasurement>& all, const std::vector<int>& subset,
-                  const SidePrior& prior) const;
+                  const SidePrior& prior, bool search_mirror) const;
   // Covariance, residual RMS and DOP of a chosen fix.
   void describe(const std::vector<RangeMeasurement>& all, Fix* fix) const;
-  // ML from `start` and, for nearly coplanar anchors, from its mirror; picks a minimum.
+  // ML from `start` and, for nearly coplanar anchors and `search_mirror`, from the mirror of
+  // the minimum found; picks one of the two minima.
   MlSolution refine(const std::vector<RangeMeasurement>& measurements,
                     const AnchorGeometry& geometry, const Eigen::Vector3d& start,
-                    const SidePrior& prior, Fix* fix) const;
+                    const SidePrior& prior, bool search_mirror, Fix* fix) const;
 
   LocalizerOptions options_;
 };
