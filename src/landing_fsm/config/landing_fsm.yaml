@@ -5,7 +5,7 @@
 
 # --- ROS layer ---------------------------------------------------------------
 rate_hz: 30.0                  # Hz, setpoint stream / state machine rate, 20..200 (mavros needs >= 20)
-auto_start: false              # start the landing at the first tick instead of on landing_fsm/start
+auto_start: false              # start the landing once mavros/state says connected, without landing_fsm/start
 control_on_target: true        # also run a control update (and publish cmd_vel) on every tag_servo/target
 frame_id: map                  # frame_id of mavros/setpoint_velocity/cmd_vel (ENU local frame)
 # pad_static_position: [0.0, 0.0, 0.0]  # m, uwb frame; when set, pad/uwb/pose is not used

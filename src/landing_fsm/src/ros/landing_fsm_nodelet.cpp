@@ -241,7 +241,8 @@ void LandingFsmNodelet::onTimer(const ros::TimerEvent& /*event*/) {
 void LandingFsmNodelet::tick(const ros::Time& now) {
   if (now.isZero()) return;  // simulated time has not started
   inputs_.now = now.toSec();
-  if (auto_start_pending_) {
+  // Auto start waits for the autopilot: starting blind would go straight to HOLD.
+  if (auto_start_pending_ && inputs_.autopilot.received && inputs_.autopilot.connected) {
     auto_start_pending_ = false;
     std::string why;
     machine_.start(inputs_.now, &why);
