@@ -259,6 +259,37 @@ TEST(NodeFloor, CoplanarAnchorsTakeTheSideFromTheHeightPriorTopic) {
   EXPECT_NEAR(poses[0].pose.pose.position.x, below.x(), 1e-4);
 }
 
+TEST(NodeSmooth, SmoothingBlendsAJumpWithThePrediction) {
+  ros::NodeHandle nh("/smooth");
+  std::vector<geometry_msgs::PoseWithCovarianceStamped> poses;
+  ros::Subscriber sub = nh.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+      "uwb/pose", 10,
+      [&](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) { poses.push_back(*m); });
+  ros::Publisher ranges = nh.advertise<landing_msgs::UwbRangeArray>("uwb/ranges", 10);
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+  while ((ranges.getNumSubscribers() == 0 || sub.getNumPublishers() == 0) &&
+         ros::WallTime::now() < deadline) {
+    ros::WallDuration(0.05).sleep();
+  }
+  ASSERT_GT(ranges.getNumSubscribers(), 0u);
+  const Eigen::Vector3d first(-8, 6, 4), jumped(-7, 6, 4);  // 1 m in 0.1 s
+  const ros::Time t0 = ros::Time::now();
+  ranges.publish(epoch(first, t0));
+  ros::WallDuration(0.05).sleep();
+  ranges.publish(epoch(jumped, t0 + ros::Duration(0.1)));
+  const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (poses.size() < 2 && ros::WallTime::now() < wait) {
+    ros::spinOnce();
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_NEAR(poses[0].pose.pose.position.x, first.x(), 1e-4);  // the first fix starts it
+  EXPECT_EQ(poses[1].header.stamp, t0 + ros::Duration(0.1));
+  // Smoothed: between the prediction (no motion yet) and the new fix, not equal to either.
+  EXPECT_GT(poses[1].pose.pose.position.x, first.x() + 0.01);
+  EXPECT_LT(poses[1].pose.pose.position.x, jumped.x() - 0.01);
+}
+
 // --- BadConfig: see bad_anchors.test.
 
 bool nodeRunning(const std::string& name) {
