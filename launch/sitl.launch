@@ -1,0 +1,80 @@
+<!-- Software-in-the-loop landing: the simulator, the vehicle's and the pad's
+     uwb_localizer, and tag_servo + landing_fsm as nodelets in one manager, all inside
+     the vehicle namespace `ns` (with its own tf topics, so that several vehicles can
+     share a roscore). What the stack knows about the world (anchors, tag family, id,
+     size, board) is derived from the scenario file by tools/scenario_params; camera
+     intrinsics come from camera_info and the mount from the simulator's static tf.
+
+       roslaunch launch/sitl.launch scenario:=/any/scenario.yaml rviz:=true real_time_factor:=1
+-->
+<launch>
+  <arg name="scenario" default="$(dirname)/config/scenarios/paper.yaml" doc="landing_sim scenario YAML"/>
+  <arg name="seed" default="-1" doc="overrides the scenario's seed when >= 0"/>
+  <arg name="ns" default="uav" doc="vehicle namespace"/>
+  <arg name="rviz" default="false"/>
+  <arg name="real_time_factor" default="0" doc="0 = as fast as possible (lockstep), 1 = real time"/>
+  <arg name="controller" default="pid" doc="pid | visp_pbvs"/>
+  <arg name="bag" default="" doc="record the run to this bag file when set"/>
+  <arg name="record_images" default="false" doc="also record camera and debug images"/>
+  <arg name="exit_on_result" default="true" doc="end the launch after the landing result"/>
+  <arg name="config_dir" default="$(dirname)/config/sitl" doc="overrides of the packages' default parameter files"/>
+  <arg name="params" value="$(dirname)/tools/scenario_params $(arg scenario)"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <group ns="$(arg ns)">
+    <remap from="/tf" to="tf"/>
+    <remap from="/tf_static" to="tf_static"/>
+
+    <node pkg="landing_sim" type="landing_sim_node" name="landing_sim" output="screen"
+          required="$(arg exit_on_result)">
+      <rosparam command="load" file="$(find landing_sim)/config/landing_sim.yaml"/>
+      <param name="scenario" value="$(arg scenario)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="real_time_factor" value="$(arg real_time_factor)"/>
+      <param name="exit_on_result" value="$(arg exit_on_result)"/>
+    </node>
+
+    <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
+      <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
+      <param name="anchors" type="yaml" command="$(arg params) anchors"/>
+    </node>
+    <group ns="pad">
+      <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
+        <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
+        <param name="anchors" type="yaml" command="$(arg params) anchors"/>
+      </node>
+    </group>
+
+    <node pkg="nodelet" type="nodelet" name="landing_manager" args="manager" output="screen">
+      <param name="num_worker_threads" value="4"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="tag_servo"
+          args="load tag_servo/TagServoNodelet landing_manager" output="screen">
+      <rosparam command="load" file="$(find tag_servo)/config/tag_servo.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/tag_servo.yaml"/>
+      <param name="tag_family" type="yaml" command="$(arg params) tag_family"/>
+      <param name="tag_id" type="yaml" command="$(arg params) tag_id"/>
+      <param name="tag_size" type="yaml" command="$(arg params) tag_size"/>
+      <param name="board_file" type="yaml" command="$(arg params) board_file"/>
+    </node>
+    <node pkg="nodelet" type="nodelet" name="landing_fsm"
+          args="load landing_fsm/LandingFsmNodelet landing_manager" output="screen">
+      <rosparam command="load" file="$(find landing_fsm)/config/landing_fsm.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/landing_fsm.yaml"/>
+      <param name="auto_start" value="true"/>
+      <param name="controller" value="$(arg controller)"/>
+    </node>
+
+    <node if="$(eval bag != '' and not record_images)" pkg="rosbag" type="record" name="recorder"
+          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data uwb/ranges pad/uwb/ranges camera/camera_info"/>
+    <node if="$(eval bag != '' and record_images)" pkg="rosbag" type="record" name="recorder"
+          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data uwb/ranges pad/uwb/ranges camera/camera_info camera/image_raw tag_servo/debug_image"/>
+  </group>
+
+  <include if="$(arg rviz)" file="$(dirname)/rviz.launch">
+    <arg name="ns" value="$(arg ns)"/>
+  </include>
+</launch>
