@@ -42,6 +42,8 @@ const char* toString(FixStatus status) {
       return "coplanar anchors, no prior to choose the side of the plane";
     case FixStatus::kInconsistent:
       return "ranges inconsistent after outlier rejection";
+    case FixStatus::kInvalidInput:
+      return "invalid input (non-finite value or sigma <= 0)";
     case FixStatus::kNumericalFailure:
       return "numerical failure";
   }
@@ -211,6 +213,14 @@ void Localizer::describe(const std::vector<RangeMeasurement>& all, Fix* fix) con
 
 Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
                      const SidePrior& prior) const {
+  for (const auto& m : measurements) {
+    if (!m.anchor.allFinite() || !std::isfinite(m.range) || !std::isfinite(m.sigma) ||
+        !(m.sigma > 0.0)) {
+      Fix invalid;
+      invalid.status = FixStatus::kInvalidInput;
+      return invalid;
+    }
+  }
   std::vector<int> subset(measurements.size());
   for (size_t i = 0; i < subset.size(); ++i) subset[i] = static_cast<int>(i);
   Fix fix = solveSubset(measurements, subset, prior, true);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -48,7 +49,7 @@ TEST(Fuzz, RandomEpochsNeverYieldANonFiniteFix) {
         m.anchor = Eigen::Vector3d(u(rng), u(rng), u(rng));
         if (shape == 1) m.anchor.z() = 0.5;
         if (shape == 2) m.anchor = Eigen::Vector3d(1, 2, 3) * u(rng);
-        m.sigma = sigma(rng);
+        m.sigma = trial % 97 == 0 ? 0.0 : sigma(rng);
         m.range = (tag - m.anchor).norm() + 0.1 * u(rng);
         if (shape == 3) {
           m.anchor = Eigen::Vector3d(randomValue(rng), randomValue(rng), randomValue(rng));
@@ -59,6 +60,12 @@ TEST(Fuzz, RandomEpochsNeverYieldANonFiniteFix) {
       if (trial % 3 == 0) prior.height = randomValue(rng);
       if (trial % 5 == 0) prior.last_position = Eigen::Vector3d(u(rng), u(rng), u(rng));
       const Fix fix = localizer.solve(ms, prior);
+      const bool valid_input = std::all_of(ms.begin(), ms.end(), [](const RangeMeasurement& m) {
+        return m.anchor.allFinite() && std::isfinite(m.range) && m.sigma > 0.0;
+      });
+      if (!valid_input) {
+        EXPECT_EQ(fix.status, FixStatus::kInvalidInput);
+      }
       if (!fix.ok()) continue;
       ++ok;
       ASSERT_TRUE(fix.position.allFinite());

@@ -56,6 +56,7 @@ enum class FixStatus {
   kCollinearAnchors,  // anchors on a line (or one point): position unobservable
   kAmbiguousSide,     // coplanar anchors and no way to choose the mirror side
   kInconsistent,      // residual test still fails after rejecting max_outliers ranges
+  kInvalidInput,      // a non-finite value or a sigma <= 0 in the measurements
   kNumericalFailure,  // non-finite result
 };
 const char* toString(FixStatus status);
@@ -94,6 +95,8 @@ class Localizer {
 
   const LocalizerOptions& options() const { return options_; }
 
+  // Any input is accepted; measurements with non-finite values or sigma <= 0 give
+  // kInvalidInput (screen them beforehand to solve from the rest).
   Fix solve(const std::vector<RangeMeasurement>& measurements,
             const SidePrior& prior = SidePrior()) const;
 

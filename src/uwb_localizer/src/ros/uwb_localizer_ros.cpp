@@ -184,20 +184,33 @@ void UwbLocalizerRos::publishAnchorMarkers() {
 }
 
 bool UwbLocalizerRos::checkStamp(const ros::Time& stamp) {
+  const ros::Time now = ros::Time::now();  // zero until a simulated clock has started
+  // The clock went back (a simulation or bag restarted): forget the old timeline instead of
+  // calling every new message out of order.
+  if (!now.isZero() && !last_stamp_.isZero() &&
+      now + ros::Duration(std::max(max_stamp_age_, 1.0)) < last_stamp_) {
+    ROS_WARN("uwb_localizer: time moved back from %f to %f s; resetting", last_stamp_.toSec(),
+             now.toSec());
+    last_stamp_ = ros::Time();
+    last_fix_position_.reset();
+    height_prior_.reset();
+    smoother_.reset();
+  }
+  std::ostringstream s;
   if (stamp.isZero()) {
-    last_problem_ = "message with a zero stamp";
+    s << "message with a zero stamp";
   } else if (!last_stamp_.isZero() && stamp <= last_stamp_) {
-    std::ostringstream s;
     s << "out-of-order stamp " << stamp << " <= last " << last_stamp_;
-    last_problem_ = s.str();
-  } else if (max_stamp_age_ > 0.0 && (ros::Time::now() - stamp).toSec() > max_stamp_age_) {
-    std::ostringstream s;
-    s << "stale stamp " << stamp << ", " << (ros::Time::now() - stamp).toSec()
-      << " s old > max_stamp_age " << max_stamp_age_ << " s";
-    last_problem_ = s.str();
+  } else if (max_stamp_age_ > 0.0 && !now.isZero() && (now - stamp).toSec() > max_stamp_age_) {
+    s << "stale stamp " << stamp << ", " << (now - stamp).toSec() << " s old > max_stamp_age "
+      << max_stamp_age_ << " s";
+  } else if (max_stamp_age_ > 0.0 && !now.isZero() && (stamp - now).toSec() > max_stamp_age_) {
+    // Accepting it would make every later, correct message look out of order.
+    s << "stamp " << stamp << " is " << (stamp - now).toSec() << " s in the future";
   } else {
     return true;
   }
+  last_problem_ = s.str();
   ROS_WARN_THROTTLE(kWarnPeriod, "uwb_localizer: dropped %s: %s", ranges_sub_.getTopic().c_str(),
                     last_problem_.c_str());
   return false;
