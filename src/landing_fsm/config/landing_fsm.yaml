@@ -70,8 +70,9 @@ descent_exit_factor: 1.5       # back to TRACKING when |e_xy| > factor * toleran
 # --- Touchdown -------------------------------------------------------------------
 touch_height: 0.4              # m, h_touch: TOUCHDOWN below it (or when the tag is lost below it) [dyn]
 touchdown_rate: 0.3            # m/s descent in TOUCHDOWN [dyn]
-disarm_height: 0.08            # m, disarm at/below this height (or when landed) ... [dyn]
-disarm_max_error: 0.08         # m ... if |e_xy| <= this ... [dyn]
+disarm_height: 0.12            # m, disarm at/below this height (or when landed) ...; set just above the
+                               #   height read standing on the pad (rangefinder offset, gear; sim: 0.1) [dyn]
+disarm_max_error: 0.12         # m ... if |e_xy| <= this ... [dyn]
 disarm_max_rel_speed: 0.3      # m/s ... and the relative horizontal speed <= this [dyn]
 touchdown_max_error: 0.2       # m, larger (dead-reckoned) error in TOUCHDOWN -> retry [dyn]
 touchdown_timeout_s: 4.0       # s in TOUCHDOWN without a safe disarm -> retry

@@ -220,7 +220,7 @@ const TransitionRow kRows[] = {
     {"touchdown_unsafe_error", touchdown,
      [](World* w) {
        w->height = 0.05;
-       w->relative = {0.12, 0.0};
+       w->relative = {0.16, 0.0};
      },
      1, State::kUwbGuidance, "touchdown_unsafe", 1},
     {"touchdown_unsafe_rel_speed", touchdown,

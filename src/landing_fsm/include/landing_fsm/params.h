@@ -68,10 +68,12 @@ struct Params {
   double descent_exit_factor = 1.5;       // back to TRACKING when |e_xy| > factor * tolerance
 
   // Touchdown.
-  double touch_height = 0.4;          // m, h_touch: below it (or tag lost below it) -> TOUCHDOWN
-  double touchdown_rate = 0.3;        // m/s descent during touchdown
-  double disarm_height = 0.08;        // m, disarm at or below this height ...
-  double disarm_max_error = 0.08;     // m ... with |e_xy| below this ...
+  double touch_height = 0.4;    // m, h_touch: below it (or tag lost below it) -> TOUCHDOWN
+  double touchdown_rate = 0.3;  // m/s descent during touchdown
+  // m, disarm at or below this height ... (just above what the rangefinder or the
+  // tag reads with the vehicle standing on the pad: the sim's gear puts it at 0.1 m)
+  double disarm_height = 0.12;
+  double disarm_max_error = 0.12;     // m ... with |e_xy| below this ...
   double disarm_max_rel_speed = 0.3;  // m/s ... and relative horizontal speed below this
   double touchdown_max_error = 0.2;   // m, larger dead-reckoned error -> retry
   double touchdown_timeout_s = 4.0;   // s without a safe disarm -> retry
