@@ -15,9 +15,10 @@ refine_edges: true        # snap quad edges to image gradients (sub-pixel corner
 
 # --- ROI tracking ----------------------------------------------------------------------
 use_roi: true             # search the region predicted from the last detections first
-roi_margin: 0.5           # fraction of the predicted board box added on every side
+roi_margin: 0.25          # fraction of the predicted board box added on every side
 roi_margin_px: 16         # px added on every side on top of roi_margin
 roi_max_age: 0.5          # s, older detections do not predict a ROI (full frame)
+roi_full_resolution_below_px: 60.0  # px, inside the ROI detect undecimated when the largest tag is predicted smaller
 
 # --- pose and flip resolution --------------------------------------------------------
 flip_residual_ratio: 3.0  # a planar solution is plausible if residual <= ratio * best + flip_residual_px;

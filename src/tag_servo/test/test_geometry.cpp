@@ -128,24 +128,31 @@ TEST(Flip, RejectsWhenNoSolutionIsLevel) {
 
 TEST(Roi, PredictsTheBoardWithMarginAndFallsBack) {
   const CameraModel cam = testCamera();
-  RoiPredictor roi{RoiConfig()};
-  EXPECT_TRUE(roi.predict(0.0, cam, 0.3).fullFrame());
+  RoiConfig config;
+  config.margin = 0.5;
+  RoiPredictor roi{config};
+  PadBoard board;
+  board.tags = {PadTag{0, 0.48, 0.0, 0.0}};  // printed: 0.6 m square
+  const std::vector<Eigen::Vector3d> outline = board.outline();
+  EXPECT_TRUE(roi.predict(0.0, cam, outline).fullFrame());
   roi.update(0.0, flatTag(0.0, 0.0, 4.0, 0.0));
-  const Roi r = roi.predict(0.1, cam, 0.3);
+  double depth = 0.0;
+  const Roi r = roi.predict(0.1, cam, outline, &depth);
   ASSERT_FALSE(r.fullFrame());
-  // The board spans 2 * 0.3 * f / 4 = 45 px, plus 50 % and 16 px each side.
+  EXPECT_NEAR(depth, 4.0, 1e-9);
+  // The board spans 0.6 * f / 4 px, plus 50 % and 16 px each side.
   const double span = 0.6 * cam.fx / 4.0;
   EXPECT_NEAR(r.width, span * 2.0 + 32.0, 3.0);
   EXPECT_NEAR(r.x + r.width / 2.0, cam.cx, 2.0);
   // Moving 1 m/s along the image x: the ROI leads by v * dt.
   roi.update(0.2, flatTag(0.2, 0.0, 4.0, 0.0));
-  const Roi moved = roi.predict(0.4, cam, 0.3);
+  const Roi moved = roi.predict(0.4, cam, outline);
   ASSERT_FALSE(moved.fullFrame());
   EXPECT_NEAR(moved.x + moved.width / 2.0, cam.cx + 0.4 * cam.fx / 4.0, 3.0);
   // Too old, or too close (board larger than the view): the full frame.
-  EXPECT_TRUE(roi.predict(2.0, cam, 0.3).fullFrame());
+  EXPECT_TRUE(roi.predict(2.0, cam, outline).fullFrame());
   roi.update(0.5, flatTag(0.0, 0.0, 0.4, 0.0));
-  EXPECT_TRUE(roi.predict(0.55, cam, 0.3).fullFrame());
+  EXPECT_TRUE(roi.predict(0.55, cam, outline).fullFrame());
 }
 
 TEST(ImageConvert, ConvertsSupportedEncodingsAndRejectsOthers) {

@@ -7,6 +7,7 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
+#include <Eigen/Core>
 #include <map>
 #include <string>
 #include <vector>
@@ -31,8 +32,9 @@ struct PadBoard {
   std::map<int, double> sizes() const;
   // pMt: tag frame in the pad frame.
   vpHomogeneousMatrix tagToPad(const PadTag& tag) const;
-  // Radius (m) of a circle about the pad centre holding every tag and the pad.
-  double extentRadius() const;
+  // Corners (pad frame, z = 0) of every printed tag, white border included: what
+  // the detector has to see.
+  std::vector<Eigen::Vector3d> outline() const;
 };
 
 // Parses a board from YAML text:

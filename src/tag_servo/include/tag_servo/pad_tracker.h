@@ -53,6 +53,8 @@ class PadTracker {
   PadPoseEstimator estimator_;
   RoiPredictor roi_;
   std::map<int, double> sizes_;
+  std::vector<Eigen::Vector3d> outline_;
+  double largest_tag_ = 0.0;
 };
 
 }  // namespace tag_servo

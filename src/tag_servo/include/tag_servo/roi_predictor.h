@@ -4,7 +4,9 @@
 
 #include <visp3/core/vpHomogeneousMatrix.h>
 
+#include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "tag_servo/camera_model.h"
 #include "tag_servo/tag_detector.h"
@@ -12,10 +14,13 @@
 namespace tag_servo {
 
 struct RoiConfig {
-  double margin = 0.5;             // fraction of the predicted box size added on each side
+  double margin = 0.25;            // fraction of the predicted box size added on each side
   int margin_px = 16;              // plus this many pixels on each side
   double max_age_s = 0.5;          // older detections do not predict: full frame
   double max_area_fraction = 0.6;  // a larger ROI is not worth it: full frame
+  // Inside the ROI, detect without decimation when the board's largest tag is
+  // predicted smaller than this (px): cheap in a small ROI, and it keeps far tags.
+  double full_resolution_below_px = 60.0;
   std::string invalidReason() const;
 };
 
@@ -27,11 +32,12 @@ class RoiPredictor {
   void update(double stamp, const vpHomogeneousMatrix& cMp);
   void clear() { count_ = 0; }
 
-  // ROI for the image captured at `stamp`: the board (a square of half-width
-  // extent_radius about the pad centre) projected at the pose extrapolated with the
-  // camera-frame velocity of the last two detections, plus the margin. Full frame
-  // when there is nothing recent to predict from.
-  Roi predict(double stamp, const CameraModel& cam, double extent_radius) const;
+  // ROI for the image captured at `stamp`: the board outline (pad-frame points)
+  // projected at the pose extrapolated with the camera-frame velocity of the last two
+  // detections, plus the margin. Full frame when there is nothing recent to predict from.
+  // predicted_depth (optional): depth (m) of the pad centre the ROI was made for.
+  Roi predict(double stamp, const CameraModel& cam, const std::vector<Eigen::Vector3d>& outline,
+              double* predicted_depth = nullptr) const;
 
  private:
   RoiConfig config_;

@@ -79,9 +79,11 @@ class TagDetector {
 
   // sizes: tag id -> black-square edge (m), kAnyTagId for every other id; ids without
   // a size are reported without pose.
-  // camera may be null (no pose). The ROI is clipped to the image.
+  // camera may be null (no pose). The ROI is clipped to the image. decimate > 0
+  // overrides the configured decimation for this call.
   std::vector<TagObservation> detect(const vpImage<unsigned char>& image, const CameraModel* camera,
-                                     const std::map<int, double>& sizes, const Roi& roi = Roi());
+                                     const std::map<int, double>& sizes, const Roi& roi = Roi(),
+                                     double decimate = 0.0);
 
  private:
   DetectorConfig config_;

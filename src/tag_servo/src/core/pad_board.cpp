@@ -52,13 +52,15 @@ vpHomogeneousMatrix PadBoard::tagToPad(const PadTag& tag) const {
   return m;
 }
 
-double PadBoard::extentRadius() const {
-  double r = pad_size * std::sqrt(0.5);
+std::vector<Eigen::Vector3d> PadBoard::outline() const {
+  std::vector<Eigen::Vector3d> corners;
   for (const auto& t : tags) {
-    // The printed tag is 10/8 of its black square (white border), corner at sqrt(2)/2.
-    r = std::max(r, std::hypot(t.x, t.y) + t.size * 1.25 * std::sqrt(0.5));
+    const double half = t.size * 1.25 / 2.0;  // black square is 8 of the 10 printed bits
+    for (double sx : {-1.0, 1.0}) {
+      for (double sy : {-1.0, 1.0}) corners.emplace_back(t.x + sx * half, t.y + sy * half, 0.0);
+    }
   }
-  return r;
+  return corners;
 }
 
 PadBoard parsePadBoard(const std::string& yaml_text) {

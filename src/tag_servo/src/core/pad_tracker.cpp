@@ -1,5 +1,6 @@
 #include "tag_servo/pad_tracker.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace tag_servo {
@@ -32,13 +33,20 @@ PadTracker::PadTracker(const PadBoard& board, const TrackerConfig& config)
       detector_(config.detector),
       estimator_(board, config.pose),
       roi_(config.roi),
-      sizes_(board.sizes()) {}
+      sizes_(board.sizes()),
+      outline_(board.outline()) {
+  for (const auto& t : board_.tags) largest_tag_ = std::max(largest_tag_, t.size);
+}
 
 TrackResult PadTracker::process(double stamp, const vpImage<unsigned char>& image,
                                 const CameraModel& cam, const Eigen::Vector3d* up_cam) {
   TrackResult r;
-  if (config_.use_roi) r.roi = roi_.predict(stamp, cam, board_.extentRadius());
-  r.observations = detector_.detect(image, &cam, sizes_, r.roi);
+  double depth = 0.0, decimate = 0.0;
+  if (config_.use_roi) r.roi = roi_.predict(stamp, cam, outline_, &depth);
+  if (!r.roi.fullFrame() && largest_tag_ * cam.fx < config_.roi.full_resolution_below_px * depth) {
+    decimate = 1.0;
+  }
+  r.observations = detector_.detect(image, &cam, sizes_, r.roi, decimate);
   r.pad_found = estimator_.estimate(r.observations, cam, up_cam, &r.pad, &r.why);
   r.roi_hit = r.pad_found && !r.roi.fullFrame();
   if (!r.pad_found && !r.roi.fullFrame()) {

@@ -11,6 +11,7 @@ std::string RoiConfig::invalidReason() const {
   if (!(margin >= 0.0)) return "roi margin must be >= 0";
   if (margin_px < 0) return "roi margin_px must be >= 0";
   if (!(max_age_s > 0.0)) return "roi max_age_s must be > 0";
+  if (!(full_resolution_below_px >= 0.0)) return "roi full_resolution_below_px must be >= 0";
   if (!(max_area_fraction > 0.0 && max_area_fraction <= 1.0)) {
     return "roi max_area_fraction must be in (0, 1]";
   }
@@ -28,7 +29,9 @@ void RoiPredictor::update(double stamp, const vpHomogeneousMatrix& cMp) {
   count_ = std::min(count_ + 1, 2);
 }
 
-Roi RoiPredictor::predict(double stamp, const CameraModel& cam, double extent_radius) const {
+Roi RoiPredictor::predict(double stamp, const CameraModel& cam,
+                          const std::vector<Eigen::Vector3d>& outline,
+                          double* predicted_depth) const {
   if (count_ == 0 || !cam.valid()) return Roi();
   const double age = stamp - stamp_[0];
   if (!(age >= 0.0) || age > config_.max_age_s) return Roi();
@@ -40,16 +43,15 @@ Roi RoiPredictor::predict(double stamp, const CameraModel& cam, double extent_ra
     T.translation() += v * age;
   }
   double u0 = 1e18, v0 = 1e18, u1 = -1e18, v1 = -1e18;
-  for (double sx : {-1.0, 1.0}) {
-    for (double sy : {-1.0, 1.0}) {
-      const Eigen::Vector3d p = T * Eigen::Vector3d(sx * extent_radius, sy * extent_radius, 0.0);
-      if (!(p.z() > 0.05)) return Roi();  // board reaches behind the camera
-      const Eigen::Vector2d px = cam.project(p);
-      u0 = std::min(u0, px.x());
-      v0 = std::min(v0, px.y());
-      u1 = std::max(u1, px.x());
-      v1 = std::max(v1, px.y());
-    }
+  if (outline.empty()) return Roi();
+  for (const Eigen::Vector3d& corner : outline) {
+    const Eigen::Vector3d p = T * corner;
+    if (!(p.z() > 0.05)) return Roi();  // board reaches behind the camera
+    const Eigen::Vector2d px = cam.project(p);
+    u0 = std::min(u0, px.x());
+    v0 = std::min(v0, px.y());
+    u1 = std::max(u1, px.x());
+    v1 = std::max(v1, px.y());
   }
   const double mu = (u1 - u0) * config_.margin + config_.margin_px;
   const double mv = (v1 - v0) * config_.margin + config_.margin_px;
@@ -60,6 +62,7 @@ Roi RoiPredictor::predict(double stamp, const CameraModel& cam, double extent_ra
   if (x1 - x0 < 8 || y1 - y0 < 8) return Roi();  // predicted out of view: search everything
   const double area = static_cast<double>(x1 - x0) * (y1 - y0);
   if (area > config_.max_area_fraction * cam.width * cam.height) return Roi();
+  if (predicted_depth != nullptr) *predicted_depth = T.translation().z();
   return Roi{x0, y0, x1 - x0, y1 - y0};
 }
 

@@ -104,7 +104,7 @@ TagDetector::TagDetector(const DetectorConfig& config) : config_(config) {
 std::vector<TagObservation> TagDetector::detect(const vpImage<unsigned char>& image,
                                                 const CameraModel* camera,
                                                 const std::map<int, double>& sizes,
-                                                const Roi& roi_in) {
+                                                const Roi& roi_in, double decimate) {
   std::vector<TagObservation> out;
   const int w = static_cast<int>(image.getWidth());
   const int h = static_cast<int>(image.getHeight());
@@ -126,6 +126,8 @@ std::vector<TagObservation> TagDetector::detect(const vpImage<unsigned char>& im
   }
   const vpImage<unsigned char>& searched = cropped ? crop_ : image;
   const double ox = cropped ? roi.x : 0.0, oy = cropped ? roi.y : 0.0;
+  detector_->setAprilTagQuadDecimate(
+      static_cast<float>(decimate > 0.0 ? decimate : config_.decimate));
   if (!detector_->detect(searched)) return out;
 
   const bool can_pose = camera != nullptr && camera->valid();

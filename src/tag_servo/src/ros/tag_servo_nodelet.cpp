@@ -158,10 +158,12 @@ class TagServoNodelet : public nodelet::Nodelet {
         pnh, "refine_edges", true, [](bool) { return true; }, "");
     tc.use_roi = param<bool>(
         pnh, "use_roi", true, [](bool) { return true; }, "");
-    tc.roi.margin = param<double>(pnh, "roi_margin", 0.5, non_negative, "must be >= 0");
+    tc.roi.margin = param<double>(pnh, "roi_margin", 0.25, non_negative, "must be >= 0");
     tc.roi.margin_px = param<int>(
         pnh, "roi_margin_px", 16, [](int v) { return v >= 0; }, "must be >= 0");
     tc.roi.max_age_s = param<double>(pnh, "roi_max_age", 0.5, positive, "must be > 0 (s)");
+    tc.roi.full_resolution_below_px =
+        param<double>(pnh, "roi_full_resolution_below_px", 60.0, non_negative, "must be >= 0 (px)");
     tc.pose.flip_residual_ratio = param<double>(
         pnh, "flip_residual_ratio", 3.0, [](double v) { return v >= 1.0; }, "must be >= 1");
     tc.pose.flip_residual_px =

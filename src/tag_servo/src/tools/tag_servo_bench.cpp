@@ -41,7 +41,8 @@ struct Frame {
 std::vector<Frame> trackingFrames(const RenderedScene& scene, double height, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> start(-0.15, 0.15);
-  const double x0 = start(rng) * height, y0 = start(rng) * height;
+  // The pad crosses under the vehicle (0.9 m in 3 s), starting a little off-centre.
+  const double x0 = 0.45 + 0.3 * start(rng) * height, y0 = start(rng) * height;
   std::vector<Frame> frames;
   for (int k = 0; k < 24; ++k) {
     Frame f;
@@ -224,13 +225,18 @@ void benchFilter() {
   PadTracker tracker(scene.board(), config);
   TargetFilter filter{FilterConfig()};
   std::mt19937 rng(5);
+  std::normal_distribution<double> vel_noise(0.0, 0.05);  // m/s per 50 Hz sample
+  const Eigen::Vector3d velocity_bias(0.03, -0.02, 0.0);  // m/s
   std::deque<PositionMeasurement> in_flight;
   bool have_raw = false;
   Eigen::Vector3d raw = Eigen::Vector3d::Zero();
   double sq_filter = 0.0, sq_raw = 0.0, next_capture = 0.0;
   int n = 0, fused = 0, captured = 0;
   for (double now = 0.0; now <= duration; now += out_dt) {
-    filter.addVehicleVelocity(now, vehicleVel(now));
+    // The autopilot's velocity estimate is not perfect: white noise and a small bias.
+    filter.addVehicleVelocity(now,
+                              vehicleVel(now) + velocity_bias +
+                                  Eigen::Vector3d(vel_noise(rng), vel_noise(rng), vel_noise(rng)));
     while (next_capture <= now + 1e-9) {
       const double t = next_capture;
       next_capture += kFrameDt;
@@ -273,7 +279,8 @@ void benchFilter() {
   }
   const double rms_filter = std::sqrt(sq_filter / n), rms_raw = std::sqrt(sq_raw / n);
   std::printf(
-      "# paper stream: 8 Hz, %.2f s latency, pad 0.3 m/s, vehicle swaying, 3 m, %d frames, %d "
+      "# paper stream: 8 Hz, %.2f s latency, pad 0.3 m/s, vehicle swaying (velocity input with "
+      "0.05 m/s noise, 0.036 m/s bias), 3 m, %d frames, %d "
       "fused\n",
       latency, captured, fused);
   std::printf("target_rms_raw_latest_detection: %.1f cm (baseline)\n", 100.0 * rms_raw);
