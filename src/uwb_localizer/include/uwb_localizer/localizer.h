@@ -52,7 +52,7 @@ struct SidePrior {
 
 enum class FixStatus {
   kOk,
-  kTooFewAnchors,     // fewer than 3 (or 4 when not coplanar-solvable)
+  kTooFewAnchors,     // fewer than 3 ranges
   kCollinearAnchors,  // anchors on a line (or one point): position unobservable
   kAmbiguousSide,     // coplanar anchors and no way to choose the mirror side
   kInconsistent,      // residual test still fails after rejecting max_outliers ranges
