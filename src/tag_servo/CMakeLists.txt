@@ -71,25 +71,25 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-# Rendered scenes (landing_sim's renderer, a test_depend) for the tests and the bench.
-find_package(landing_sim QUIET)
-if(landing_sim_FOUND)
-  include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS} ${APRILTAG_INCLUDE_DIRS})
-  add_library(tag_servo_scene src/tools/rendered_scene.cpp)
-  target_link_libraries(tag_servo_scene tag_servo_core ${landing_sim_LIBRARIES})
-  add_executable(tag_servo_bench src/tools/tag_servo_bench.cpp)
-  target_link_libraries(tag_servo_bench tag_servo_scene ${APRILTAG_LIBRARIES})
-endif()
-
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_tag_servo_filter test/test_target_filter.cpp)
   target_link_libraries(test_tag_servo_filter tag_servo_core ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_tag_servo_geometry test/test_geometry.cpp)
   target_link_libraries(test_tag_servo_geometry tag_servo_core ${GTEST_MAIN_LIBRARIES})
 
-  if(NOT landing_sim_FOUND)
-    message(FATAL_ERROR "tag_servo's tests need landing_sim's renderer (landing_sim_render)")
-  endif()
+  # Rendered scenes (landing_sim's renderer, a test_depend) for the image tests and
+  # the benchmark (tag_servo_bench, built with the tests; `make bench` runs it).
+  find_package(landing_sim REQUIRED)
+  include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS} ${APRILTAG_INCLUDE_DIRS})
+  add_library(tag_servo_scene src/tools/rendered_scene.cpp)
+  target_link_libraries(tag_servo_scene tag_servo_core ${landing_sim_LIBRARIES})
+  add_executable(tag_servo_bench src/tools/tag_servo_bench.cpp)
+  target_link_libraries(tag_servo_bench tag_servo_scene ${APRILTAG_LIBRARIES})
+  install(TARGETS tag_servo_scene tag_servo_bench
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
   catkin_add_gtest(test_tag_servo_detection test/test_detection.cpp)
   target_link_libraries(test_tag_servo_detection tag_servo_scene ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_tag_servo_cli test/test_cli.cpp)
