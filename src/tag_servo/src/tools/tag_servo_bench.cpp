@@ -27,6 +27,7 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kNoise = 2.0;      // grey levels, the scenario default
 constexpr double kPadSpeed = 0.3;   // m/s
 constexpr double kFrameDt = 0.125;  // s, 8 Hz
+constexpr unsigned kPasses = 3;     // tracking sequences per height
 
 struct Frame {
   double stamp;
@@ -69,6 +70,17 @@ double horizontalError(const Frame& f, const vpHomogeneousMatrix& cMp) {
 double normalError(const Frame& f, const vpHomogeneousMatrix& cMt) {
   // Tag z points into the pad: its normal is -z; the true normal is up.
   return padTilt(cMt, f.up);
+}
+
+// The chosen solution is the mirror: its normal is off by more than 10 deg and the
+// other solution would have been closer to the truth.
+bool isFlip(const Frame& f, const TagObservation& obs, const PoseCandidate& chosen) {
+  const double e = normalError(f, chosen.cMt);
+  if (e <= 10 * kDeg) return false;
+  for (const auto& c : obs.candidates) {
+    if (normalError(f, c.cMt) < e - 1e-9) return true;
+  }
+  return false;
 }
 
 double median(std::vector<double> v) {
@@ -132,15 +144,23 @@ void benchDetection() {
 
   double t_full = 0.0, t_roi = 0.0, t_plain = 0.0;
   int frames_total = 0, plain_found = 0, full_found = 0, roi_found = 0, roi_hits = 0;
-  std::printf("# per height: %d frames each, pad drifting at 0.3 m/s, noise %.0f grey levels\n", 24,
-              kNoise);
+  std::printf("# per height: %u frames each, pad drifting at 0.3 m/s, noise %.0f grey levels\n",
+              24 * kPasses, kNoise);
   for (double decimate : {2.0, 1.0}) {
     roi_config.detector.decimate = full_config.detector.decimate = decimate;
     t_full = t_roi = t_plain = 0.0;
     frames_total = plain_found = full_found = roi_found = roi_hits = 0;
     PlainApriltag plain(decimate);
     for (double h : heights) {
-      const std::vector<Frame> frames = trackingFrames(scene, h, static_cast<unsigned>(h * 10));
+      // Three passes of the pad under the vehicle, from different starting offsets; the
+      // stamps continue so that the ROI tracker sees each pass as a new acquisition.
+      std::vector<Frame> frames;
+      for (unsigned pass = 0; pass < kPasses; ++pass) {
+        for (Frame& f : trackingFrames(scene, h, static_cast<unsigned>(h * 10) + 100 * pass)) {
+          f.stamp += 10.0 * pass;
+          frames.push_back(std::move(f));
+        }
+      }
       PadTracker full(scene.board(), full_config), roi(scene.board(), roi_config);
       std::vector<double> err, err_nograv;
       int flips = 0, flips_nograv = 0, poses = 0;
@@ -162,7 +182,14 @@ void benchDetection() {
         if (rr.pad_found) {
           ++poses;
           err.push_back(horizontalError(f, rr.pad.cMp));
-          if (normalError(f, rr.pad.tags[0].cMt) > 10 * kDeg) ++flips;
+          for (const auto& obs : rr.observations) {
+            for (const auto& c : obs.candidates) {
+              if (translationDistance(c.cMt, rr.pad.tags[0].cMt) < 1e-9 &&
+                  rotationDistance(c.cMt, rr.pad.tags[0].cMt) < 1e-9) {
+                flips += isFlip(f, obs, c);
+              }
+            }
+          }
         }
         // Baseline: the same candidates, lowest residual, no attitude.
         for (const auto& obs : rr.observations) {
@@ -172,21 +199,21 @@ void benchDetection() {
           const vpHomogeneousMatrix cMp =
               obs.candidates[k].cMt * scene.board().tagToPad(scene.board().tags[0]).inverse();
           err_nograv.push_back(horizontalError(f, cMp));
-          if (normalError(f, obs.candidates[k].cMt) > 10 * kDeg) ++flips_nograv;
+          flips_nograv += isFlip(f, obs, obs.candidates[k]);
         }
       }
-      if (decimate == 1.0) {
-        const double n = static_cast<double>(frames.size());
-        std::printf("accuracy_h%.0fm_detected: %.0f %%\n", h, 100.0 * poses / n);
-        std::printf(
-            "accuracy_h%.0fm_median_horizontal_error: %.2f %% of height (%.1f mm; target <= 0.5 "
-            "%%)\n",
-            h, 100.0 * median(err) / h, 1000.0 * median(err));
-        std::printf(
-            "accuracy_h%.0fm_flipped: %.1f %% of frames (baseline lowest residual without IMU: "
-            "%.1f %%, median error %.2f %% of height; target < 1 %%)\n",
-            h, 100.0 * flips / n, 100.0 * flips_nograv / n, 100.0 * median(err_nograv) / h);
-      }
+      // Accuracy of the deployed configuration (ROI tracker with the IMU's gravity).
+      const double n = static_cast<double>(frames.size());
+      std::printf("accuracy_decimate%.0f_h%.0fm_detected: %.0f %% of frames\n", decimate, h,
+                  100.0 * poses / n);
+      std::printf(
+          "accuracy_decimate%.0f_h%.0fm_median_horizontal_error: %.2f %% of height (%.1f mm; "
+          "target <= 0.5 %%)\n",
+          decimate, h, 100.0 * median(err) / h, 1000.0 * median(err));
+      std::printf(
+          "accuracy_decimate%.0f_h%.0fm_flipped: %.1f %% of frames (baseline lowest residual "
+          "without IMU: %.1f %%, median error %.2f %% of height; target < 1 %%)\n",
+          decimate, h, 100.0 * flips / n, 100.0 * flips_nograv / n, 100.0 * median(err_nograv) / h);
     }
     const double n = frames_total;
     std::printf(
