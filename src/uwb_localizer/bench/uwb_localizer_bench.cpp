@@ -142,6 +142,8 @@ void printCase(const char* name, const Result& ml_clean, const Result& ml_nlos,
       name, ml_nlos.p95 / ml_clean.p95, paper_nlos.p95 / paper_clean.p95);
   std::printf("%s_ml_failed_fixes: %d count (baseline paper_wls: %d count)\n", name,
               ml_clean.failures + ml_nlos.failures, paper_clean.failures + paper_nlos.failures);
+  std::printf("%s_ml_solve_time_nlos: %.3f us/fix (baseline paper_wls: %.3f us/fix; target < 20)\n",
+              name, ml_nlos.us_per_fix, paper_nlos.us_per_fix);
 }
 
 }  // namespace

@@ -113,13 +113,24 @@ MlSolution Localizer::refine(const std::vector<RangeMeasurement>& measurements,
   if ((mirrored.position - direct.position).norm() < 1e3 * options_.ml.step_tolerance) {
     return direct.chi2 <= mirrored.chi2 ? direct : mirrored;
   }
-  if (std::abs(mirrored.chi2 - direct.chi2) >= options_.mirror_ambiguity_chi2) {
-    return direct.chi2 <= mirrored.chi2 ? direct : mirrored;
-  }
-  fix->mirror_ambiguous = true;
   const bool height_decides = std::abs(normal.z()) >= kMinNormalZForHeight;
-  const int side =
-      sideFromPrior(direct.position, mirrored.position, prior, height_decides, &fix->side_source);
+  fix->mirror_ambiguous = std::abs(mirrored.chi2 - direct.chi2) < options_.mirror_ambiguity_chi2;
+  // A height prior is an independent measurement: it picks the side even when the other
+  // minimum fits better, because along the weak z an NLOS range can pull the fix into the
+  // mirror basin and fit there (the residual test and consensus then work on the right side).
+  // The last fix comes from the same kind of data, so it only settles ambiguous cases.
+  if (prior.height && height_decides) {
+    fix->side_source = SideSource::kHeightPrior;
+    return std::abs(mirrored.position.z() - *prior.height) <
+                   std::abs(direct.position.z() - *prior.height)
+               ? mirrored
+               : direct;
+  }
+  if (!fix->mirror_ambiguous) return direct.chi2 <= mirrored.chi2 ? direct : mirrored;
+  SidePrior last_only;
+  last_only.last_position = prior.last_position;
+  const int side = sideFromPrior(direct.position, mirrored.position, last_only, height_decides,
+                                 &fix->side_source);
   if (side >= 0) return side == 1 ? mirrored : direct;
   fix->side_source = SideSource::kLowerResidual;
   return direct.chi2 <= mirrored.chi2 ? direct : mirrored;
@@ -234,8 +245,8 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
   };
   // Leave-one-out consensus: while the residual test fails, drop the range whose removal
   // leaves the most consistent subset. A subset must keep a redundant range (dof >= 1), or
-  // it would pass any test and the choice would be arbitrary. Candidates are ranked without
-  // the mirror search, which only the chosen subset gets.
+  // it would pass any test and the choice would be arbitrary. Without a height prior,
+  // candidates are ranked without the mirror search, which only the chosen subset gets.
   std::vector<int> rejected;
   while (fix.ok() && fails_test(fix) && static_cast<int>(rejected.size()) < options_.max_outliers &&
          static_cast<int>(subset.size()) - 1 - 3 >= 1) {
@@ -244,7 +255,8 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
     for (size_t k = 0; k < subset.size(); ++k) {
       std::vector<int> candidate = subset;
       candidate.erase(candidate.begin() + static_cast<long>(k));
-      Fix f = solveSubset(measurements, candidate, prior, false);
+      // With a height prior each candidate must be solved on the prior's side to be comparable.
+      Fix f = solveSubset(measurements, candidate, prior, prior.height.has_value());
       if (f.ok() && f.dof >= 1 && (best_index < 0 || f.chi2 < best.chi2)) {
         best = std::move(f);
         best_index = subset[k];

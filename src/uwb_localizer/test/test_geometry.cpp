@@ -147,6 +147,31 @@ TEST(Geometry, NearlyCoplanarPaperAnchorsUseTheHeightPriorForTheMirrorSide) {
   EXPECT_LE(mirrored_with, mirrored_without);
 }
 
+TEST(Geometry, HeightPriorKeepsNlosFromPullingTheFixIntoTheMirrorBasin) {
+  // Along the paper layout's weak z, an NLOS range can move the ML fix into the mirrored
+  // basin and fit well there; a height prior keeps the fix on its side, where the residual
+  // test and consensus then find the NLOS range.
+  const Eigen::Vector3d tag(-8, 6, 4);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Localizer localizer;
+  SidePrior height;
+  height.height = 4.05;
+  int mirrored_without = 0, mirrored_with = 0;
+  for (int i = 0; i < 3000; ++i) {
+    auto ranges = rangesTo(paperAnchors(), tag, 0.1, &rng);
+    for (auto& r : ranges) {
+      if (u(rng) < 0.05) r.range += 1.5;
+    }
+    const Fix plain = localizer.solve(ranges);
+    const Fix prior = localizer.solve(ranges, height);
+    mirrored_without += plain.ok() && plain.position.z() < 1.5;
+    mirrored_with += prior.ok() && prior.position.z() < 1.5;
+  }
+  EXPECT_GT(mirrored_without, 30);
+  EXPECT_LT(4 * mirrored_with, mirrored_without);
+}
+
 TEST(Dop, SymmetricLayoutHasKnownDop) {
   // Six anchors on the axes around the tag: H^T H = 2 I, so (H^T H)^-1 = I / 2.
   const std::vector<Eigen::Vector3d> axes = {{5, 0, 0},  {-5, 0, 0}, {0, 5, 0},
