@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # roscpp & co. are for landing_sim_node only; both libraries are ROS-free.
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
-  image_transport tf2_ros landing_msgs mavros_msgs)
+  image_transport tf2_ros diagnostic_updater landing_msgs mavros_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_robot visp_detection)
@@ -82,7 +82,7 @@ endif()
 
 if(CATKIN_ENABLE_TESTING)
   # Tests of landing_sim_core.
-  foreach(what dynamics scenario uwb_model autopilot landing_judge simulation)
+  foreach(what dynamics scenario uwb_model autopilot landing_judge simulation camera_sensor)
     catkin_add_gtest(test_landing_sim_${what} test/test_${what}.cpp)
     target_link_libraries(test_landing_sim_${what} landing_sim_core ${GTEST_MAIN_LIBRARIES})
   endforeach()

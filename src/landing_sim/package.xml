@@ -27,6 +27,7 @@
   <depend>visualization_msgs</depend>
   <depend>image_transport</depend>
   <depend>tf2_ros</depend>
+  <depend>diagnostic_updater</depend>
   <depend>landing_msgs</depend>
   <depend>mavros_msgs</depend>
 

@@ -6,13 +6,17 @@
 #include <geometry_msgs/TwistStamped.h>
 #include <gtest/gtest.h>
 #include <landing_msgs/LandingResult.h>
+#include <landing_msgs/UwbRangeArray.h>
 #include <mavros_msgs/CommandBool.h>
 #include <mavros_msgs/SetMode.h>
 #include <mavros_msgs/State.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
 #include <sensor_msgs/Range.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <mutex>
@@ -34,6 +38,9 @@ class ScriptedPilot {
     range_sub_ =
         nh.subscribe("mavros/distance_sensor/rangefinder", 10, &ScriptedPilot::onRange, this);
     result_sub_ = nh.subscribe("sim/landing_result", 1, &ScriptedPilot::onResult, this);
+    image_sub_ = nh.subscribe("camera/image_raw", 10, &ScriptedPilot::onImage, this);
+    info_sub_ = nh.subscribe("camera/camera_info", 10, &ScriptedPilot::onInfo, this);
+    uwb_sub_ = nh.subscribe("uwb/ranges", 10, &ScriptedPilot::onUwb, this);
     timer_ = nh.createTimer(ros::Duration(1.0 / 30.0), &ScriptedPilot::onTimer, this);
   }
 
@@ -43,6 +50,11 @@ class ScriptedPilot {
   geometry_msgs::Point first_pose, pose;
   landing_msgs::LandingResult result;
   std::atomic<bool> descend{false};
+  ros::Time first_setpoint;                      // when streaming started
+  std::vector<double> image_lags, image_stamps;  // s: receive time - stamp; stamp
+  sensor_msgs::Image last_image;
+  sensor_msgs::CameraInfo last_info;
+  landing_msgs::UwbRangeArray last_uwb;
 
  private:
   void onState(const mavros_msgs::State& s) {
@@ -65,6 +77,20 @@ class ScriptedPilot {
     result = r;
     have_result = true;
   }
+  void onImage(const sensor_msgs::Image& m) {
+    std::lock_guard<std::mutex> l(mutex);
+    image_lags.push_back((ros::Time::now() - m.header.stamp).toSec());
+    image_stamps.push_back(m.header.stamp.toSec());
+    last_image = m;
+  }
+  void onInfo(const sensor_msgs::CameraInfo& m) {
+    std::lock_guard<std::mutex> l(mutex);
+    last_info = m;
+  }
+  void onUwb(const landing_msgs::UwbRangeArray& m) {
+    std::lock_guard<std::mutex> l(mutex);
+    last_uwb = m;
+  }
   void onTimer(const ros::TimerEvent&) {
     geometry_msgs::TwistStamped cmd;
     cmd.header.stamp = ros::Time::now();
@@ -81,10 +107,12 @@ class ScriptedPilot {
       }
     }
     setpoint_pub_.publish(cmd);
+    std::lock_guard<std::mutex> l(mutex);
+    if (first_setpoint.isZero()) first_setpoint = cmd.header.stamp;
   }
 
   ros::Publisher setpoint_pub_;
-  ros::Subscriber state_sub_, pose_sub_, range_sub_, result_sub_;
+  ros::Subscriber state_sub_, pose_sub_, range_sub_, result_sub_, image_sub_, info_sub_, uwb_sub_;
   ros::Timer timer_;
 };
 
@@ -122,32 +150,47 @@ TEST(ScriptedLanding, FliesOntoThePadAndReportsTheError) {
   mavros_msgs::SetMode offboard;
   offboard.request.custom_mode = "OFFBOARD";
 
-  // Too early: setpoints have not streamed for 1 s yet.
+  // Right after streaming starts OFFBOARD is refused (mavros still reports it sent);
+  // a stack retries, and it is accepted once setpoints have streamed for 1 s.
   ASSERT_TRUE(waitWall(
       [&] {
         std::lock_guard<std::mutex> l(pilot.mutex);
-        return pilot.have_pose;
+        return !pilot.first_setpoint.isZero();
       },
       10.0));
-  const ros::Time streaming_since = ros::Time::now();
   ASSERT_TRUE(set_mode.call(offboard));
   EXPECT_TRUE(offboard.response.mode_sent);
-  ASSERT_TRUE(
-      waitWall([&] { return ros::Time::now() > streaming_since + ros::Duration(0.3); }, 10.0));
+  const ros::Time first_call = ros::Time::now();
+  ASSERT_TRUE(waitWall(
+      [&] {
+        std::lock_guard<std::mutex> l(pilot.mutex);
+        return pilot.state.header.stamp > first_call;
+      },
+      10.0));
   {
     std::lock_guard<std::mutex> l(pilot.mutex);
     EXPECT_EQ(pilot.state.mode, "POSCTL");
   }
-  // After 1 s of streaming it is accepted.
-  ASSERT_TRUE(
-      waitWall([&] { return ros::Time::now() > streaming_since + ros::Duration(1.3); }, 10.0));
-  ASSERT_TRUE(set_mode.call(offboard));
+  ros::Time accepted_at;
   ASSERT_TRUE(waitWall(
       [&] {
-        std::lock_guard<std::mutex> l(pilot.mutex);
-        return pilot.state.mode == "OFFBOARD";
+        {
+          std::lock_guard<std::mutex> l(pilot.mutex);
+          if (pilot.state.mode == "OFFBOARD") return true;
+        }
+        ros::Duration(0.2).sleep();  // simulated time
+        accepted_at = ros::Time::now();
+        set_mode.call(offboard);
+        return false;
       },
-      10.0));
+      15.0));
+  {
+    std::lock_guard<std::mutex> l(pilot.mutex);
+    // accepted_at is taken just before the call; the simulator serves it a few of
+    // its steps later, hence the margin below 1 s.
+    EXPECT_GE((accepted_at - pilot.first_setpoint).toSec(), 0.85);
+    EXPECT_LE((accepted_at - pilot.first_setpoint).toSec(), 2.0);
+  }
 
   // Disarm just above the pad.
   ASSERT_TRUE(waitWall(
@@ -180,6 +223,30 @@ TEST(ScriptedLanding, FliesOntoThePadAndReportsTheError) {
   // It moved from its start to the target.
   EXPECT_GT(std::hypot(pilot.pose.x - pilot.first_pose.x, pilot.pose.y - pilot.first_pose.y), 1.0);
   EXPECT_LT(pilot.pose.z - pilot.first_pose.z, -1.5);
+  // Camera: mono8 at the scenario size, stamped at capture (the 8 Hz grid from the
+  // clock start, 100 s) and delivered latency_s = 0.37 s later.
+  ASSERT_GT(pilot.image_lags.size(), 20u);
+  EXPECT_EQ(pilot.last_image.encoding, "mono8");
+  EXPECT_EQ(pilot.last_image.width, 320u);
+  EXPECT_EQ(pilot.last_image.height, 240u);
+  EXPECT_EQ(pilot.last_image.header.frame_id, "camera_optical_frame");
+  EXPECT_EQ(pilot.last_info.width, 320u);
+  EXPECT_GT(pilot.last_info.K[0], 0.0);
+  for (double stamp : pilot.image_stamps) {
+    const double k = (stamp - 100.0) * 8.0;
+    EXPECT_NEAR(k, std::round(k), 1e-6);
+  }
+  std::vector<double> lags = pilot.image_lags;
+  std::nth_element(lags.begin(), lags.begin() + lags.size() / 2, lags.end());
+  EXPECT_NEAR(lags[lags.size() / 2], 0.37, 0.05);
+  // UWB: one range per anchor A0..A5 from the vehicle's tag.
+  ASSERT_EQ(pilot.last_uwb.ranges.size(), 6u);
+  EXPECT_EQ(pilot.last_uwb.header.frame_id, "uwb_tag");
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(pilot.last_uwb.ranges[i].anchor_id, "A" + std::to_string(i));
+    EXPECT_GT(pilot.last_uwb.ranges[i].range, 5.0);  // anchors are 10-15 m away
+    EXPECT_DOUBLE_EQ(pilot.last_uwb.ranges[i].range_std, 0.10);
+  }
   // The result agrees with the ground truth on tf (the vehicle rests where it landed).
   const auto base = tf.lookupTransform("world", "base_link_gt", ros::Time(0), ros::Duration(2.0));
   const auto pad = tf.lookupTransform("world", "pad_gt", ros::Time(0), ros::Duration(2.0));

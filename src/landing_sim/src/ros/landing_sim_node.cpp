@@ -2,6 +2,7 @@
 // mavros' topics and services, publishes the rendered camera (stamped at capture,
 // delivered latency_s later), UWB ranges, tf, ground truth, rviz markers and the
 // landing result. Lockstep protocol and time conventions: docs/integration.md.
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/TwistStamped.h>
@@ -151,11 +152,12 @@ class SimNode {
     arming_srv_ = nh_.advertiseService("mavros/cmd/arming", &SimNode::onArming, this);
     mode_srv_ = nh_.advertiseService("mavros/set_mode", &SimNode::onSetMode, this);
     publishStaticTransforms();
+    diagnostics_.setHardwareID("landing_sim");
+    diagnostics_.add("simulator", this, &SimNode::diagnose);
   }
 
   int run() {
     waitForStack();
-    const ros::WallTime wall_start = ros::WallTime::now();
     while (ros::ok() && !sim_.finished()) {
       ros::getGlobalCallbackQueue()->callAvailable();
       sim_.step();
@@ -165,11 +167,8 @@ class SimNode {
       publishSensors(t);
       publishTelemetry(t);
       waitForControl(t);
-      if (real_time_factor_ > 0.0) {
-        const ros::WallTime target = wall_start + ros::WallDuration(t / real_time_factor_);
-        const ros::WallDuration ahead = target - ros::WallTime::now();
-        if (ahead > ros::WallDuration(0)) ahead.sleep();
-      }
+      diagnostics_.update();
+      pace(t);
     }
     if (!ros::ok()) return 0;
     publishResult();
@@ -178,6 +177,47 @@ class SimNode {
   }
 
  private:
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    const double wall = (ros::WallTime::now() - run_start_).toSec();
+    const double rtf = wall > 0.0 ? sim_.time() / wall : 0.0;
+    const int new_timeouts = lockstep_timeouts_ - reported_timeouts_;
+    reported_timeouts_ = lockstep_timeouts_;
+    if (new_timeouts > 0) {
+      stat.summaryf(diagnostic_updater::DiagnosticStatusWrapper::WARN,
+                    "%d lockstep timeout(s) since the last report", new_timeouts);
+    } else if (real_time_factor_ > 0.0 && rtf < 0.8 * real_time_factor_) {
+      stat.summaryf(diagnostic_updater::DiagnosticStatusWrapper::WARN,
+                    "running at %.2fx, below the requested %.2fx", rtf, real_time_factor_);
+    } else {
+      stat.summary(diagnostic_updater::DiagnosticStatusWrapper::OK,
+                   sim_.finished() ? "trial finished" : "running");
+    }
+    stat.add("sim time (s)", sim_.time());
+    stat.add("real time factor (measured)", rtf);
+    stat.add("lockstep timeouts", lockstep_timeouts_);
+    stat.add("frames delivered", frames_delivered_);
+    stat.add("mode", sim_.autopilot().mode());
+    stat.add("armed", sim_.autopilot().armed());
+  }
+
+  // Sleeps to keep the real-time factor. As fast as possible means lockstep, which
+  // only engages with the first setpoint; until then the simulation runs at real
+  // time, so that a starting stack's first setpoints (and its OFFBOARD handshake)
+  // are not minutes of simulated time late.
+  void pace(double t) {
+    double rtf = real_time_factor_;
+    if (rtf == 0.0 && lockstep_ && !have_setpoint_) rtf = 1.0;
+    if (rtf != pace_rtf_) {
+      pace_rtf_ = rtf;
+      pace_wall_ = ros::WallTime::now();
+      pace_sim_ = t;
+    }
+    if (rtf <= 0.0) return;
+    const ros::WallTime target = pace_wall_ + ros::WallDuration((t - pace_sim_) / rtf);
+    const ros::WallDuration ahead = target - ros::WallTime::now();
+    if (ahead > ros::WallDuration(0)) ahead.sleep();
+  }
+
   // Holds the clock at the start until a setpoint publisher (the stack) appears, so
   // that start-up time is not flown as hover time; gives up after wait_for_stack_s.
   void waitForStack() {
@@ -193,6 +233,7 @@ class SimNode {
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
     }
     publishClock(0.0);
+    run_start_ = ros::WallTime::now();
   }
 
   ros::Time stamp(double t) const { return ros::Time(clock_start_s_ + t); }
@@ -217,8 +258,11 @@ class SimNode {
       return;
     }
     sim_.onSetpoint(v, msg->twist.angular.z);
+    ROS_DEBUG_NAMED("lockstep", "setpoint stamped %.3f received at t=%.3f",
+                    msg->header.stamp.toSec(), sim_.time());
     last_setpoint_stamp_ = std::max(last_setpoint_stamp_, msg->header.stamp);
     control_lockstep_active_ = true;
+    have_setpoint_ = true;
   }
 
   void onDetections(const landing_msgs::TagDetectionArray::ConstPtr& msg) {
@@ -256,7 +300,7 @@ class SimNode {
 
   // Lockstep (b) of docs/integration.md, relaxed so that the phase of the stack's
   // timer does not matter: at tick k / control_rate_hz, wait for a setpoint stamped
-  // after the previous tick. A timer of that rate fires exactly once in that window
+  // at or after the previous tick. A timer of that rate fires exactly once in that window
   // once the clock has reached the tick, so this never waits on a clock that the
   // simulator itself is holding back; a stamp >= tick (the documented rule) passes too.
   void waitForControl(double t) {
@@ -266,12 +310,13 @@ class SimNode {
     const ros::Time window_start = stamp(std::max(0.0, next_control_tick_ - period));
     const ros::Time tick = stamp(next_control_tick_);
     next_control_tick_ = (std::floor((t + 1e-9) / period) + 1.0) * period;
-    if (!waitFor([&] { return last_setpoint_stamp_ > window_start; })) {
+    if (!waitFor([&] { return last_setpoint_stamp_ >= window_start; })) {
       ROS_WARN_THROTTLE(5.0,
                         "lockstep: no setpoint stamped >= %.3f within %.2f s; not waiting for "
                         "setpoints until the next one arrives",
                         tick.toSec(), lockstep_timeout_s_);
       control_lockstep_active_ = false;
+      ++lockstep_timeouts_;
     }
   }
 
@@ -326,6 +371,7 @@ class SimNode {
     sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo(cameraInfo()));
     info->header = img->header;
     camera_pub_.publish(img, info);
+    ++frames_delivered_;
     if (lockstep_ && detection_lockstep_active_ && camera_pub_.getNumSubscribers() > 0 &&
         detections_sub_.getNumPublishers() > 0) {
       if (!waitFor([&] { return last_detection_stamp_ >= capture; })) {
@@ -334,6 +380,7 @@ class SimNode {
                           "%.2f s; not waiting for detections until the next one arrives",
                           capture.toSec(), lockstep_timeout_s_);
         detection_lockstep_active_ = false;
+        ++lockstep_timeouts_;
       }
     }
   }
@@ -531,12 +578,18 @@ class SimNode {
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::Time last_setpoint_stamp_, last_detection_stamp_;
+  bool have_setpoint_ = false;
+  double pace_rtf_ = -1.0, pace_sim_ = 0.0;
+  ros::WallTime pace_wall_;
   bool control_lockstep_active_ = false;  // a setpoint has arrived since the last timeout
   bool detection_lockstep_active_ = true;
   double next_control_tick_ = 0.0;
   bool state_changed_ = true;
   long telemetry_count_ = 0;
   std::deque<geometry_msgs::Point> trajectory_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTime run_start_;
+  int lockstep_timeouts_ = 0, reported_timeouts_ = 0, frames_delivered_ = 0;
 };
 
 }  // namespace
