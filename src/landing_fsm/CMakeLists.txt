@@ -30,7 +30,8 @@ add_library(${PROJECT_NAME}_core
   src/core/pid_law.cpp
   src/core/state_machine.cpp
   src/core/tracking_law.cpp
-  src/core/visp_pbvs_law.cpp)
+  src/core/visp_pbvs_law.cpp
+  src/core/window_velocity.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${VISP_LIBRARIES})
 
 # Thin ROS layer.

@@ -20,7 +20,8 @@ handshake_timeout_s: 10.0      # s from start to OFFBOARD (and armed), else HOLD
 
 # --- Input staleness -----------------------------------------------------------
 target_timeout_s: 0.5          # s, tag_servo/target older than this = tag lost
-target_max_age_s: 0.6          # s, detection age (msg.age + msg age) above this = tag lost
+target_max_age_s: 1.2          # s, detection age (msg.age + msg age) above this = tag lost; includes the
+                               #   camera latency and a few missed frames
 max_prediction_s: 0.3          # s, longest forward prediction of a target to now
 uwb_timeout_s: 1.0             # s, uwb/pose and pad/uwb/pose
 pose_timeout_s: 0.5            # s, mavros/local_position/pose

@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "landing_fsm/command_limiter.h"
 #include "landing_fsm/pid_law.h"
 #include "landing_fsm/visp_pbvs_law.h"
+#include "landing_fsm/window_velocity.h"
 
 namespace landing_fsm {
 namespace {
@@ -102,6 +104,30 @@ TEST(VispPbvsLaw, NonFiniteInputGivesZero) {
   const Eigen::Vector3d u = law.update(Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(NAN, 0, 2),
                                        Eigen::Vector3d::Zero(), 0.1);
   EXPECT_TRUE(u.isZero());
+}
+
+TEST(WindowVelocity, FitsTheSlopeOfNoisyUwbFixes) {
+  // 10 Hz fixes with 0.1 m noise of a pad moving at (0.3, -0.2) m/s.
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  WindowVelocity v(2.0);
+  double worst = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    const double t = 0.1 * k;
+    v.add(t, Eigen::Vector2d(0.3 * t + noise(rng), -0.2 * t + noise(rng)));
+    if (t >= 2.0) worst = std::max(worst, (v.velocity() - Eigen::Vector2d(0.3, -0.2)).norm());
+  }
+  EXPECT_LT(worst, 0.2);                  // 3 sigma of the fit is ~0.12 m/s per axis
+  v.add(1.0, Eigen::Vector2d(100, 100));  // out of order: ignored
+  EXPECT_LT((v.velocity() - Eigen::Vector2d(0.3, -0.2)).norm(), 0.2);
+}
+
+TEST(WindowVelocity, ZeroUntilTheWindowIsHalfFull) {
+  WindowVelocity v(2.0);
+  for (int k = 0; k < 9; ++k) v.add(0.1 * k, Eigen::Vector2d(k, 0));
+  EXPECT_TRUE(v.velocity().isZero());
+  for (int k = 9; k < 12; ++k) v.add(0.1 * k, Eigen::Vector2d(k, 0));
+  EXPECT_NEAR(v.velocity().x(), 10.0, 1e-9);
 }
 
 TEST(CommandLimiter, SaturatesHorizontalNormAndVerticalSeparately) {

@@ -31,8 +31,10 @@ struct Params {
   double handshake_timeout_s = 10.0;       // s to reach OFFBOARD (and armed) after start
 
   // Input staleness (age = now - stamp).
-  double target_timeout_s = 0.5;       // s, older target messages count as "tag lost"
-  double target_max_age_s = 0.6;       // s, detection age above which the tag counts as lost
+  double target_timeout_s = 0.5;  // s, older target messages count as "tag lost"
+  // s, detection age above which the tag counts as lost; it includes the camera
+  // latency (0.37 s in the paper) and must ride over a missed frame or two at 8 Hz
+  double target_max_age_s = 1.2;
   double max_prediction_s = 0.3;       // s, longest forward prediction of a target
   double uwb_timeout_s = 1.0;          // s, vehicle and pad UWB fixes
   double pose_timeout_s = 0.5;         // s, mavros/local_position/pose

@@ -19,6 +19,7 @@
 #include "landing_fsm/params.h"
 #include "landing_fsm/tracking_law.h"
 #include "landing_fsm/types.h"
+#include "landing_fsm/window_velocity.h"
 
 namespace landing_fsm {
 
@@ -107,11 +108,8 @@ class LandingStateMachine {
   // Height anchor for dead reckoning with the autopilot's local z.
   bool height_anchor_valid_ = false;
   double height_anchor_ = 0.0, height_anchor_z_ = 0.0, height_anchor_stamp_ = 0.0;
-  // Pad velocity from successive pad UWB fixes (feed-forward in UWB guidance).
-  bool pad_fix_seen_ = false;
-  double pad_fix_stamp_ = 0.0;
-  Eigen::Vector3d pad_fix_ = Eigen::Vector3d::Zero();
-  Eigen::Vector2d pad_uwb_velocity_ = Eigen::Vector2d::Zero();
+  // Pad velocity from its UWB fixes (feed-forward in UWB guidance).
+  WindowVelocity pad_uwb_velocity_;
 };
 
 }  // namespace landing_fsm

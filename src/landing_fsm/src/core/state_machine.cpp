@@ -16,9 +16,8 @@ constexpr double kMaxDt = 0.2;
 // How long the height may be dead-reckoned from the autopilot's local z after the
 // last rangefinder / vision height (the autopilot's z drifts slowly).
 constexpr double kHeightDeadReckoningS = 5.0;
-// Gap between pad UWB fixes after which their difference is no velocity.
-constexpr double kPadVelocityMaxGapS = 1.0;
-constexpr double kPadVelocitySmoothing = 0.3;
+// Window of the pad's UWB velocity fit.
+constexpr double kPadVelocityWindowS = 2.0;
 
 bool fresh(bool received, double stamp, double now, double timeout) {
   return received && now - stamp <= timeout;
@@ -53,7 +52,10 @@ bool isActive(State state) {
          state == State::kTouchdown;
 }
 
-LandingStateMachine::LandingStateMachine(const Params& params) { setParams(params); }
+LandingStateMachine::LandingStateMachine(const Params& params)
+    : pad_uwb_velocity_(kPadVelocityWindowS) {
+  setParams(params);
+}
 
 void LandingStateMachine::setParams(const Params& params) {
   const bool new_law = !law_ || params.controller != params_.controller;
@@ -154,21 +156,8 @@ void LandingStateMachine::updatePadTrack(const Inputs& in, const Freshness& f) {
 }
 
 void LandingStateMachine::updatePadUwbVelocity(const Inputs& in) {
-  if (params_.pad_static || !in.pad_uwb.received) {
-    pad_uwb_velocity_.setZero();
-    return;
-  }
-  const double dt = in.pad_uwb.stamp - pad_fix_stamp_;
-  if (pad_fix_seen_ && dt <= 0.0) return;  // same (or an older) fix
-  if (pad_fix_seen_ && dt <= kPadVelocityMaxGapS) {
-    const Eigen::Vector2d raw = (in.pad_uwb.position - pad_fix_).head<2>() / dt;
-    pad_uwb_velocity_ += kPadVelocitySmoothing * (raw - pad_uwb_velocity_);
-  } else {
-    pad_uwb_velocity_.setZero();
-  }
-  pad_fix_seen_ = true;
-  pad_fix_stamp_ = in.pad_uwb.stamp;
-  pad_fix_ = in.pad_uwb.position;
+  if (params_.pad_static || !in.pad_uwb.received) return;
+  pad_uwb_velocity_.add(in.pad_uwb.stamp, in.pad_uwb.position.head<2>());
 }
 
 double LandingStateMachine::estimateHeight(const Inputs& in, const Freshness& f) {
@@ -311,7 +300,9 @@ Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshne
                          std::min(1.0, distance / std::max(params_.uwb_slowdown_radius, 1e-6));
     command.head<2>() = error / distance * speed;
   }
-  command.head<2>() += params_.feedforward_gain * pad_uwb_velocity_;
+  if (f.pad && !params_.pad_static) {
+    command.head<2>() += params_.feedforward_gain * pad_uwb_velocity_.velocity();
+  }
   const double h =
       std::isfinite(height) ? height : in.vehicle_uwb.position.z() - in.pad_uwb.position.z();
   command.z() = params_.uwb_kp_z * (params_.cruise_height - h);
