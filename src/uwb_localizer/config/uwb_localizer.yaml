@@ -49,9 +49,10 @@ planarity_tolerance: 0.05
 # the plane (+z, reported in diagnostics), false = publish no fix.
 assume_above_plane: true
 
-# Nearly coplanar anchors (such as the paper's) leave a mirrored second ML minimum; two
-# minima whose chi-square differs by less than this are ambiguous and the side prior (height,
-# then last fix) chooses; without a prior the lower residual does. >= 0.
+# Nearly coplanar anchors (such as the paper's) leave a mirrored second ML minimum. A height
+# prior always picks the side (it is independent of the ranges: an NLOS range can pull the fix
+# into the mirror basin and fit well there). Otherwise, two minima whose chi-square differs by
+# less than this are ambiguous and the last fix chooses, else the lower residual. >= 0.
 mirror_ambiguity_chi2: 4.0
 
 # The previous fix serves as side prior for this long (s). >= 0.

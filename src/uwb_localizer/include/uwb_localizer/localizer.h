@@ -37,14 +37,16 @@ struct LocalizerOptions {
   // leave a second, mirrored minimum of the ML cost; ML then also starts from the mirror of
   // the linear solution.
   double mirror_check_flatness = 0.5;
-  // Two minima whose chi-square differs by less than this are ambiguous: the side prior
-  // decides between them, or without one the lower residual does (and the fix says so).
+  // Two minima whose chi-square differs by less than this are ambiguous. A height prior
+  // always picks the side (it is independent of the ranges); the last fix only settles
+  // ambiguous cases; otherwise the lower residual wins (and the fix says how it was chosen).
   double mirror_ambiguity_chi2 = 4.0;
   // Variance (m^2) reported along an unobservable direction.
   double max_variance = 1e6;
 };
 
-// What decides the side of a coplanar anchor layout's mirror ambiguity.
+// What decides the side of the anchors' plane: the mirror ambiguity of a coplanar layout and
+// the mirrored ML minimum of a nearly coplanar one.
 struct SidePrior {
   std::optional<double> height;                  // z in the anchors' frame, m (e.g. rangefinder)
   std::optional<Eigen::Vector3d> last_position;  // the previous fix
