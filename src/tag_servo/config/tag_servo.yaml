@@ -26,6 +26,7 @@ flip_residual_px: 0.5     # px   ... among plausible ones the one with the pad n
 max_tilt_deg: 35.0        # deg, reject poses whose pad normal is further than this from up (IMU)
 max_residual_px: 3.0      # px, reject fused poses with a larger RMS corner reprojection error
 pixel_noise_px: 0.5       # px, corner noise floor of the measurement covariance model
+level_pad: true           # hold the pad normal on the IMU's up when the corners agree (far tags' tilt is poor)
 
 # --- Kalman filter (paper eq. 11-19) -------------------------------------------------
 accel_noise: 0.1          # m/s^2/sqrt(Hz), white-acceleration density of the pad's relative motion

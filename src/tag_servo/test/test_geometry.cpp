@@ -268,3 +268,33 @@ TEST(AttitudeHistory, InterpolatesYawAcrossTheWrap) {
 
 }  // namespace
 }  // namespace tag_servo
+
+namespace tag_servo {
+namespace {
+
+TEST(LevelPose, RecoversTheLevelPoseFromATiltedStart) {
+  const CameraModel cam = testCamera();
+  const Eigen::Vector3d up = upInCamera(downwardCamera());
+  // A level pad 5 m below, yawed by 0.4 rad: its corners, exactly projected.
+  Eigen::Isometry3d truth = Eigen::Isometry3d::Identity();
+  truth.linear() = Eigen::AngleAxisd(0.4, up).toRotationMatrix() *
+                   toEigen(flatTag(0, 0, 0, 0)).linear() *
+                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  truth.translation() = Eigen::Vector3d(0.7, -0.3, 5.0);
+  std::vector<Eigen::Vector3d> points = {
+      {-0.19, -0.19, 0}, {0.19, -0.19, 0}, {0.19, 0.19, 0}, {-0.19, 0.19, 0}};
+  std::vector<Eigen::Vector2d> pixels;
+  for (const auto& p : points) pixels.push_back(cam.project(truth * p));
+  // Start 15 deg tilted, 0.1 rad off in heading and 10 cm off.
+  Eigen::Isometry3d start = truth;
+  start.linear() = Eigen::AngleAxisd(15 * kDeg, Eigen::Vector3d::UnitX()).toRotationMatrix() *
+                   Eigen::AngleAxisd(0.1, up).toRotationMatrix() * truth.linear();
+  start.translation() += Eigen::Vector3d(0.1, 0.05, -0.1);
+  const vpHomogeneousMatrix level = refineLevelPose(cam, toVisp(start), up, points, pixels);
+  EXPECT_LT(translationDistance(level, toVisp(truth)), 1e-6);
+  EXPECT_LT(rotationDistance(level, toVisp(truth)), 1e-6);
+  EXPECT_LT(reprojectionRms(cam, level, points, pixels), 1e-6);
+}
+
+}  // namespace
+}  // namespace tag_servo

@@ -24,6 +24,9 @@ struct PoseConfig {
   double max_tilt_deg = 35.0;    // reject a pose whose pad normal is further from up
   double max_residual_px = 3.0;  // reject a fused pose with a larger RMS residual
   double pixel_noise_px = 0.5;   // corner noise floor of the covariance model
+  // Constrain the pad normal to the IMU's up (the pad lies level) when the corners
+  // agree (residual within the flip plausibility bound of the free pose).
+  bool level_pad = true;
   std::string invalidReason() const;
 };
 
@@ -32,6 +35,13 @@ struct PoseConfig {
 // tilt_rad (optional): angle between the chosen pad normal and up.
 int chooseFlip(const std::vector<PoseCandidate>& candidates, const Eigen::Vector3d* up_cam,
                const PoseConfig& config, double* tilt_rad = nullptr);
+
+// Pose of the level pad: cMp with its z axis turned onto up_cam, then translation and
+// heading refined (Gauss-Newton on the pixel residual) with the normal held.
+vpHomogeneousMatrix refineLevelPose(const CameraModel& cam, const vpHomogeneousMatrix& cMp,
+                                    const Eigen::Vector3d& up_cam,
+                                    const std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<Eigen::Vector2d>& pixels);
 
 // Angle between the pad normal (-z of the tag frame) under cMt and up_cam.
 double padTilt(const vpHomogeneousMatrix& cMt, const Eigen::Vector3d& up_cam);

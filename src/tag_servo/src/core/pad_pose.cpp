@@ -1,5 +1,7 @@
 #include "tag_servo/pad_pose.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -22,6 +24,52 @@ double polygonArea(const std::array<Eigen::Vector2d, 4>& c) {
 }
 
 }  // namespace
+
+vpHomogeneousMatrix refineLevelPose(const CameraModel& cam, const vpHomogeneousMatrix& cMp,
+                                    const Eigen::Vector3d& up_cam,
+                                    const std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<Eigen::Vector2d>& pixels) {
+  const Eigen::Vector3d up = up_cam.normalized();
+  const Eigen::Isometry3d T = toEigen(cMp);
+  // Pad z onto up, keeping the heading; then Gauss-Newton on (t, yaw about up).
+  const Eigen::Matrix3d R0 =
+      Eigen::Quaterniond::FromTwoVectors(T.linear().col(2), up).toRotationMatrix() * T.linear();
+  Eigen::Vector4d p(T.translation().x(), T.translation().y(), T.translation().z(), 0.0);
+  const auto pose = [&](const Eigen::Vector4d& q) {
+    Eigen::Isometry3d P = Eigen::Isometry3d::Identity();
+    P.linear() = Eigen::AngleAxisd(q(3), up).toRotationMatrix() * R0;
+    P.translation() = q.head<3>();
+    return P;
+  };
+  const auto residuals = [&](const Eigen::Vector4d& q, Eigen::VectorXd* r) {
+    const Eigen::Isometry3d P = pose(q);
+    r->resize(2 * points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector3d c = P * points[i];
+      if (!(c.z() > 1e-6)) return false;
+      r->segment<2>(2 * i) = cam.project(c) - pixels[i];
+    }
+    return true;
+  };
+  Eigen::VectorXd r, r_step;
+  if (!residuals(p, &r)) return cMp;
+  for (int iteration = 0; iteration < 10; ++iteration) {
+    Eigen::MatrixXd J(r.size(), 4);
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Vector4d d = Eigen::Vector4d::Zero();
+      d(k) = k < 3 ? 1e-6 * std::max(1.0, std::abs(p(2))) : 1e-6;
+      Eigen::VectorXd rp, rm;
+      if (!residuals(p + d, &rp) || !residuals(p - d, &rm)) return cMp;
+      J.col(k) = (rp - rm) / (2.0 * d(k));
+    }
+    const Eigen::Vector4d step = (J.transpose() * J).ldlt().solve(-J.transpose() * r);
+    if (!step.allFinite() || !residuals(p + step, &r_step)) break;
+    p += step;
+    r = r_step;
+    if (step.head<3>().norm() < 1e-9 && std::abs(step(3)) < 1e-9) break;
+  }
+  return toVisp(pose(p));
+}
 
 std::string PoseConfig::invalidReason() const {
   if (!(flip_residual_ratio >= 1.0)) return "flip_residual_ratio must be >= 1";
@@ -124,6 +172,19 @@ bool PadPoseEstimator::estimate(const std::vector<TagObservation>& observations,
         config_.max_tilt_deg * kDegToRad) {
       *why = "fused pad pose is not level";
       return false;
+    }
+    if (config_.level_pad) {
+      // A small far tag fixes its own tilt poorly (tens of degrees at 14 px) and the
+      // error leaks into depth; the IMU knows it. Keep the level pose unless the
+      // corners clearly disagree (the pad really is tilted).
+      const vpHomogeneousMatrix level = refineLevelPose(cam, m.cMp, *up_cam, points_pad, pixels);
+      const double level_residual = reprojectionRms(cam, level, points_pad, pixels);
+      if (level_residual <=
+          m.residual_px * config_.flip_residual_ratio + config_.flip_residual_px) {
+        m.cMp = level;
+        m.residual_px = level_residual;
+        for (auto& tp : m.tags) tp.cMt = level * board_.tagToPad(*board_.find(tp.id));
+      }
     }
   }
   // Corner noise sigma (px) -> lateral sigma sigma*Z/f, depth sigma*Z^2/(f*S) (scale).

@@ -175,6 +175,8 @@ class TagServoNodelet : public nodelet::Nodelet {
         param<double>(pnh, "max_residual_px", 3.0, positive, "must be > 0 (px)");
     tc.pose.pixel_noise_px =
         param<double>(pnh, "pixel_noise_px", 0.5, positive, "must be > 0 (px)");
+    tc.pose.level_pad = param<bool>(
+        pnh, "level_pad", true, [](bool) { return true; }, "");
     tracker_ = std::make_unique<PadTracker>(board_, tc);  // validates the combination
 
     FilterConfig fc;
