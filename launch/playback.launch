@@ -1,0 +1,64 @@
+<!-- Replays a recorded flight (camera, IMU, UWB, mavros topics; e.g. a bag from
+     `make demo` or from the vehicle) through uwb_localizer and tag_servo in simulated
+     time, so that estimates can be re-run with other parameters and compared offline.
+     The recorded estimator outputs are not played, and recorded tf goes through a
+     filter that drops the transforms tag_servo publishes again.
+
+       roslaunch launch/playback.launch bag:=/path/flight.bag [ns:=uav] [rate:=1] [rviz:=true] [out:=rerun.bag]
+-->
+<launch>
+  <arg name="bag" doc="recorded bag (absolute path)"/>
+  <arg name="ns" default="uav" doc="namespace the bag's topics were recorded in"/>
+  <arg name="rate" default="1.0" doc="playback rate"/>
+  <arg name="start" default="0" doc="s into the bag to start at"/>
+  <arg name="rviz" default="false"/>
+  <arg name="out" default="" doc="record the re-run estimates to this bag when set"/>
+  <arg name="config_dir" default="$(dirname)/config/vehicle" doc="parameter overrides of the recorded vehicle (anchors, tag)"/>
+  <arg name="scenario" default="" doc="for a simulator bag: take anchors and tag from this scenario instead"/>
+  <arg name="params" value="$(find landing_bringup)/scripts/scenario_params $(arg scenario)"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <group ns="$(arg ns)">
+    <remap from="/tf" to="tf"/>
+    <remap from="/tf_static" to="tf_static"/>
+
+    <node pkg="rosbag" type="play" name="player" required="true"
+          args="--clock --quiet -r $(arg rate) -s $(arg start) $(arg bag) --topics tf tf_static camera/image_raw camera/camera_info mavros/imu/data mavros/local_position/pose mavros/local_position/velocity_local mavros/state mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges">
+      <remap from="tf" to="tf_recorded"/>
+    </node>
+    <node pkg="landing_bringup" type="tf_relay_filter" name="tf_relay_filter">
+      <remap from="tf_in" to="tf_recorded"/>
+    </node>
+
+    <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
+      <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
+      <param if="$(eval scenario != '')" name="anchors" type="yaml" command="$(arg params) anchors"/>
+    </node>
+    <group ns="pad">
+      <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
+        <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
+        <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
+        <param if="$(eval scenario != '')" name="anchors" type="yaml" command="$(arg params) anchors"/>
+      </node>
+    </group>
+
+    <node pkg="nodelet" type="nodelet" name="landing_manager" args="manager"/>
+    <node pkg="nodelet" type="nodelet" name="tag_servo"
+          args="load tag_servo/TagServoNodelet landing_manager" output="screen">
+      <rosparam command="load" file="$(find tag_servo)/config/tag_servo.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/tag_servo.yaml"/>
+      <param if="$(eval scenario != '')" name="tag_family" type="yaml" command="$(arg params) tag_family"/>
+      <param if="$(eval scenario != '')" name="tag_id" type="yaml" command="$(arg params) tag_id"/>
+      <param if="$(eval scenario != '')" name="tag_size" type="yaml" command="$(arg params) tag_size"/>
+      <param if="$(eval scenario != '')" name="board_file" type="yaml" command="$(arg params) board_file"/>
+    </node>
+
+    <node if="$(eval out != '')" pkg="rosbag" type="record" name="recorder"
+          args="-O $(arg out) tf tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose"/>
+  </group>
+
+  <include if="$(arg rviz)" file="$(dirname)/rviz.launch">
+    <arg name="ns" value="$(arg ns)"/>
+  </include>
+</launch>

@@ -1,0 +1,27 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>landing_bringup</name>
+  <version>0.1.0</version>
+  <description>
+    Glue of the whole mission: the tools the top-level launch files use
+    (scenario_params: world knowledge from a simulator scenario; tf_relay_filter for
+    bag replays) and the closed-loop tests of the full stack in the simulator
+    (SITL landings, failsafes, playback, evaluation).
+  </description>
+  <maintainer email="landing@example.com">Landing stack maintainers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>nodelet</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>landing_msgs</exec_depend>
+  <exec_depend>landing_sim</exec_depend>
+  <exec_depend>uwb_localizer</exec_depend>
+  <exec_depend>tag_servo</exec_depend>
+  <exec_depend>landing_fsm</exec_depend>
+  <test_depend>rostest</test_depend>
+</package>
