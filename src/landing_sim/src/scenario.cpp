@@ -153,9 +153,11 @@ void readPlatform(const YAML::Node& n, PlatformConfig* c) {
 void readTag(const YAML::Node& n, TagConfig* c) {
   MapReader r(n, "tag");
   if (const YAML::Node f = r.take("family")) {
-    static const std::set<std::string> families = {"tag36h11", "tag25h9", "tag16h5"};
+    // The families PadRenderer can draw.
+    static const std::set<std::string> families = {"tag36h11", "tag25h9", "tag16h5",
+                                                   "tagStandard41h12"};
     if (!f.IsScalar() || !families.count(f.Scalar())) {
-      fail("tag.family", "must be one of tag36h11, tag25h9, tag16h5");
+      fail("tag.family", "must be one of tag36h11, tag25h9, tag16h5, tagStandard41h12");
     }
     c->family = f.Scalar();
   }

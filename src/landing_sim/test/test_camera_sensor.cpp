@@ -74,5 +74,24 @@ TEST(CameraSensor, TiltedViewIsDetectedAtThePredictedPose) {
   EXPECT_LT(vpThetaUVector(diff.getRotationMatrix()).getTheta() * 180.0 / M_PI, 2.0);
 }
 
+TEST(CameraSensor, BoardFromTheScenario) {
+  Scenario s = cameraScenario();
+  s.tag.board = {BoardTagConfig{5, 0.1, 0.35, -0.35}};
+  const FaultSchedule faults({}, s.uwb.anchors.size());
+  const CameraSensor camera(s, faults);
+  ASSERT_EQ(camera.renderer().board().tags.size(), 2u);
+  EXPECT_EQ(camera.renderer().board().tags[0].id, s.tag.id);
+  EXPECT_EQ(camera.renderer().board().tags[1].id, 5);
+  EXPECT_DOUBLE_EQ(camera.renderer().board().pad_size, s.platform.size);
+
+  s.platform.size = 0.4;  // the 0.38 m tag with its white border is 0.475 m wide
+  try {
+    CameraSensor too_small(s, faults);
+    ADD_FAILURE() << "a board larger than the pad was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("scenario: tag"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace landing_sim
