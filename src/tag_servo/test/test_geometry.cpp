@@ -258,8 +258,8 @@ TEST(AttitudeHistory, InterpolatesYawAcrossTheWrap) {
   ASSERT_TRUE(h.yawAt(0.5, &yaw));
   EXPECT_NEAR(std::abs(yaw), M_PI, 1e-9);
   ASSERT_TRUE(h.yawAt(0.25, &yaw));
-  EXPECT_NEAR(yaw, M_PI - 0.05, 1e-9);
-  EXPECT_FALSE(h.yawAt(1.2, &yaw));  // beyond the newest sample: not known yet
+  EXPECT_NEAR(yaw, M_PI - 0.05, 1e-3);  // slerp: nearly linear in yaw
+  EXPECT_FALSE(h.yawAt(1.2, &yaw));     // beyond the newest sample: not known yet
   EXPECT_FALSE(h.yawAt(-0.5, &yaw));
   h.add(0.5, Eigen::Quaterniond::Identity());  // out of order: ignored
   ASSERT_TRUE(h.latestYaw(&yaw));

@@ -323,23 +323,27 @@ class TagServoNodelet : public nodelet::Nodelet {
                      std::to_string(cam.height) + " differs from the image's");
     }
     const ros::Time stamp = msg.header.stamp;
-    Eigen::Isometry3d T_bs_cam;
+    Eigen::Isometry3d T_bl_cam;
     try {
-      // The camera in base_stabilized at the capture stamp: static mount plus the
-      // IMU's roll and pitch at that instant (eq. 9-10).
-      T_bs_cam = toEigen(
-          tf_buffer_->lookupTransform(stabilized_frame_, out->header.frame_id, stamp).transform);
+      // The camera mount (static tf) at the capture stamp.
+      T_bl_cam =
+          toEigen(tf_buffer_->lookupTransform(base_frame_, out->header.frame_id, stamp).transform);
     } catch (const tf2::TransformException& e) {
-      return problem(std::string("no transform camera -> base_stabilized at the image stamp: ") +
-                     e.what());
+      return problem("no transform " + base_frame_ + " -> " + out->header.frame_id +
+                     " at the image stamp: " + e.what());
     }
-    double yaw = 0.0;
-    bool have_yaw = false;
+    Eigen::Quaterniond q_world_body;
+    bool have_attitude = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      have_yaw = attitude_.yawAt(stamp.toSec(), &yaw);
+      have_attitude = attitude_.attitudeAt(stamp.toSec(), &q_world_body);
     }
-    if (!have_yaw) return problem("no IMU attitude at the image stamp");
+    if (!have_attitude) return problem("no IMU attitude at the image stamp");
+    // Eq. 9-10: camera in base_stabilized = roll/pitch at the capture (from the IMU,
+    // the same rotation as the published base_link -> base_stabilized) times the mount.
+    const Eigen::Isometry3d T_bs_cam =
+        Eigen::Isometry3d(stabilizedInBody(q_world_body).conjugate()) * T_bl_cam;
+    const double yaw = yawOf(q_world_body);
     const Eigen::Vector3d up = upInCamera(T_bs_cam);
     const TrackResult r = tracker_->process(stamp.toSec(), mono_, cam, &up);
     if (r.roi_hit) ++roi_hits_;
