@@ -13,6 +13,7 @@
   <arg name="mavros" default="mavros" doc="namespace of mavros' topics and services (relative to ns, or absolute)"/>
   <arg name="config_dir" default="$(dirname)/config/vehicle" doc="the vehicle's overrides of the package parameter files"/>
   <arg name="pad_uwb" default="true" doc="localize the pad's own UWB tag (else set landing_fsm ~pad_static_position)"/>
+  <arg name="pad_tag_height" default="0.0" doc="m, height of the pad's UWB tag in frame uwb"/>
   <arg name="controller" default="pid" doc="pid | visp_pbvs"/>
   <arg name="auto_start" default="false" doc="start landing without the landing_fsm/start service"/>
   <!-- camera mount, base_link -> camera_link (m, rad); camera_link -> camera_optical_frame is the fixed downward-camera rotation -->
@@ -41,14 +42,17 @@
     <node pkg="tf2_ros" type="static_transform_publisher" name="camera_optical_tf"
           args="0 0 0 0.70710678 -0.70710678 0 0 camera_link camera_optical_frame"/>
 
+    <!-- The rangefinder resolves the weak z of nearly coplanar anchors. -->
     <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
       <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
       <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
+      <remap from="height_prior" to="mavros/distance_sensor/rangefinder"/>
     </node>
     <group if="$(arg pad_uwb)" ns="pad">
       <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
         <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
         <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
+        <param name="static_height_prior" value="$(arg pad_tag_height)"/>
       </node>
     </group>
 
