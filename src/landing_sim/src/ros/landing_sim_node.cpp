@@ -312,9 +312,10 @@ class SimNode {
     next_control_tick_ = (std::floor((t + 1e-9) / period) + 1.0) * period;
     if (!waitFor([&] { return last_setpoint_stamp_ >= window_start; })) {
       ROS_WARN_THROTTLE(5.0,
-                        "lockstep: no setpoint stamped >= %.3f within %.2f s; not waiting for "
-                        "setpoints until the next one arrives",
-                        tick.toSec(), lockstep_timeout_s_);
+                        "lockstep: at control tick %.3f, no setpoint stamped >= %.3f (the "
+                        "previous tick) within %.2f s; not waiting for setpoints until the next "
+                        "one arrives",
+                        tick.toSec(), window_start.toSec(), lockstep_timeout_s_);
       control_lockstep_active_ = false;
       ++lockstep_timeouts_;
     }
