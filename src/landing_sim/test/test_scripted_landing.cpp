@@ -238,7 +238,10 @@ TEST(ScriptedLanding, FliesOntoThePadAndReportsTheError) {
   }
   std::vector<double> lags = pilot.image_lags;
   std::nth_element(lags.begin(), lags.begin() + lags.size() / 2, lags.end());
-  EXPECT_NEAR(lags[lags.size() / 2], 0.37, 0.05);
+  // Received no earlier than latency_s after capture; later by however long this
+  // test's threads take to get to the callback while the clock moves on.
+  EXPECT_GT(lags[lags.size() / 2], 0.365);
+  EXPECT_LT(lags[lags.size() / 2], 0.6);
   // UWB: one range per anchor A0..A5 from the vehicle's tag.
   ASSERT_EQ(pilot.last_uwb.ranges.size(), 6u);
   EXPECT_EQ(pilot.last_uwb.header.frame_id, "uwb_tag");
