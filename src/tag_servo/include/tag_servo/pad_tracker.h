@@ -43,7 +43,6 @@ class PadTracker {
   TrackResult process(double stamp, const vpImage<unsigned char>& image, const CameraModel& cam,
                       const Eigen::Vector3d* up_cam);
 
-  void resetTracking() { roi_.clear(); }
   const PadBoard& board() const { return board_; }
 
  private:

@@ -280,7 +280,12 @@ class TagServoNodelet : public nodelet::Nodelet {
     landing_msgs::TagDetectionArray out;
     out.header = msg->header;
     if (out.header.frame_id.empty()) out.header.frame_id = camera_frame_;
-    process(*msg, &out);
+    try {
+      process(*msg, &out);
+    } catch (const std::exception& e) {  // e.g. a vpException on degenerate geometry
+      out.detections.clear();
+      problem(std::string("image processing failed: ") + e.what());
+    }
     // Every processed image is acknowledged, with or without tags (lockstep protocol).
     detections_pub_.publish(out);
   }
@@ -438,7 +443,6 @@ class TagServoNodelet : public nodelet::Nodelet {
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (filter_->expire(now.toSec())) {
-        tracker_->resetTracking();
         NODELET_INFO("tag_servo: pad lost for longer than ~reset_timeout; estimate dropped");
       }
       if (!filter_->predict(now.toSec(), &s) || !attitude_.latestYaw(&yaw)) return;
