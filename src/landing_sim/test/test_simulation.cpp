@@ -122,6 +122,49 @@ TEST(Simulation, SameSeedSameTrialDifferentSeedDifferentDrift) {
   EXPECT_NE(a.error_x, c.error_x);
 }
 
+TEST(Simulation, SetpointLossFailsafeHoldsAndOffboardRejectFault) {
+  Scenario s = quietScenario();
+  s.autopilot.drift_std = 0.0;
+  Fault reject;
+  reject.kind = FaultKind::kOffboardReject;
+  reject.at_s = 0.0;
+  reject.duration_s = 2.0;
+  s.faults = {reject};
+  Simulation sim(s, 200.0);
+  std::string why;
+  const Eigen::Vector3d east(1.0, 0.0, 0.0);
+  auto run = [&](double until, bool stream) {
+    for (int k = 0; sim.time() < until - 1e-9; ++k) {
+      if (stream && k % 7 == 0) sim.onSetpoint(east, 0.0);
+      sim.step();
+    }
+  };
+  run(1.5, true);
+  sim.requestMode("OFFBOARD", &why);  // streamed long enough, but the fault refuses it
+  EXPECT_EQ(sim.autopilot().mode(), "POSCTL");
+  EXPECT_NE(why.find("offboard_reject"), std::string::npos);
+  run(2.1, true);
+  sim.requestMode("OFFBOARD", &why);
+  ASSERT_EQ(sim.autopilot().mode(), "OFFBOARD") << why;
+  run(4.0, true);
+  EXPECT_NEAR(sim.vehicle().velocity.x(), 1.0, 0.01);
+  // Setpoints stop: 0.5 s later the autopilot holds where it then was.
+  const double last = sim.time();
+  run(last + 0.45, false);
+  EXPECT_EQ(sim.autopilot().mode(), "OFFBOARD");
+  double x_hold = 0.0;
+  while (sim.autopilot().mode() == "OFFBOARD") {
+    x_hold = sim.estimator().position().x();  // the autopilot updates before moving
+    sim.step();
+  }
+  EXPECT_EQ(sim.autopilot().mode(), "AUTO.LOITER");
+  EXPECT_NEAR(sim.time() - last, 0.5, 0.011);
+  run(last + 6.0, false);
+  EXPECT_NEAR(sim.vehicle().velocity.norm(), 0.0, 0.02);
+  // It brakes from 1 m/s and comes back to the hold point (P control, gain 1 /s).
+  EXPECT_NEAR(sim.estimator().position().x(), x_hold, 0.01);
+}
+
 TEST(CameraSensor, LatencyBlackoutFrozenFrames) {
   Scenario s = quietScenario();
   s.camera.width = 160;
