@@ -52,6 +52,8 @@ output_limit_z: 1.0            # m/s [dyn]
 d_filter_tau_z: 0.1            # s [dyn]
 integral_zone_z: 0.3           # m [dyn]
 feedforward_gain: 1.0          # fraction of the pad velocity (vehicle + relative) fed forward [dyn]
+accel_feedforward_s: 0.3       # s, lead: the pad's acceleration (1 s fit of its velocity) x this is fed
+                               #   forward too, for pads on curves (0 = off) [dyn]
 pbvs_gain_zero: 2.0            # 1/s, visp_pbvs vpAdaptiveGain at zero error [dyn]
 pbvs_gain_inf: 0.8             # 1/s, visp_pbvs gain for large errors [dyn]
 pbvs_gain_slope: 8.0           # visp_pbvs gain slope at zero error [dyn]
@@ -66,7 +68,8 @@ descent_rate_per_m: 0.25       # 1/s [dyn]
 descent_rate_max: 0.6          # m/s [dyn]
 descent_tolerance_min: 0.05    # m; tolerance = min(min + per_m * height, track_tolerance) [dyn]
 descent_tolerance_per_m: 0.05  # m/m [dyn]
-descent_exit_factor: 1.5       # back to TRACKING when |e_xy| > factor * tolerance [dyn]
+descent_exit_factor: 1.5       # back to TRACKING when |e_xy| > factor * tolerance ... [dyn]
+descent_exit_s: 0.3            # s ... for this long (a jump of the estimate is not a drift) [dyn]
 
 # --- Touchdown -------------------------------------------------------------------
 touch_height: 0.4              # m, h_touch: TOUCHDOWN below it (or when the tag is lost below it) [dyn]

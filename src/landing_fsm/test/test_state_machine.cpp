@@ -206,7 +206,12 @@ const TransitionRow kRows[] = {
      [](World* w) {
        w->relative = {0.3, 0.0};
      },
-     1, State::kTracking, "error_grew", 0},
+     11, State::kTracking, "error_grew", 0},
+    {"error_jump_ignored", descending,
+     [](World* w) {
+       w->relative = {0.3, 0.0};
+     },
+     8, State::kDescending, "aligned", 0},
     {"tag_lost_high", descending, lose_tag, 25, State::kUwbGuidance, "tag_lost_high", 1},
     {"tag_lost_low", descending,
      [](World* w) {
@@ -473,6 +478,20 @@ TEST_F(StateMachineTest, TrackingFeedsThePadVelocityForward) {
   EXPECT_NEAR(out.velocity_enu.x(), 0.8, 0.02);
 }
 
+TEST_F(StateMachineTest, TrackingLeadsACurvingPadByItsAcceleration) {
+  toTracking();
+  world.relative = {0.0, 0.0};
+  // The pad's velocity turns: vy grows at 0.5 m/s^2 while vx stays 1 m/s.
+  Output out;
+  for (int k = 0; k < 45; ++k) {
+    world.in.target.velocity = {1.0, 0.5 * k * kDt};
+    out = step();
+  }
+  const double vy = 0.5 * 44 * kDt + 0.5 * machine.params().accel_feedforward_s;
+  EXPECT_NEAR(out.velocity_enu.y(), vy, 0.02);
+  EXPECT_NEAR(out.velocity_enu.x(), 1.0, 0.02);
+}
+
 TEST_F(StateMachineTest, TrackingPredictsTheTargetToNow) {
   toTracking();
   world.relative = {0.0, 0.0};
@@ -506,7 +525,7 @@ TEST_F(StateMachineTest, DescentToleranceTightensWithHeight) {
   world.relative = {0.12, 0.0};
   EXPECT_EQ(step(3).state, State::kDescending);
   world.height = 0.5;
-  Output out = step();
+  Output out = step(11);  // descent_exit_s + a tick
   EXPECT_EQ(out.state, State::kTracking);
   EXPECT_EQ(out.reason, "error_grew");
   // TRACKING then holds the height it was at instead of climbing back to h.

@@ -54,10 +54,14 @@ struct Params {
   ControllerType controller = ControllerType::kPid;
   PidGains pid_xy{1.2, 0.1, 0.05, 0.3, 2.5, 0.1, 0.05};
   PidGains pid_z{1.0, 0.0, 0.0, 0.0, 1.0, 0.1, 0.3};
-  double pbvs_gain_zero = 2.0;            // 1/s, vpAdaptiveGain at zero error
-  double pbvs_gain_inf = 0.8;             // 1/s, vpAdaptiveGain at large error
-  double pbvs_gain_slope = 8.0;           // gain slope at zero error
-  double feedforward_gain = 1.0;          // fraction of the pad's estimated velocity fed forward
+  double pbvs_gain_zero = 2.0;    // 1/s, vpAdaptiveGain at zero error
+  double pbvs_gain_inf = 0.8;     // 1/s, vpAdaptiveGain at large error
+  double pbvs_gain_slope = 8.0;   // gain slope at zero error
+  double feedforward_gain = 1.0;  // fraction of the pad's estimated velocity fed forward
+  // s, lead of the velocity feed-forward: the pad's acceleration (fitted over 1 s of
+  // its velocity estimate) times this is added, so a pad on a curve is followed with
+  // the velocity it will have once the vehicle's velocity loop responds (0 = off)
+  double accel_feedforward_s = 0.3;
   double hover_height = 2.0;              // m, h of eq. 20
   double track_tolerance = 0.15;          // m, |e_xy| to start descending
   double track_height_tolerance = 0.3;    // m, |height - hover| to start descending
@@ -67,7 +71,8 @@ struct Params {
   double descent_rate_max = 0.6;          // m/s
   double descent_tolerance_min = 0.05;    // m, tolerance at height 0
   double descent_tolerance_per_m = 0.05;  // m/m, tolerance = min + per_m * height
-  double descent_exit_factor = 1.5;       // back to TRACKING when |e_xy| > factor * tolerance
+  double descent_exit_factor = 1.5;       // back to TRACKING when |e_xy| > factor * tolerance ...
+  double descent_exit_s = 0.3;  // s ... for this long (a jump of the estimate is not a drift)
 
   // Touchdown.
   double touch_height = 0.4;    // m, h_touch: below it (or tag lost below it) -> TOUCHDOWN

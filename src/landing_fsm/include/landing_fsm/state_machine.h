@@ -101,6 +101,7 @@ class LandingStateMachine {
   double first_disarm_request_ = 0.0;
 
   double dwell_since_ = -1.0;   // < 0: error outside the tolerance
+  double exit_since_ = -1.0;    // < 0: error inside the descent exit threshold
   double landed_since_ = -1.0;  // < 0: vehicle still moving vertically
   double track_height_ = 0.0;   // m, height TRACKING holds
 
@@ -110,6 +111,8 @@ class LandingStateMachine {
   double height_anchor_ = 0.0, height_anchor_z_ = 0.0, height_anchor_stamp_ = 0.0;
   // Pad velocity from its UWB fixes (feed-forward in UWB guidance).
   WindowVelocity pad_uwb_velocity_;
+  // Pad acceleration: the slope of its vision velocity estimate.
+  WindowVelocity pad_acceleration_;
 };
 
 }  // namespace landing_fsm

@@ -66,6 +66,7 @@ std::string validate(const Params& p) {
   c.positive("pbvs_gain_slope", p.pbvs_gain_slope);
   c.require(p.pbvs_gain_zero >= p.pbvs_gain_inf, "pbvs_gain_zero must be >= pbvs_gain_inf");
   c.nonNegative("feedforward_gain", p.feedforward_gain);
+  c.nonNegative("accel_feedforward_s", p.accel_feedforward_s);
   c.positive("hover_height", p.hover_height);
   c.positive("track_tolerance", p.track_tolerance);
   c.positive("track_height_tolerance", p.track_height_tolerance);
@@ -78,6 +79,7 @@ std::string validate(const Params& p) {
   c.positive("descent_tolerance_min", p.descent_tolerance_min);
   c.nonNegative("descent_tolerance_per_m", p.descent_tolerance_per_m);
   c.require(p.descent_exit_factor >= 1.0, "descent_exit_factor must be >= 1");
+  c.nonNegative("descent_exit_s", p.descent_exit_s);
   c.positive("touch_height", p.touch_height);
   c.require(p.touch_height < p.hover_height, "touch_height must be below hover_height");
   c.require(p.hover_height <= p.cruise_height, "hover_height must not exceed cruise_height");

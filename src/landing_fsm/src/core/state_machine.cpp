@@ -18,6 +18,9 @@ constexpr double kMaxDt = 0.2;
 constexpr double kHeightDeadReckoningS = 5.0;
 // Window of the pad's UWB velocity fit.
 constexpr double kPadVelocityWindowS = 2.0;
+// Window of the pad's acceleration fit, and the largest acceleration believed.
+constexpr double kPadAccelerationWindowS = 1.0;
+constexpr double kMaxPadAcceleration = 3.0;
 
 bool fresh(bool received, double stamp, double now, double timeout) {
   return received && now - stamp <= timeout;
@@ -53,7 +56,7 @@ bool isActive(State state) {
 }
 
 LandingStateMachine::LandingStateMachine(const Params& params)
-    : pad_uwb_velocity_(kPadVelocityWindowS) {
+    : pad_uwb_velocity_(kPadVelocityWindowS), pad_acceleration_(kPadAccelerationWindowS) {
   setParams(params);
 }
 
@@ -95,6 +98,7 @@ bool LandingStateMachine::abort(double now, std::string* why) {
 void LandingStateMachine::transition(State next, const std::string& reason, double now) {
   if (next == State::kTracking && state_ != State::kDescending) {
     law_->reset();
+    pad_acceleration_.reset();
     track_height_ = params_.hover_height;
   }
   if (next == State::kTouchdown) {
@@ -102,6 +106,7 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
     disarm_requested_ = false;
   }
   dwell_since_ = -1.0;
+  exit_since_ = -1.0;
   state_ = next;
   reason_ = reason;
   state_since_ = now;
@@ -153,6 +158,7 @@ void LandingStateMachine::updatePadTrack(const Inputs& in, const Freshness& f) {
   // Pad velocity = vehicle velocity + relative velocity from the filter.
   pad_track_.velocity = vehicle_velocity + R * t.velocity;
   pad_track_.vehicle = in.pose.position.head<2>();
+  pad_acceleration_.add(in.now, pad_track_.velocity);
 }
 
 void LandingStateMachine::updatePadUwbVelocity(const Inputs& in) {
@@ -272,8 +278,13 @@ Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshnes
   const double z = std::isfinite(height) ? height : setpoint_z;
   const Eigen::Vector3d measurement(-relative.x(), -relative.y(), z);
   const Eigen::Vector3d setpoint(0.0, 0.0, setpoint_z);
+  Eigen::Vector2d acceleration = pad_acceleration_.velocity();
+  if (acceleration.norm() > kMaxPadAcceleration) {
+    acceleration *= kMaxPadAcceleration / acceleration.norm();
+  }
   Eigen::Vector3d feedforward = Eigen::Vector3d::Zero();
-  feedforward.head<2>() = params_.feedforward_gain * pad_track_.velocity;
+  feedforward.head<2>() =
+      params_.feedforward_gain * (pad_track_.velocity + params_.accel_feedforward_s * acceleration);
   return law_->update(setpoint, measurement, feedforward, dt);
 }
 
@@ -349,7 +360,12 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
   const double tolerance = descentTolerance(height);
   const double exit = params_.descent_exit_factor * tolerance;
   if (state_ == State::kDescending) {
-    if (error > exit) {
+    if (error <= exit) {
+      exit_since_ = -1.0;
+    } else if (exit_since_ < 0.0) {
+      exit_since_ = in.now;
+    }
+    if (exit_since_ >= 0.0 && in.now - exit_since_ >= params_.descent_exit_s) {
       transition(State::kTracking, "error_grew", in.now);
       track_height_ = std::clamp(height, params_.touch_height, params_.hover_height);
       command.z() = 0.0;

@@ -168,12 +168,15 @@ void LandingFsmNodelet::onPadUwb(const geometry_msgs::PoseWithCovarianceStamped:
 }
 
 void LandingFsmNodelet::onState(const mavros_msgs::State::ConstPtr& msg) {
+  // mavros stamps the state when it relays a heartbeat; receipt time is as good and
+  // also covers publishers that do not stamp. Before simulated time starts there is
+  // no receipt time: such a state would look stale at the first tick.
+  const ros::Time received = ros::Time::now();
+  if (received.isZero()) return;
   std::lock_guard<std::mutex> lock(mutex_);
   AutopilotInput& ap = inputs_.autopilot;
-  // mavros stamps the state when it relays a heartbeat; receipt time is as good and
-  // also covers publishers that do not stamp.
   ap.received = true;
-  ap.stamp = ros::Time::now().toSec();
+  ap.stamp = received.toSec();
   ap.connected = msg->connected;
   ap.armed = msg->armed;
   ap.mode = msg->mode;

@@ -93,6 +93,7 @@ void applyConfig(const LandingFsmConfig& c, Params* p) {
   p->pid_z = PidGains{c.kp_z,           c.ki_z,           c.kd_z,           c.integral_limit_z,
                       c.output_limit_z, c.d_filter_tau_z, c.integral_zone_z};
   p->feedforward_gain = c.feedforward_gain;
+  p->accel_feedforward_s = c.accel_feedforward_s;
   p->pbvs_gain_zero = c.pbvs_gain_zero;
   p->pbvs_gain_inf = c.pbvs_gain_inf;
   p->pbvs_gain_slope = c.pbvs_gain_slope;
@@ -110,6 +111,7 @@ void applyConfig(const LandingFsmConfig& c, Params* p) {
   p->descent_tolerance_min = c.descent_tolerance_min;
   p->descent_tolerance_per_m = c.descent_tolerance_per_m;
   p->descent_exit_factor = c.descent_exit_factor;
+  p->descent_exit_s = c.descent_exit_s;
   p->touch_height = c.touch_height;
   p->touchdown_rate = c.touchdown_rate;
   p->disarm_height = c.disarm_height;
@@ -141,6 +143,7 @@ LandingFsmConfig toConfig(const Params& p) {
   c.d_filter_tau_z = p.pid_z.d_filter_tau;
   c.integral_zone_z = p.pid_z.integral_zone;
   c.feedforward_gain = p.feedforward_gain;
+  c.accel_feedforward_s = p.accel_feedforward_s;
   c.pbvs_gain_zero = p.pbvs_gain_zero;
   c.pbvs_gain_inf = p.pbvs_gain_inf;
   c.pbvs_gain_slope = p.pbvs_gain_slope;
@@ -158,6 +161,7 @@ LandingFsmConfig toConfig(const Params& p) {
   c.descent_tolerance_min = p.descent_tolerance_min;
   c.descent_tolerance_per_m = p.descent_tolerance_per_m;
   c.descent_exit_factor = p.descent_exit_factor;
+  c.descent_exit_s = p.descent_exit_s;
   c.touch_height = p.touch_height;
   c.touchdown_rate = p.touchdown_rate;
   c.disarm_height = p.disarm_height;
