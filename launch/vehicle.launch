@@ -23,7 +23,7 @@
   <arg name="mount_roll" default="0.0"/>
   <arg name="mount_pitch" default="0.0"/>
   <arg name="mount_yaw" default="0.0"/>
-  <arg name="namespaced_tf" default="false" doc="publish tf in ns/tf instead of /tf (several vehicles on one roscore)"/>
+  <arg name="namespaced_tf" default="true" doc="tf in ns/tf instead of /tf, so that several vehicles share a roscore (rviz.launch and playback.launch expect it)"/>
 
   <group ns="$(arg ns)">
     <remap if="$(arg namespaced_tf)" from="/tf" to="tf"/>
