@@ -6,7 +6,9 @@
     Glue of the whole mission: the tools the top-level launch files use
     (scenario_params: world knowledge from a simulator scenario; tf_relay_filter for
     bag replays) and the closed-loop tests of the full stack in the simulator
-    (SITL landings, failsafes, playback, evaluation).
+    (SITL landings, failsafes, playback, evaluation). Its `launch` is a link to the
+    repository's top-level launch/ directory, so that $(find landing_bringup)/launch/...
+    reaches the mission launch files from tests and other packages.
   </description>
   <maintainer email="landing@example.com">Landing stack maintainers</maintainer>
   <license>BSD</license>
