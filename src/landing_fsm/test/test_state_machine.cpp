@@ -222,6 +222,12 @@ const TransitionRow kRows[] = {
      1, State::kTouchdown, "tag_lost_low", 0},
     {"below_touch_height", descending, [](World* w) { w->height = 0.35; }, 1, State::kTouchdown,
      "below_touch_height", 0},
+    {"below_touch_height_off_centre", descending,
+     [](World* w) {
+       w->height = 0.35;
+       w->relative = {0.09, 0.0};  // outside tol(0.35): TOUCHDOWN decides disarm or retry
+     },
+     1, State::kTouchdown, "below_touch_height", 0},
     {"touchdown_unsafe_error", touchdown,
      [](World* w) {
        w->height = 0.05;

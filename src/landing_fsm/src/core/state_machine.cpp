@@ -371,7 +371,10 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
       command.z() = 0.0;
       return command;
     }
-    if (std::isfinite(height) && height < params_.touch_height && error <= tolerance) {
+    // Below h_touch, near the pad: the contact is close, and whether it is safe is
+    // TOUCHDOWN's call (disarm or retry); staying here could touch down undecided.
+    if (std::isfinite(height) && height < params_.touch_height &&
+        error <= params_.touchdown_max_error) {
       transition(State::kTouchdown, "below_touch_height", in.now);
     }
   }
