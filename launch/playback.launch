@@ -23,8 +23,9 @@
     <remap from="/tf_static" to="tf_static"/>
 
     <node pkg="rosbag" type="play" name="player" required="true"
-          args="--clock --quiet -r $(arg rate) -s $(arg start) $(arg bag) --topics tf tf_static camera/image_raw camera/camera_info mavros/imu/data mavros/local_position/pose mavros/local_position/velocity_local mavros/state mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges">
+          args="--clock --quiet -d 2 -r $(arg rate) -s $(arg start) $(arg bag) --topics tf tf_static camera/image_raw camera/camera_info mavros/imu/data mavros/local_position/pose mavros/local_position/velocity_local mavros/state mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges">
       <remap from="tf" to="tf_recorded"/>
+      <remap from="clock" to="/clock"/>  <!-- rosbag play publishes a relative clock -->
     </node>
     <node pkg="landing_bringup" type="tf_relay_filter" name="tf_relay_filter">
       <remap from="tf_in" to="tf_recorded"/>

@@ -69,9 +69,9 @@
     </node>
 
     <node if="$(eval bag != '' and not record_images)" pkg="rosbag" type="record" name="recorder"
-          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data uwb/ranges pad/uwb/ranges camera/camera_info"/>
+          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges camera/camera_info"/>
     <node if="$(eval bag != '' and record_images)" pkg="rosbag" type="record" name="recorder"
-          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data uwb/ranges pad/uwb/ranges camera/camera_info camera/image_raw tag_servo/debug_image"/>
+          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges camera/camera_info camera/image_raw tag_servo/debug_image"/>
   </group>
 
   <include if="$(arg rviz)" file="$(dirname)/rviz.launch">
