@@ -4,11 +4,12 @@ project(landing_bringup)
 find_package(catkin REQUIRED)
 catkin_package()
 
-catkin_install_python(PROGRAMS scripts/check_landing scripts/check_playback scripts/scenario_params scripts/tf_relay_filter
+catkin_install_python(PROGRAMS scripts/check_eval scripts/check_landing scripts/check_playback scripts/scenario_params scripts/tf_relay_filter
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/sitl_paper_landing.test)
   add_rostest(test/playback.test)
+  add_rostest(test/eval.test)
 endif()
