@@ -53,7 +53,7 @@ def run_trial(args, index, seed, out_dir):
     env["ROS_MASTER_URI"] = "http://127.0.0.1:%d" % port
     env["ROS_HOSTNAME"] = "127.0.0.1"
     env.pop("ROS_IP", None)
-    cmd = ["roslaunch", "-p", str(port), "--screen" if args.verbose else "--no-summary", SITL,
+    cmd = ["roslaunch", "-p", str(port), "--screen" if args.console else "--no-summary", SITL,
            "scenario:=%s" % os.path.abspath(args.scenario), "seed:=%d" % seed,
            "ns:=%s" % args.ns, "rviz:=false", "bag:=%s" % bag,
            "record_images:=%s" % ("true" if args.record else "false"),
@@ -63,8 +63,8 @@ def run_trial(args, index, seed, out_dir):
     wall_limit = args.wall_limit if args.wall_limit > 0 else duration * 2.0 + 60.0
     start = time.time()
     with open(log, "w") as logf:
-        proc = subprocess.Popen(cmd, env=env, stdout=None if args.verbose else logf,
-                                stderr=subprocess.STDOUT if not args.verbose else None,
+        proc = subprocess.Popen(cmd, env=env, stdout=None if args.console else logf,
+                                stderr=None if args.console else subprocess.STDOUT,
                                 start_new_session=True)
         try:
             proc.wait(timeout=wall_limit)
@@ -96,7 +96,10 @@ def main():
     p.add_argument("--out", default=os.path.join(ROOT, "out", "eval"))
     p.add_argument("--ns", default="uav")
     p.add_argument("--record", action="store_true", help="also record camera images")
-    p.add_argument("--verbose", action="store_true", help="show the stack's console output")
+    p.add_argument("--verbose", action="store_true",
+                   help="print each trial's state transitions")
+    p.add_argument("--console", action="store_true",
+                   help="show the stack's console output instead of logging it to OUT")
     p.add_argument("--real-time-factor", type=float, default=0.0)
     p.add_argument("--wall-limit", type=float, default=0.0,
                    help="wall seconds per trial before it is stopped (default 2 x duration + 60)")
