@@ -4,7 +4,8 @@ project(landing_bringup)
 find_package(catkin REQUIRED)
 catkin_package()
 
-catkin_install_python(PROGRAMS scripts/check_eval scripts/check_landing scripts/check_playback scripts/scenario_params scripts/tf_relay_filter
+catkin_install_python(PROGRAMS scripts/check_eval scripts/check_landing scripts/check_playback
+                      scripts/check_two_vehicles scripts/scenario_params scripts/tf_relay_filter
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -12,4 +13,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sitl_paper_landing.test)
   add_rostest(test/playback.test)
   add_rostest(test/eval.test)
+  add_rostest(test/two_vehicles.test)
 endif()
