@@ -177,8 +177,13 @@ auto lose_tag = [](World* w) {
 const TransitionRow kRows[] = {
     {"tag_acquired", uwb, [](World* w) { w->target_visible = true; }, 1, State::kTracking,
      "tag_acquired", 0},
-    {"uwb_stale", uwb, [](World* w) { w->uwb_alive = false; }, 40, State::kHold, "uwb_stale", 0},
-    {"pad_uwb_stale", uwb, [](World* w) { w->pad_alive = false; }, 40, State::kHold,
+    // Stale for 1.33 s (timeout 1 s, grace 2 s): hovering; for 3.33 s: HOLD.
+    {"uwb_gap_hovers", uwb, [](World* w) { w->uwb_alive = false; }, 40, State::kUwbGuidance,
+     "uwb_stale, hovering", 0},
+    {"pad_uwb_gap_hovers", uwb, [](World* w) { w->pad_alive = false; }, 40, State::kUwbGuidance,
+     "pad_uwb_stale, hovering", 0},
+    {"uwb_stale", uwb, [](World* w) { w->uwb_alive = false; }, 100, State::kHold, "uwb_stale", 0},
+    {"pad_uwb_stale", uwb, [](World* w) { w->pad_alive = false; }, 100, State::kHold,
      "pad_uwb_stale", 0},
     {"aligned_after_dwell", tracking,
      [](World* w) {
@@ -451,6 +456,38 @@ TEST_F(StateMachineTest, UwbGuidanceFliesToThePadAtCruiseHeightAndSlowsDown) {
   EXPECT_NEAR(out.velocity_enu.z(), 0.0, 1e-6);
 }
 
+TEST_F(StateMachineTest, UwbGapHoversInPlaceThenResumesOrHolds) {
+  toUwbGuidance();
+  const Params& p = machine.params();
+  world.relative = {8.0, 6.0};
+  Output out = step(40);
+  ASSERT_NEAR(out.velocity_enu.head<2>().norm(), p.uwb_max_speed, 1e-6);
+  // The localizer falls behind: past uwb_timeout_s the vehicle stops in place
+  // (slew-limited), still in UWB_GUIDANCE, no request, no retry spent.
+  world.uwb_alive = false;
+  out = step(static_cast<int>((p.uwb_timeout_s + 1.0) / kDt));
+  EXPECT_EQ(out.state, State::kUwbGuidance);
+  EXPECT_EQ(out.reason, "uwb_stale, hovering");
+  EXPECT_NEAR(out.velocity_enu.head<2>().norm(), 0.0, 1e-9);
+  EXPECT_FALSE(out.request_offboard || out.request_arm || out.request_disarm);
+  EXPECT_EQ(out.retries, 0u);
+  // Fixes return: guidance resumes towards the pad.
+  world.uwb_alive = true;
+  out = step(40);
+  EXPECT_EQ(out.state, State::kUwbGuidance);
+  EXPECT_EQ(out.reason, "uwb_resumed");
+  EXPECT_NEAR(out.velocity_enu.head<2>().norm(), p.uwb_max_speed, 1e-6);
+  // A gap longer than the grace: HOLD, stopped.
+  world.uwb_alive = false;
+  out = stepUntil(State::kHold, 200);
+  EXPECT_EQ(out.state, State::kHold);
+  EXPECT_EQ(out.reason, "uwb_stale");
+  EXPECT_NEAR(world.in.now - world.in.vehicle_uwb.stamp, p.uwb_timeout_s + p.stale_grace_s,
+              2 * kDt);
+  out = step(30);
+  EXPECT_NEAR(out.velocity_enu.head<2>().norm(), 0.0, 1e-9);
+}
+
 TEST_F(StateMachineTest, UwbGuidanceFeedsThePadVelocityForward) {
   toUwbGuidance();
   world.relative = {0.0, 0.0};
@@ -606,6 +643,9 @@ TEST(Params, DefaultsAreValidAndBadValuesNamed) {
   p = Params();
   p.max_accel = NAN;
   EXPECT_NE(validate(p).find("max_accel"), std::string::npos);
+  p = Params();
+  p.stale_grace_s = -0.1;
+  EXPECT_NE(validate(p).find("stale_grace_s"), std::string::npos);
   bool ok = true;
   parseControllerType("lqr", &ok);
   EXPECT_FALSE(ok);

@@ -35,8 +35,13 @@ struct Params {
   // s, detection age above which the tag counts as lost; it includes the camera
   // latency (0.37 s in the paper) and must ride over a missed frame or two at 8 Hz
   double target_max_age_s = 1.2;
-  double max_prediction_s = 0.3;       // s, longest forward prediction of a target
-  double uwb_timeout_s = 1.0;          // s, vehicle and pad UWB fixes
+  double max_prediction_s = 0.3;  // s, longest forward prediction of a target
+  double uwb_timeout_s = 1.0;     // s, vehicle and pad UWB fixes
+  // s, after uwb_timeout_s a stale UWB fix (vehicle or pad) in UWB_GUIDANCE first
+  // hovers in place (zero horizontal velocity, height held) this long, resuming
+  // when fixes return; only then HOLD. A localizer that falls behind for a moment
+  // must not end the mission (0 = HOLD at once)
+  double stale_grace_s = 2.0;
   double pose_timeout_s = 0.5;         // s, mavros/local_position/pose
   double velocity_timeout_s = 0.5;     // s, mavros/local_position/velocity_local
   double state_timeout_s = 3.0;        // s, mavros/state

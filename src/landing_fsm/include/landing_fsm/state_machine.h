@@ -104,6 +104,7 @@ class LandingStateMachine {
   double exit_since_ = -1.0;    // < 0: error inside the descent exit threshold
   double landed_since_ = -1.0;  // < 0: vehicle still moving vertically
   double track_height_ = 0.0;   // m, height TRACKING holds
+  bool uwb_hovering_ = false;   // UWB_GUIDANCE hovering through a stale fix (grace)
 
   PadTrack pad_track_;
   // Height anchor for dead reckoning with the autopilot's local z.

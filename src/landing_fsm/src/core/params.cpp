@@ -51,6 +51,7 @@ std::string validate(const Params& p) {
   c.positive("target_max_age_s", p.target_max_age_s);
   c.nonNegative("max_prediction_s", p.max_prediction_s);
   c.positive("uwb_timeout_s", p.uwb_timeout_s);
+  c.nonNegative("stale_grace_s", p.stale_grace_s);
   c.positive("pose_timeout_s", p.pose_timeout_s);
   c.positive("velocity_timeout_s", p.velocity_timeout_s);
   c.positive("state_timeout_s", p.state_timeout_s);

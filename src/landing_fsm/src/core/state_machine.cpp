@@ -107,6 +107,7 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
   }
   dwell_since_ = -1.0;
   exit_since_ = -1.0;
+  uwb_hovering_ = false;
   state_ = next;
   reason_ = reason;
   state_since_ = now;
@@ -290,17 +291,40 @@ Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshnes
 
 Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshness& f,
                                                  double height) {
+  // A stale fix first hovers for stale_grace_s (a localizer behind for a moment,
+  // a few lost epochs), then HOLD; a fix never received is HOLD at once.
+  const auto beyond_grace = [&](const FixInput& fix) {
+    return !fix.received || in.now - fix.stamp > params_.uwb_timeout_s + params_.stale_grace_s;
+  };
+  const char* stale = nullptr;
   if (!f.vehicle_uwb) {
-    transition(State::kHold, "uwb_stale", in.now);
-    return hold(in.now);
+    if (beyond_grace(in.vehicle_uwb)) {
+      transition(State::kHold, "uwb_stale", in.now);
+      return hold(in.now);
+    }
+    stale = "uwb_stale";
   }
   if (!f.pad) {
-    transition(State::kHold, "pad_uwb_stale", in.now);
-    return hold(in.now);
+    if (params_.pad_static || beyond_grace(in.pad_uwb)) {
+      transition(State::kHold, "pad_uwb_stale", in.now);
+      return hold(in.now);
+    }
+    if (!stale) stale = "pad_uwb_stale";
   }
   if (f.target) {
     transition(State::kTracking, "tag_acquired", in.now);
     return limiter_.last();
+  }
+  if (stale) {
+    uwb_hovering_ = true;
+    reason_ = std::string(stale) + ", hovering";
+    Eigen::Vector3d command = Eigen::Vector3d::Zero();
+    if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (params_.cruise_height - height);
+    return command;
+  }
+  if (uwb_hovering_) {
+    uwb_hovering_ = false;
+    reason_ = "uwb_resumed";
   }
   // uwb and map share ENU axes (docs/integration.md), so this is a map-frame error.
   const Eigen::Vector2d error = (in.pad_uwb.position - in.vehicle_uwb.position).head<2>();

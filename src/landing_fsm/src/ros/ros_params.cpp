@@ -41,6 +41,7 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
   ok &= read(pnh, "target_max_age_s", &p->target_max_age_s, error);
   ok &= read(pnh, "max_prediction_s", &p->max_prediction_s, error);
   ok &= read(pnh, "uwb_timeout_s", &p->uwb_timeout_s, error);
+  ok &= read(pnh, "stale_grace_s", &p->stale_grace_s, error);
   ok &= read(pnh, "pose_timeout_s", &p->pose_timeout_s, error);
   ok &= read(pnh, "velocity_timeout_s", &p->velocity_timeout_s, error);
   ok &= read(pnh, "state_timeout_s", &p->state_timeout_s, error);
