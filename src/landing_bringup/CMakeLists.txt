@@ -11,6 +11,7 @@ catkin_install_python(PROGRAMS scripts/check_eval scripts/check_landing scripts/
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/sitl_paper_landing.test)
+  add_rostest(test/sitl_static_landing.test)
   add_rostest(test/playback.test)
   add_rostest(test/eval.test)
   add_rostest(test/two_vehicles.test)
