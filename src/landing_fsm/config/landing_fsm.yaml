@@ -24,7 +24,7 @@ target_max_age_s: 1.2          # s, detection age (msg.age + msg age) above this
                                #   camera latency and a few missed frames
 max_prediction_s: 0.3          # s, longest forward prediction of a target to now
 uwb_timeout_s: 1.0             # s, uwb/pose and pad/uwb/pose
-stale_grace_s: 2.0             # s, stale UWB in UWB_GUIDANCE: hover in place this long (resume on fresh fixes), then HOLD
+stale_grace_s: 2.0             # s, stale UWB (in UWB_GUIDANCE) or local pose/velocity: hover in place this long (resume when fresh), then HOLD
 pose_timeout_s: 0.5            # s, mavros/local_position/pose
 velocity_timeout_s: 0.5        # s, mavros/local_position/velocity_local
 state_timeout_s: 3.0           # s, mavros/state

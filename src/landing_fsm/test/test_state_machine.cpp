@@ -262,9 +262,14 @@ const TransitionRow kRows[] = {
      "autopilot_lost", 0},
     {"autopilot_disconnected", uwb, [](World* w) { w->in.autopilot.connected = false; }, 1,
      State::kHold, "autopilot_lost", 0},
-    {"pose_stale", tracking, [](World* w) { w->pose_alive = false; }, 20, State::kHold,
+    // Telemetry stale for 0.67 s (timeout 0.5 s, grace 2 s): hovering; for 3 s: HOLD.
+    {"pose_gap_hovers", tracking, [](World* w) { w->pose_alive = false; }, 20, State::kTracking,
+     "pose_stale, hovering", 0},
+    {"velocity_gap_hovers", descending, [](World* w) { w->velocity_alive = false; }, 20,
+     State::kDescending, "velocity_stale, hovering", 0},
+    {"pose_stale", tracking, [](World* w) { w->pose_alive = false; }, 90, State::kHold,
      "pose_stale", 0},
-    {"velocity_stale", descending, [](World* w) { w->velocity_alive = false; }, 20, State::kHold,
+    {"velocity_stale", descending, [](World* w) { w->velocity_alive = false; }, 90, State::kHold,
      "velocity_stale", 0},
     {"disarmed_externally", tracking, [](World* w) { w->in.autopilot.armed = false; }, 1,
      State::kHold, "disarmed_externally", 0},
@@ -486,6 +491,23 @@ TEST_F(StateMachineTest, UwbGapHoversInPlaceThenResumesOrHolds) {
               2 * kDt);
   out = step(30);
   EXPECT_NEAR(out.velocity_enu.head<2>().norm(), 0.0, 1e-9);
+}
+
+TEST_F(StateMachineTest, TelemetryGapStopsInPlaceThenResumes) {
+  toTracking();
+  world.relative = {0.5, 0.0};
+  Output out = step(10);
+  ASSERT_GT(out.velocity_enu.head<2>().norm(), 0.1);
+  world.pose_alive = false;
+  out = step(static_cast<int>(1.5 / kDt));
+  EXPECT_EQ(out.state, State::kTracking);
+  EXPECT_EQ(out.reason, "pose_stale, hovering");
+  EXPECT_NEAR(out.velocity_enu.norm(), 0.0, 1e-9);
+  world.pose_alive = true;
+  out = step(5);
+  EXPECT_EQ(out.state, State::kTracking);
+  EXPECT_EQ(out.reason, "telemetry_resumed");
+  EXPECT_GT(out.velocity_enu.head<2>().norm(), 0.1);
 }
 
 TEST_F(StateMachineTest, UwbGuidanceFeedsThePadVelocityForward) {

@@ -37,10 +37,10 @@ struct Params {
   double target_max_age_s = 1.2;
   double max_prediction_s = 0.3;  // s, longest forward prediction of a target
   double uwb_timeout_s = 1.0;     // s, vehicle and pad UWB fixes
-  // s, after uwb_timeout_s a stale UWB fix (vehicle or pad) in UWB_GUIDANCE first
-  // hovers in place (zero horizontal velocity, height held) this long, resuming
-  // when fixes return; only then HOLD. A localizer that falls behind for a moment
-  // must not end the mission (0 = HOLD at once)
+  // s, after its timeout a stale UWB fix (vehicle or pad, in UWB_GUIDANCE) or local
+  // pose / velocity (any active state) first hovers in place (zero horizontal
+  // velocity) this long, resuming when fresh; only then HOLD. A node that falls
+  // behind for a moment must not end the mission (0 = HOLD at once)
   double stale_grace_s = 2.0;
   double pose_timeout_s = 0.5;         // s, mavros/local_position/pose
   double velocity_timeout_s = 0.5;     // s, mavros/local_position/velocity_local

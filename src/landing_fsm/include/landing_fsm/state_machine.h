@@ -78,6 +78,9 @@ class LandingStateMachine {
   double descentTolerance(double height) const;
   double descentRate(double height) const;
   bool requestDue(double* last_request, double now) const;
+  // True when an input last stamped at `stamp` (or, never received, stale since the
+  // state began) is older than timeout + stale_grace_s: the grace is over.
+  bool beyondGrace(bool received, double stamp, double timeout, double now) const;
 
   Params params_;
   std::unique_ptr<TrackingLaw> law_;
@@ -100,11 +103,12 @@ class LandingStateMachine {
   bool disarm_requested_ = false;
   double first_disarm_request_ = 0.0;
 
-  double dwell_since_ = -1.0;   // < 0: error outside the tolerance
-  double exit_since_ = -1.0;    // < 0: error inside the descent exit threshold
-  double landed_since_ = -1.0;  // < 0: vehicle still moving vertically
-  double track_height_ = 0.0;   // m, height TRACKING holds
-  bool uwb_hovering_ = false;   // UWB_GUIDANCE hovering through a stale fix (grace)
+  double dwell_since_ = -1.0;    // < 0: error outside the tolerance
+  double exit_since_ = -1.0;     // < 0: error inside the descent exit threshold
+  double landed_since_ = -1.0;   // < 0: vehicle still moving vertically
+  double track_height_ = 0.0;    // m, height TRACKING holds
+  bool uwb_hovering_ = false;    // UWB_GUIDANCE hovering through a stale fix (grace)
+  bool stale_hovering_ = false;  // hovering through stale pose / velocity (grace)
 
   PadTrack pad_track_;
   // Height anchor for dead reckoning with the autopilot's local z.

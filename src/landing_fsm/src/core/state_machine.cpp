@@ -108,6 +108,7 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
   dwell_since_ = -1.0;
   exit_since_ = -1.0;
   uwb_hovering_ = false;
+  stale_hovering_ = false;
   state_ = next;
   reason_ = reason;
   state_since_ = now;
@@ -247,15 +248,34 @@ bool LandingStateMachine::checkAutopilot(const Inputs& in, const Freshness& f, d
     }
     return false;
   }
-  if (!f.pose) {
-    transition(State::kHold, "pose_stale", now);
+  // Stale local pose / velocity (a telemetry hiccup, a node behind for a moment):
+  // stop in place (zero velocity; the autopilot holds) for stale_grace_s, then HOLD.
+  const char* stale = !f.pose ? "pose_stale" : !f.velocity ? "velocity_stale" : nullptr;
+  if (stale) {
+    const bool pose_stale = !f.pose;
+    const bool received = pose_stale ? in.pose.received : in.velocity.received;
+    const double stamp = pose_stale ? in.pose.stamp : in.velocity.stamp;
+    const double timeout = pose_stale ? params_.pose_timeout_s : params_.velocity_timeout_s;
+    if (beyondGrace(received, stamp, timeout, now)) {
+      transition(State::kHold, stale, now);
+    } else {
+      reason_ = std::string(stale) + ", hovering";
+      stale_hovering_ = true;
+    }
     return false;
   }
-  if (!f.velocity) {
-    transition(State::kHold, "velocity_stale", now);
-    return false;
+  if (stale_hovering_) {
+    stale_hovering_ = false;
+    reason_ = "telemetry_resumed";
   }
   return true;
+}
+
+bool LandingStateMachine::beyondGrace(bool received, double stamp, double timeout,
+                                      double now) const {
+  // A fix never received counts from the start of the state.
+  const double since = received ? stamp : state_since_;
+  return now - since > timeout + params_.stale_grace_s;
 }
 
 double LandingStateMachine::descentTolerance(double height) const {
@@ -292,9 +312,9 @@ Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshnes
 Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshness& f,
                                                  double height) {
   // A stale fix first hovers for stale_grace_s (a localizer behind for a moment,
-  // a few lost epochs), then HOLD; a fix never received is HOLD at once.
+  // a few lost epochs), then HOLD.
   const auto beyond_grace = [&](const FixInput& fix) {
-    return !fix.received || in.now - fix.stamp > params_.uwb_timeout_s + params_.stale_grace_s;
+    return beyondGrace(fix.received, fix.stamp, params_.uwb_timeout_s, in.now);
   };
   const char* stale = nullptr;
   if (!f.vehicle_uwb) {
