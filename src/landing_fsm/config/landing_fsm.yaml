@@ -53,7 +53,7 @@ output_limit_z: 1.0            # m/s [dyn]
 d_filter_tau_z: 0.1            # s [dyn]
 integral_zone_z: 0.3           # m [dyn]
 feedforward_gain: 1.0          # fraction of the pad velocity (vehicle + relative) fed forward [dyn]
-accel_feedforward_s: 0.3       # s, lead: the pad's acceleration (1 s fit of its velocity) x this is fed
+accel_feedforward_s: 0.3       # s, lead: the pad's acceleration (2 s fit of its velocity) x this is fed
                                #   forward too, for pads on curves (0 = off) [dyn]
 pbvs_gain_zero: 2.0            # 1/s, visp_pbvs vpAdaptiveGain at zero error [dyn]
 pbvs_gain_inf: 0.8             # 1/s, visp_pbvs gain for large errors [dyn]

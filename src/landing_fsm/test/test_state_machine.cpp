@@ -493,6 +493,21 @@ TEST_F(StateMachineTest, UwbGapHoversInPlaceThenResumesOrHolds) {
   EXPECT_NEAR(out.velocity_enu.head<2>().norm(), 0.0, 1e-9);
 }
 
+TEST_F(StateMachineTest, FirstUwbFixIsAwaitedAsLongAsTheHandshake) {
+  world.uwb_alive = false;
+  world.target_visible = false;
+  step();
+  start();
+  const Params& p = machine.params();
+  Output out = step(static_cast<int>((p.handshake_timeout_s - 0.5) / kDt));
+  EXPECT_EQ(out.state, State::kUwbGuidance);
+  EXPECT_EQ(out.reason, "uwb_stale, hovering");
+  EXPECT_NEAR(out.velocity_enu.head<2>().norm(), 0.0, 1e-9);
+  out = step(static_cast<int>(1.0 / kDt));
+  EXPECT_EQ(out.state, State::kHold);
+  EXPECT_EQ(out.reason, "uwb_stale");
+}
+
 TEST_F(StateMachineTest, TelemetryGapStopsInPlaceThenResumes) {
   toTracking();
   world.relative = {0.5, 0.0};

@@ -63,7 +63,7 @@ struct Params {
   double pbvs_gain_inf = 0.8;     // 1/s, vpAdaptiveGain at large error
   double pbvs_gain_slope = 8.0;   // gain slope at zero error
   double feedforward_gain = 1.0;  // fraction of the pad's estimated velocity fed forward
-  // s, lead of the velocity feed-forward: the pad's acceleration (fitted over 1 s of
+  // s, lead of the velocity feed-forward: the pad's acceleration (fitted over 2 s of
   // its velocity estimate) times this is added, so a pad on a curve is followed with
   // the velocity it will have once the vehicle's velocity loop responds (0 = off)
   double accel_feedforward_s = 0.3;

@@ -78,8 +78,8 @@ class LandingStateMachine {
   double descentTolerance(double height) const;
   double descentRate(double height) const;
   bool requestDue(double* last_request, double now) const;
-  // True when an input last stamped at `stamp` (or, never received, stale since the
-  // state began) is older than timeout + stale_grace_s: the grace is over.
+  // True when an input last stamped at `stamp` is older than timeout +
+  // stale_grace_s, or, never received, the state began handshake_timeout_s ago.
   bool beyondGrace(bool received, double stamp, double timeout, double now) const;
 
   Params params_;

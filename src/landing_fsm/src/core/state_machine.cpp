@@ -18,8 +18,11 @@ constexpr double kMaxDt = 0.2;
 constexpr double kHeightDeadReckoningS = 5.0;
 // Window of the pad's UWB velocity fit.
 constexpr double kPadVelocityWindowS = 2.0;
-// Window of the pad's acceleration fit, and the largest acceleration believed.
-constexpr double kPadAccelerationWindowS = 1.0;
+// Window of the pad's acceleration fit, and the largest acceleration believed. 2 s,
+// not 1 s: with a long lead (SITL: 1.1 s) the fit's noise is fed forward; a curving
+// pad's acceleration turns slowly (fast.yaml: 8.6 deg/s), so the longer window costs
+// little lag.
+constexpr double kPadAccelerationWindowS = 2.0;
 constexpr double kMaxPadAcceleration = 3.0;
 
 bool fresh(bool received, double stamp, double now, double timeout) {
@@ -273,9 +276,10 @@ bool LandingStateMachine::checkAutopilot(const Inputs& in, const Freshness& f, d
 
 bool LandingStateMachine::beyondGrace(bool received, double stamp, double timeout,
                                       double now) const {
-  // A fix never received counts from the start of the state.
-  const double since = received ? stamp : state_since_;
-  return now - since > timeout + params_.stale_grace_s;
+  // An input never received since the start is awaited (hovering) as long as the
+  // OFFBOARD handshake: a subscriber connecting late under load is not a failure.
+  if (!received) return now - state_since_ > params_.handshake_timeout_s;
+  return now - stamp > timeout + params_.stale_grace_s;
 }
 
 double LandingStateMachine::descentTolerance(double height) const {
