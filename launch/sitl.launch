@@ -68,10 +68,9 @@
       <param name="controller" value="$(arg controller)"/>
     </node>
 
-    <node if="$(eval bag != '' and not record_images)" pkg="rosbag" type="record" name="recorder"
-          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges camera/camera_info"/>
-    <node if="$(eval bag != '' and record_images)" pkg="rosbag" type="record" name="recorder"
-          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges camera/camera_info camera/image_raw tag_servo/debug_image"/>
+    <arg name="recorded_images" value="$(eval 'camera/image_raw tag_servo/debug_image' if record_images else '')"/>
+    <node if="$(eval bag != '')" pkg="rosbag" type="record" name="recorder"
+          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges camera/camera_info $(arg recorded_images)"/>
   </group>
 
   <include if="$(arg rviz)" file="$(dirname)/rviz.launch">
