@@ -26,7 +26,6 @@
   <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>image_transport</depend>
-  <depend>tf2_eigen</depend>
   <depend>tf2_ros</depend>
   <depend>diagnostic_updater</depend>
   <depend>landing_msgs</depend>

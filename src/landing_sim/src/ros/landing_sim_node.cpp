@@ -21,7 +21,6 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
-#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -38,6 +37,31 @@
 namespace landing_sim {
 namespace {
 
+geometry_msgs::Point toPoint(const Eigen::Vector3d& v) {
+  geometry_msgs::Point p;
+  p.x = v.x();
+  p.y = v.y();
+  p.z = v.z();
+  return p;
+}
+
+geometry_msgs::Vector3 toVector(const Eigen::Vector3d& v) {
+  geometry_msgs::Vector3 p;
+  p.x = v.x();
+  p.y = v.y();
+  p.z = v.z();
+  return p;
+}
+
+geometry_msgs::Quaternion toQuaternion(const Eigen::Quaterniond& q) {
+  geometry_msgs::Quaternion m;
+  m.x = q.x();
+  m.y = q.y();
+  m.z = q.z();
+  m.w = q.w();
+  return m;
+}
+
 geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::string& parent,
                                           const std::string& child, const Eigen::Vector3d& t,
                                           const Eigen::Quaterniond& q) {
@@ -45,8 +69,8 @@ geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::str
   m.header.stamp = stamp;
   m.header.frame_id = parent;
   m.child_frame_id = child;
-  tf2::toMsg(t, m.transform.translation);
-  m.transform.rotation = tf2::toMsg(q);
+  m.transform.translation = toVector(t);
+  m.transform.rotation = toQuaternion(q);
   return m;
 }
 
@@ -383,11 +407,11 @@ class SimNode {
       sensor_msgs::Imu imu;
       imu.header.stamp = now;
       imu.header.frame_id = "base_link";
-      imu.orientation = tf2::toMsg(q);
-      tf2::toMsg(v.angular_velocity, imu.angular_velocity);
+      imu.orientation = toQuaternion(q);
+      imu.angular_velocity = toVector(v.angular_velocity);
       const Eigen::Vector3d specific_force =
           q.conjugate() * (v.thrust_accel + Eigen::Vector3d(0, 0, kGravity));
-      tf2::toMsg(specific_force, imu.linear_acceleration);
+      imu.linear_acceleration = toVector(specific_force);
       for (int i : {0, 4, 8}) {
         imu.orientation_covariance[i] = 1e-6;
         imu.angular_velocity_covariance[i] = 1e-6;
@@ -399,13 +423,13 @@ class SimNode {
       geometry_msgs::PoseStamped pose;
       pose.header.stamp = now;
       pose.header.frame_id = "map";
-      pose.pose.position = tf2::toMsg(sim_.estimator().position());
-      pose.pose.orientation = tf2::toMsg(q);
+      pose.pose.position = toPoint(sim_.estimator().position());
+      pose.pose.orientation = toQuaternion(q);
       pose_pub_.publish(pose);
       geometry_msgs::TwistStamped vel;
       vel.header = pose.header;
-      tf2::toMsg(sim_.estimator().velocity(), vel.twist.linear);
-      tf2::toMsg(q * v.angular_velocity, vel.twist.angular);
+      vel.twist.linear = toVector(sim_.estimator().velocity());
+      vel.twist.angular = toVector(q * v.angular_velocity);
       velocity_pub_.publish(vel);
       const PadState& pad = sim_.pad();
       tf_.sendTransform(
@@ -453,7 +477,7 @@ class SimNode {
 
   void publishMarkers(const ros::Time& now) {
     const VehicleState& v = sim_.vehicle();
-    trajectory_.push_back(tf2::toMsg(v.position));
+    trajectory_.push_back(toPoint(v.position));
     if (trajectory_.size() > 2000) trajectory_.pop_front();
     visualization_msgs::MarkerArray a;
     auto marker = [&](int id, int type, const std::string& ns) {
@@ -470,9 +494,9 @@ class SimNode {
     };
     const PadState& pad = sim_.pad();
     auto p = marker(0, visualization_msgs::Marker::CUBE, "pad");
-    p.pose.position = tf2::toMsg(Eigen::Vector3d(pad.position - Eigen::Vector3d(0, 0, 0.01)));
+    p.pose.position = toPoint(pad.position - Eigen::Vector3d(0, 0, 0.01));
     p.pose.orientation =
-        tf2::toMsg(Eigen::Quaterniond(Eigen::AngleAxisd(pad.yaw, Eigen::Vector3d::UnitZ())));
+        toQuaternion(Eigen::Quaterniond(Eigen::AngleAxisd(pad.yaw, Eigen::Vector3d::UnitZ())));
     p.scale.x = p.scale.y = scenario_.platform.size;
     p.scale.z = 0.02;
     p.color.r = p.color.g = p.color.b = 0.9;
@@ -481,12 +505,11 @@ class SimNode {
     anchors.scale.x = anchors.scale.y = anchors.scale.z = 0.3;
     anchors.color.r = 1.0;
     anchors.color.g = 0.5;
-    for (const Eigen::Vector3d& an : scenario_.uwb.anchors)
-      anchors.points.push_back(tf2::toMsg(an));
+    for (const Eigen::Vector3d& an : scenario_.uwb.anchors) anchors.points.push_back(toPoint(an));
     a.markers.push_back(anchors);
     auto body = marker(2, visualization_msgs::Marker::CUBE, "vehicle");
-    body.pose.position = tf2::toMsg(v.position);
-    body.pose.orientation = tf2::toMsg(v.orientation());
+    body.pose.position = toPoint(v.position);
+    body.pose.orientation = toQuaternion(v.orientation());
     body.scale.x = body.scale.y = 0.5;
     body.scale.z = 0.1;
     body.color.b = 1.0;
