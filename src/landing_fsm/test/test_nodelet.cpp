@@ -296,9 +296,11 @@ void expectCommonInvariants(const FakeWorld& world) {
   for (double from = stamps.front(); from + 1.0 < stamps.back(); from += 1.0) {
     EXPECT_GE(rateBetween(stamps, from, from + 1.0), 20.0) << "at t = " << from;
   }
+  // PX4 leaves OFFBOARD after 0.5 s without a setpoint (COM_OF_LOSS_T); this test runs
+  // in wall time, where a loaded 2-core CI machine delays single ticks by ~0.15 s.
   double max_gap = 0.0;
   for (size_t i = 1; i < stamps.size(); ++i) max_gap = std::max(max_gap, stamps[i] - stamps[i - 1]);
-  EXPECT_LT(max_gap, 0.1);
+  EXPECT_LT(max_gap, 0.25);
   // Handshake: OFFBOARD and arming only after start; OFFBOARD succeeded.
   ASSERT_FALSE(world.set_mode_times.empty());
   EXPECT_GE(world.set_mode_times.front(), world.started_at);
