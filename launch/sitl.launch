@@ -19,6 +19,9 @@
   <arg name="exit_on_result" default="true" doc="end the launch after the landing result"/>
   <arg name="config_dir" default="$(dirname)/config/sitl" doc="overrides of the packages' default parameter files"/>
   <arg name="params" value="$(find landing_bringup)/scripts/scenario_params $(arg scenario)"/>
+  <arg name="recorder" value="$(eval 1 if bag != '' else 0)"/>
+  <arg name="stack_and_recorder" value="$(eval 1 + recorder)"/>
+  <arg name="camera_subscribers" value="$(eval 1 + (recorder if record_images else 0))"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -33,6 +36,14 @@
       <param name="seed" value="$(arg seed)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
       <param name="exit_on_result" value="$(arg exit_on_result)"/>
+      <!-- A whole lockstep trial can be shorter than the start-up of the other nodes:
+           hold the clock until the stack (uwb_localizer, pad/uwb_localizer, tag_servo,
+           landing_fsm) and the recorder are connected. -->
+      <rosparam param="wait_for_subscribers" subst_value="true">
+        {uwb/ranges: $(arg stack_and_recorder), pad/uwb/ranges: $(arg stack_and_recorder),
+         mavros/state: $(arg stack_and_recorder), camera/image_raw: $(arg camera_subscribers),
+         sim/landing_result: $(arg recorder)}
+      </rosparam>
     </node>
 
     <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">

@@ -10,6 +10,10 @@ lockstep: true              # wait for the stack (docs/integration.md, lockstep)
 lockstep_timeout_s: 0.5     # s (wall), longest wait for a setpoint or a detection
 control_rate_hz: 30.0       # Hz, the stack's setpoint rate (must not exceed it)
 wait_for_stack_s: 30.0      # s (wall), hold the clock at start until a cmd_vel publisher appears
+                            # and the wait_for_subscribers are connected
+wait_for_subscribers: {}    # {topic: n}: also wait for n subscribers on these of our topics
+                            # (camera/image_raw, sim/landing_result, mavros/state, uwb/ranges,
+                            # pad/uwb/ranges), e.g. a rosbag recorder started with the sim
 clock_start_s: 100.0        # s, ROS time of simulated t = 0 (keeps stamps far from 0)
 imu_rate_hz: 100.0          # Hz, mavros/imu/data
 telemetry_rate_hz: 30.0     # Hz, local pose/velocity, tf map->base_link, ground truth; state at a third of it

@@ -26,10 +26,14 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
+#include <cstdint>
 #include <deque>
+#include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "landing_sim/camera_sensor.h"
 #include "landing_sim/simulation.h"
@@ -151,6 +155,7 @@ class SimNode {
                                     ros::TransportHints().tcpNoDelay());
     arming_srv_ = nh_.advertiseService("mavros/cmd/arming", &SimNode::onArming, this);
     mode_srv_ = nh_.advertiseService("mavros/set_mode", &SimNode::onSetMode, this);
+    readSubscriberWaits(pnh);
     publishStaticTransforms();
     diagnostics_.setHardwareID("landing_sim");
     diagnostics_.add("simulator", this, &SimNode::diagnose);
@@ -218,15 +223,66 @@ class SimNode {
     if (ahead > ros::WallDuration(0)) ahead.sleep();
   }
 
-  // Holds the clock at the start until a setpoint publisher (the stack) appears, so
-  // that start-up time is not flown as hover time; gives up after wait_for_stack_s.
+  // ~wait_for_subscribers maps some of our topics to the number of subscribers to
+  // wait for (e.g. a rosbag recorder on top of the stack): in lockstep a whole trial can
+  // be over before a late recorder has connected, and its bag would miss the start.
+  void readSubscriberWaits(ros::NodeHandle& pnh) {
+    const std::map<std::string, std::function<std::uint32_t()>> counts = {
+        {"camera/image_raw", [this] { return camera_pub_.getNumSubscribers(); }},
+        {"sim/landing_result", [this] { return result_pub_.getNumSubscribers(); }},
+        {"mavros/state", [this] { return state_pub_.getNumSubscribers(); }},
+        {"uwb/ranges", [this] { return uwb_pub_.getNumSubscribers(); }},
+        {"pad/uwb/ranges", [this] { return pad_uwb_pub_.getNumSubscribers(); }},
+    };
+    XmlRpc::XmlRpcValue waits;
+    if (!pnh.getParam("wait_for_subscribers", waits)) return;
+    // The parameter server stores {camera/image_raw: 2} as nested maps.
+    std::function<void(XmlRpc::XmlRpcValue&, const std::string&)> read =
+        [&](XmlRpc::XmlRpcValue& v, const std::string& topic) {
+          if (v.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
+            for (auto& entry : v)
+              read(entry.second, topic.empty() ? entry.first : topic + "/" + entry.first);
+            return;
+          }
+          const auto count = counts.find(topic);
+          if (count == counts.end() || v.getType() != XmlRpc::XmlRpcValue::TypeInt ||
+              static_cast<int>(v) < 0) {
+            ROS_ERROR(
+                "~wait_for_subscribers: '%s' is not one of camera/image_raw, "
+                "sim/landing_result, mavros/state, uwb/ranges, pad/uwb/ranges with a count "
+                ">= 0; ignored",
+                topic.c_str());
+            return;
+          }
+          subscriber_waits_.push_back(
+              {topic, static_cast<std::uint32_t>(static_cast<int>(v)), count->second});
+        };
+    read(waits, "");
+  }
+
+  // The first awaited topic that still lacks subscribers, or nullptr.
+  const char* missingSubscribers() const {
+    for (const auto& w : subscriber_waits_)
+      if (w.count() < w.wanted) return w.topic.c_str();
+    return nullptr;
+  }
+
+  // Holds the clock at the start until a setpoint publisher (the stack) appears and the
+  // ~wait_for_subscribers are connected, so that start-up time is not flown as hover
+  // time and recorders see the whole trial; gives up after wait_for_stack_s.
   void waitForStack() {
     const ros::WallTime start = ros::WallTime::now();
     publishState(stamp(0.0));
-    while (ros::ok() && setpoint_sub_.getNumPublishers() == 0) {
+    while (ros::ok() && (setpoint_sub_.getNumPublishers() == 0 || missingSubscribers())) {
       if ((ros::WallTime::now() - start).toSec() >= wait_for_stack_s_) {
-        ROS_WARN("no publisher on mavros/setpoint_velocity/cmd_vel after %.0f s; starting anyway",
-                 wait_for_stack_s_);
+        if (setpoint_sub_.getNumPublishers() == 0)
+          ROS_WARN("no publisher on mavros/setpoint_velocity/cmd_vel after %.0f s; starting anyway",
+                   wait_for_stack_s_);
+        else
+          ROS_WARN(
+              "%s has fewer subscribers than ~wait_for_subscribers asks after %.0f s; "
+              "starting anyway",
+              missingSubscribers(), wait_for_stack_s_);
         break;
       }
       publishClock(0.0);
@@ -570,6 +626,12 @@ class SimNode {
   double linger_s_ = 2.0;
   double wait_for_stack_s_ = 30.0;
   double clock_start_s_ = 100.0;
+  struct SubscriberWait {
+    std::string topic;
+    std::uint32_t wanted;
+    std::function<std::uint32_t()> count;
+  };
+  std::vector<SubscriberWait> subscriber_waits_;
   RateGate imu_gate_{100.0}, telemetry_gate_{30.0}, marker_gate_{5.0};
   ros::Publisher clock_pub_, state_pub_, extended_pub_, imu_pub_, pose_pub_, velocity_pub_,
       range_pub_, uwb_pub_, pad_uwb_pub_, marker_pub_, result_pub_;

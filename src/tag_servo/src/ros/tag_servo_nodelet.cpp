@@ -520,6 +520,9 @@ class TagServoNodelet : public nodelet::Nodelet {
   std::atomic<int> images_{0}, pads_{0}, roi_hits_{0};
   vpImage<unsigned char> mono_;  // image thread only
 
+  // Declared before the subscriptions that use it: they are destroyed first and
+  // unregister from it (the other order aborts the manager at unload).
+  ros::CallbackQueue image_queue_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
@@ -529,8 +532,7 @@ class TagServoNodelet : public nodelet::Nodelet {
   image_transport::Subscriber image_sub_;
   ros::Timer timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
-  ros::CallbackQueue image_queue_;
-  std::unique_ptr<ros::AsyncSpinner> spinner_;
+  std::unique_ptr<ros::AsyncSpinner> spinner_;  // serves image_queue_
 };
 
 }  // namespace tag_servo

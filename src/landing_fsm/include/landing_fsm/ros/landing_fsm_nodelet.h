@@ -75,8 +75,9 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   ros::ServiceClient set_mode_client_, arming_client_;
   ros::Timer timer_;
   std::unique_ptr<ServiceWorker> worker_;
-  std::unique_ptr<dynamic_reconfigure::Server<LandingFsmConfig>> reconfigure_;
+  // Declared before the server that locks it, so that it outlives the server.
   boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<LandingFsmConfig>> reconfigure_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
 };
 
