@@ -109,6 +109,7 @@ void readVehicle(const YAML::Node& n, VehicleConfig* c) {
   r.number("max_speed", &c->max_speed, positive, "must be > 0");
   r.number("tau_s", &c->tau_s, positive, "must be > 0");
   r.number("max_accel", &c->max_accel, positive, "must be > 0");
+  r.number("attitude_tau_s", &c->attitude_tau_s, positive, "must be > 0");
   r.number("gear_height", &c->gear_height, non_negative, "must be >= 0");
   r.number("drag", &c->drag, non_negative, "must be >= 0");
   r.number("wind_reject_tau_s", &c->wind_reject_tau_s, positive, "must be > 0");

@@ -1,5 +1,5 @@
 // Vehicle dynamics: first-order velocity lag, acceleration and speed limits, tilt
-// from the thrust acceleration, wind rejection, free fall when disarmed.
+// from the thrust acceleration and its lag, wind rejection, free fall when disarmed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,6 +17,7 @@ VehicleConfig stillAirConfig() {
   c.max_accel = 100.0;  // no saturation unless a test sets it
   c.max_speed = 5.0;
   c.drag = 0.0;
+  c.attitude_tau_s = 1e-6;  // thrust at once: these tests isolate the velocity loop
   return c;
 }
 
@@ -98,6 +99,34 @@ TEST(Dynamics, TiltIsAtanOfHorizontalAccelerationOverG) {
   EXPECT_GT(w.state().acceleration.x(), 1.0);
   EXPECT_NEAR(w.state().pitch, std::atan(w.state().acceleration.x() / kGravity), 1e-12);
   EXPECT_NEAR(w.state().roll, 0.0, 1e-12);
+}
+
+TEST(Dynamics, TiltFollowsTheCommandWithTheAttitudeLag) {
+  VehicleConfig c = stillAirConfig();
+  c.attitude_tau_s = 0.05;
+  Vehicle v(c, Eigen::Vector3d(0, 0, 5), 0.0);
+  Vehicle instant(stillAirConfig(), Eigen::Vector3d(0, 0, 5), 0.0);
+  const VehicleCommand cmd = velocityCommand(1.0, 0.0, 0.0);
+  v.step(kDt, cmd, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  instant.step(kDt, cmd, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  // One step delivers 1 - e^(-dt/tau) of the commanded thrust, not all of it.
+  const double share = 1.0 - std::exp(-kDt / 0.05);
+  EXPECT_NEAR(v.state().acceleration.x(), share * instant.state().acceleration.x(), 1e-9);
+  // The tilt is continuous: no step larger than that first one, and it stays along
+  // the specific force.
+  double previous = v.state().pitch, largest_change = std::abs(previous);
+  for (int k = 0; k < 600; ++k) {
+    v.step(kDt, cmd, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+    const VehicleState& s = v.state();
+    largest_change = std::max(largest_change, std::abs(s.pitch - previous));
+    previous = s.pitch;
+    const Eigen::Vector3d zb = s.orientation() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d f = (s.acceleration + Eigen::Vector3d(0, 0, kGravity)).normalized();
+    ASSERT_NEAR((zb - f).norm(), 0.0, 1e-9);
+  }
+  EXPECT_NEAR(largest_change,
+              std::abs(std::atan(share * instant.state().acceleration.x() / kGravity)), 1e-9);
+  EXPECT_NEAR(v.state().velocity.x(), 1.0, 1e-3);  // the loop still settles, overdamped
 }
 
 TEST(Dynamics, SteadyWindIsRejectedWithALean) {

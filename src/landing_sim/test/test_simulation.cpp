@@ -89,7 +89,9 @@ LandingOutcome flyTo(const Scenario& s, const Eigen::Vector2d& target_world) {
       if (sim.time() > 1.2 && sim.autopilot().mode() != "OFFBOARD")
         sim.requestMode("OFFBOARD", &why);
       const auto r = sim.takeRangefinder();
-      if (r && r->range && *r->range < s.vehicle.gear_height + 0.03) sim.requestArming(false, &why);
+      // Disarm once resting on the pad, so that the contact is made at the descent rate.
+      if (r && r->range && *r->range < s.vehicle.gear_height + 0.005)
+        sim.requestArming(false, &why);
     }
     sim.step();
     ++k;

@@ -25,6 +25,7 @@ struct VehicleConfig {
   double max_speed = 2.0;                 // m/s, setpoint limit (horizontal norm and |vz|)
   double tau_s = 0.3;                     // s, first-order lag of velocity tracking
   double max_accel = 3.0;                 // m/s^2, limit of the thrust acceleration
+  double attitude_tau_s = 0.05;           // s, tilt (horizontal thrust) lags the command
   double gear_height = 0.1;               // m, vehicle centre above the contact surface
   double drag = 0.3;                      // 1/s, linear aerodynamic drag per unit mass
   double wind_reject_tau_s = 1.5;         // s, how fast the autopilot learns steady wind

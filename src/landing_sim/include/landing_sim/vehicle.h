@@ -5,9 +5,12 @@
 // thrust acceleration (specific force minus gravity) limited to max_accel. It feeds
 // forward its drag model against its own estimate of the wind, which follows the
 // true wind with time constant wind_reject_tau_s: steady wind is rejected, gusts are
-// not. Roll and pitch are those that point the thrust along the commanded specific
-// force, so in still air at low speed tilt = atan(a / g) of the horizontal
-// acceleration. Disarmed, the vehicle falls under gravity and drag.
+// not. The horizontal thrust the vehicle delivers follows the commanded one with the
+// attitude loop's time constant attitude_tau_s (a real vehicle cannot tilt in one step, and a
+// camera between two IMU samples must see an attitude that interpolates). Roll and
+// pitch point the body z axis along the delivered specific force, so in still air at
+// low speed tilt = atan(a / g) of the horizontal acceleration. Disarmed, the vehicle
+// falls under gravity and drag.
 #pragma once
 
 #include <Eigen/Core>
@@ -59,6 +62,7 @@ class Vehicle {
   VehicleConfig config_;
   VehicleState state_;
   Eigen::Vector3d wind_estimate_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d delivered_thrust_ = Eigen::Vector3d::Zero();  // m/s^2, lagging the command
 };
 
 }  // namespace landing_sim
