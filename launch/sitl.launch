@@ -6,6 +6,10 @@
      intrinsics come from camera_info and the mount from the simulator's static tf.
 
        roslaunch launch/sitl.launch scenario:=/any/scenario.yaml rviz:=true real_time_factor:=1
+
+     A second vehicle on the same roscore: ns:=uav2 clock:=false (its simulator follows
+     the first one's /clock; give the first exit_on_result:=false so that the clock
+     keeps running after its own landing).
 -->
 <launch>
   <arg name="scenario" default="$(dirname)/config/scenarios/paper.yaml" doc="landing_sim scenario YAML"/>
@@ -13,6 +17,7 @@
   <arg name="ns" default="uav" doc="vehicle namespace"/>
   <arg name="rviz" default="false"/>
   <arg name="real_time_factor" default="0" doc="0 = as fast as possible (lockstep), 1 = real time"/>
+  <arg name="clock" default="true" doc="this simulator owns /clock; false for a second vehicle on the same roscore (follows it, no lockstep)"/>
   <arg name="controller" default="pid" doc="pid | visp_pbvs"/>
   <arg name="bag" default="" doc="record the run to this bag file when set"/>
   <arg name="record_images" default="false" doc="also record camera and debug images"/>
@@ -35,6 +40,7 @@
       <param name="scenario" value="$(arg scenario)"/>
       <param name="seed" value="$(arg seed)"/>
       <param name="real_time_factor" value="$(arg real_time_factor)"/>
+      <param name="publish_clock" value="$(arg clock)"/>
       <param name="exit_on_result" value="$(arg exit_on_result)"/>
       <!-- A whole lockstep trial can be shorter than the start-up of the other nodes:
            hold the clock until the stack (uwb_localizer, pad/uwb_localizer, tag_servo,

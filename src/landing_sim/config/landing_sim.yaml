@@ -14,6 +14,9 @@ wait_for_stack_s: 30.0      # s (wall), hold the clock at start until a cmd_vel 
 wait_for_subscribers: {}    # {topic: n}: also wait for n subscribers on these of our topics
                             # (camera/image_raw, sim/landing_result, mavros/state, uwb/ranges,
                             # pad/uwb/ranges), e.g. a rosbag recorder started with the sim
+publish_clock: true         # false: a second simulator on the roscore (another vehicle) follows
+                            # the first one's /clock, starts its trial at the ROS time its stack
+                            # is connected and runs without lockstep
 clock_start_s: 100.0        # s, ROS time of simulated t = 0 (keeps stamps far from 0)
 imu_rate_hz: 100.0          # Hz, mavros/imu/data
 telemetry_rate_hz: 30.0     # Hz, local pose/velocity, tf map->base_link, ground truth; state at a third of it

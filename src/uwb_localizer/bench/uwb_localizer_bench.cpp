@@ -171,6 +171,10 @@ int main() {
   printCase("independent_no_prior", ml_clean, ml_nlos, paper_clean, paper_nlos);
   const Result plain_nlos = run(ml_plain, independent, true, Prior::kNone);
   std::printf(
+      "independent_no_prior_ml_without_rejection_rmse_over_crlb: %.4f ratio (baseline "
+      "paper_wls: %.4f ratio)\n",
+      run(ml_plain, independent, false, Prior::kNone).rmse_over_crlb, paper_clean.rmse_over_crlb);
+  std::printf(
       "independent_no_prior_ml_without_rejection_p95_nlos: %.4f m (baseline paper_wls: "
       "%.4f m)\n",
       plain_nlos.p95, paper_nlos.p95);

@@ -126,6 +126,11 @@ class SimNode {
         it_(nh) {
     real_time_factor_ = positiveParam(pnh, "real_time_factor", 0.0, true);
     pnh.param("lockstep", lockstep_, true);
+    pnh.param("publish_clock", publish_clock_, true);
+    if (!publish_clock_ && lockstep_) {
+      ROS_INFO("~publish_clock is false: following /clock, so lockstep is off");
+      lockstep_ = false;
+    }
     lockstep_timeout_s_ = positiveParam(pnh, "lockstep_timeout_s", 0.5, false);
     control_rate_hz_ = positiveParam(pnh, "control_rate_hz", 30.0, false);
     pnh.param("exit_on_result", exit_on_result_, true);
@@ -136,7 +141,9 @@ class SimNode {
     telemetry_gate_ = RateGate(positiveParam(pnh, "telemetry_rate_hz", 30.0, false));
     marker_gate_ = RateGate(positiveParam(pnh, "marker_rate_hz", 5.0, false));
 
-    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);  // global by definition
+    if (publish_clock_) {
+      clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);  // global by definition
+    }
     state_pub_ = nh_.advertise<mavros_msgs::State>("mavros/state", 10, true);
     extended_pub_ = nh_.advertise<mavros_msgs::ExtendedState>("mavros/extended_state", 10);
     imu_pub_ = nh_.advertise<sensor_msgs::Imu>("mavros/imu/data", 50);
@@ -165,6 +172,7 @@ class SimNode {
     waitForStack();
     while (ros::ok() && !sim_.finished()) {
       ros::getGlobalCallbackQueue()->callAvailable();
+      if (!publish_clock_ && !waitForClock(sim_.time() + sim_.dt())) break;
       sim_.step();
       const double t = sim_.time();
       publishClock(t);
@@ -210,6 +218,7 @@ class SimNode {
   // time, so that a starting stack's first setpoints (and its OFFBOARD handshake)
   // are not minutes of simulated time late.
   void pace(double t) {
+    if (!publish_clock_) return;  // the foreign clock paces a follower
     double rtf = real_time_factor_;
     if (rtf == 0.0 && lockstep_ && !have_setpoint_) rtf = 1.0;
     if (rtf != pace_rtf_) {
@@ -272,6 +281,7 @@ class SimNode {
   // time and recorders see the whole trial; gives up after wait_for_stack_s.
   void waitForStack() {
     const ros::WallTime start = ros::WallTime::now();
+    if (!publish_clock_) startOnForeignClock();
     publishState(stamp(0.0));
     while (ros::ok() && (setpoint_sub_.getNumPublishers() == 0 || missingSubscribers())) {
       if ((ros::WallTime::now() - start).toSec() >= wait_for_stack_s_) {
@@ -289,12 +299,32 @@ class SimNode {
       ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
     }
     publishClock(0.0);
+    if (!publish_clock_) startOnForeignClock();  // the clock ran on while we waited
     run_start_ = ros::WallTime::now();
+  }
+
+  // A second simulator on the same roscore (another vehicle) cannot own /clock: it
+  // follows the first one's, and its simulated t = 0 is the ROS time it starts at.
+  void startOnForeignClock() {
+    while (ros::ok() && ros::Time::now().isZero()) {
+      ROS_INFO_THROTTLE(5.0, "~publish_clock is false: waiting for /clock");
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+    }
+    clock_start_s_ = ros::Time::now().toSec();
+  }
+
+  // Steps only once the foreign clock has reached the next step; false on shutdown.
+  bool waitForClock(double t_next) {
+    while (ros::ok() && ros::Time::now() < stamp(t_next)) {
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
+    }
+    return ros::ok();
   }
 
   ros::Time stamp(double t) const { return ros::Time(clock_start_s_ + t); }
 
   void publishClock(double t) {
+    if (!publish_clock_) return;
     rosgraph_msgs::Clock c;
     c.clock = stamp(t);
     clock_pub_.publish(c);
@@ -604,8 +634,9 @@ class SimNode {
     while (ros::ok()) {
       const double elapsed = (ros::WallTime::now() - start).toSec();
       if (exit_on_result_ && elapsed >= linger_s_) break;
-      publishClock(t0 + elapsed);
-      if (static_cast<int>(elapsed * 100) % 10 == 0) publishState(stamp(t0 + elapsed));
+      const double t = publish_clock_ ? t0 + elapsed : ros::Time::now().toSec() - clock_start_s_;
+      publishClock(t);
+      if (static_cast<int>(elapsed * 100) % 10 == 0) publishState(stamp(t));
       ros::getGlobalCallbackQueue()->callAvailable();
       rate.sleep();
     }
@@ -620,6 +651,7 @@ class SimNode {
   image_transport::ImageTransport it_;
   double real_time_factor_ = 0.0;
   bool lockstep_ = true;
+  bool publish_clock_ = true;
   double lockstep_timeout_s_ = 0.5;
   double control_rate_hz_ = 30.0;
   bool exit_on_result_ = true;
