@@ -1,9 +1,9 @@
 # SITL overrides of src/landing_fsm/config/landing_fsm.yaml (only values that differ).
 rate_hz: 30.0
-# tag_servo's constant-velocity filter lags a pad on a curve by ~0.85 s of its
-# velocity (fast.yaml: 1.5 m/s on a 10 m circle gave a steady 0.16 m offset towards
-# the centre); the lead covers that lag plus the autopilot's 0.3 s velocity loop.
-accel_feedforward_s: 1.1
+# The lead covers the autopilot's velocity loop (tau 0.3 s) and tilt lag (0.05 s);
+# tag_servo's pad-acceleration state (sitl/tag_servo.yaml) removes the filter's own lag
+# on a curve, which needed 1.1 s with the constant-velocity model.
+accel_feedforward_s: 0.35
 # The 0.38 m tag leaves the view below ~0.25 m, so the last metres of TOUCHDOWN are
 # dead-reckoned; a faster final descent shortens that extrapolation.
 touchdown_rate: 0.5

@@ -30,6 +30,11 @@ level_pad: true           # hold the pad normal on the IMU's up when the corners
 
 # --- Kalman filter (paper eq. 11-19) -------------------------------------------------
 accel_noise: 0.1          # m/s^2/sqrt(Hz), white-acceleration density of the pad's relative motion
+pad_accel_std: 0.0        # m/s^2, std of the pad's own acceleration (Singer model); 0 = the
+                          # paper's constant-velocity model. Set it for pads that turn or brake:
+                          # predicting a 0.37 s old detection with constant velocity misses
+                          # 1/2 a L^2 (3 cm at 1.5 m/s on a 10 m circle)
+pad_accel_tau: 2.0        # s, correlation time of the pad's acceleration
 initial_velocity_std: 1.0 # m/s, relative velocity uncertainty when the filter (re)starts
 gate_chi2: 16.27          # Mahalanobis gate on the 3-D innovation (chi-square, 3 dof, 99.9 %)
 max_rejections: 4         # consecutive gated detections that restart the filter on the newest

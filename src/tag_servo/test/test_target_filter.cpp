@@ -83,6 +83,46 @@ TEST(TargetFilter, CompensatesLatencyBetterThanTheLatestMeasurement) {
   EXPECT_LT(rms_filter * 3.0, rms_raw);
 }
 
+// RMS horizontal error of the latency-compensated prediction on a pad turning on a
+// 10 m circle at 1.5 m/s (8 Hz vision, 0.37 s latency, 5 mm noise), after 6 s.
+double circleRms(const FilterConfig& config) {
+  TargetFilter filter{config};
+  std::mt19937 rng(4);
+  std::normal_distribution<double> noise(0.0, 0.005);
+  const auto pad = [](double t) {
+    const double w = 1.5 / 10.0;
+    return Eigen::Vector3d(10.0 * std::sin(w * t), 10.0 * (1.0 - std::cos(w * t)), -2.0);
+  };
+  double sq = 0.0;
+  int n = 0, next = 0;
+  for (int step = 0; step <= 600; ++step) {  // 40 Hz output clock, 15 s
+    const double now = step * 0.025;
+    for (; next * 0.125 + 0.37 <= now + 1e-9; ++next) {
+      const Eigen::Vector3d p = pad(next * 0.125) + Eigen::Vector3d(noise(rng), noise(rng), 0.0);
+      filter.addMeasurement(measure(next * 0.125, p, 0.005));
+    }
+    FilterState s;
+    if (now > 6.0 && filter.predict(now, &s)) {
+      sq += (s.x.head<2>() - pad(now).head<2>()).squaredNorm();
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 300);
+  return std::sqrt(sq / std::max(n, 1));
+}
+
+TEST(TargetFilter, PadAccelerationStateFollowsATurningPad) {
+  FilterConfig constant_velocity;
+  FilterConfig singer;  // the SITL configuration (launch/config/sitl/tag_servo.yaml)
+  singer.pad_accel_std = 0.2;
+  singer.pad_accel_tau_s = 5.0;
+  singer.accel_noise = 0.05;
+  const double cv = circleRms(constant_velocity), ca = circleRms(singer);
+  // The constant-velocity prediction misses about 1/2 a L^2 = 1.5-3 cm of the turn.
+  EXPECT_GT(cv, 0.012);
+  EXPECT_LT(ca, 0.7 * cv);
+}
+
 TEST(TargetFilter, VehicleVelocityChangeIsTheControlInput) {
   // Eq. 13: the pad is static; the vehicle accelerates to 1 m/s east. The relative
   // velocity must become -1 m/s and the relative position follow, without measurements.

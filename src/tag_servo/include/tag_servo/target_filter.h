@@ -1,8 +1,13 @@
-// Constant-velocity Kalman filter of the pad relative to the vehicle (paper eq.
-// 11-19), extended with height: state X = [x y z vx vy vz] (pad minus vehicle, m and
-// m/s) in the level frame (vehicle-centred, ENU axes; yaw does not rotate it).
-// The vehicle's own velocity change is the control input (eq. 13). Measurements
-// arrive late and possibly out of order: each is fused at its capture time and the
+// Kalman filter of the pad relative to the vehicle (paper eq. 11-19), extended with
+// height and with the pad's acceleration: state X = [x y z vx vy vz ax ay az] (pad
+// minus vehicle, m and m/s; the pad's own acceleration, m/s^2) in the level frame
+// (vehicle-centred, ENU axes; yaw does not rotate it). The vehicle's own velocity
+// change is the control input (eq. 13). The pad's acceleration is a Singer process
+// (first-order Gauss-Markov: steady-state std pad_accel_std, correlation time
+// pad_accel_tau_s); with pad_accel_std = 0 it stays zero and the filter is the paper's
+// constant-velocity one. Predicting a 0.37 s old detection to the present with
+// constant velocity misses 1/2 a L^2 of a turning pad (3 cm at 1.5 m/s on a 10 m circle).
+// Measurements arrive late and possibly out of order: each is fused at its capture time and the
 // later ones are replayed (the history is short), so the state predicted to the
 // present is what a zero-latency filter would give.
 #pragma once
@@ -15,6 +20,8 @@ namespace tag_servo {
 
 struct FilterConfig {
   double accel_noise = 0.1;           // m/s^2/sqrt(Hz): white-acceleration density of the pad
+  double pad_accel_std = 0.0;         // m/s^2, steady-state std of the pad's acceleration
+  double pad_accel_tau_s = 2.0;       // s, correlation time of the pad's acceleration
   double initial_velocity_std = 1.0;  // m/s, relative velocity uncertainty at (re)start
   double gate_chi2 = 16.27;           // Mahalanobis gate on the 3-D innovation (99.9 %)
   int max_rejections = 4;             // consecutive gated measurements that force a restart
@@ -31,8 +38,8 @@ struct PositionMeasurement {
 
 struct FilterState {
   double stamp = 0.0;
-  Eigen::Matrix<double, 6, 1> x;
-  Eigen::Matrix<double, 6, 6> P;
+  Eigen::Matrix<double, 9, 1> x;  // position, relative velocity, pad acceleration
+  Eigen::Matrix<double, 9, 9> P;
 };
 
 class TargetFilter {

@@ -7,8 +7,7 @@
 namespace tag_servo {
 namespace {
 
-using Mat6 = Eigen::Matrix<double, 6, 6>;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat9 = Eigen::Matrix<double, 9, 9>;
 
 bool finiteMeasurement(const PositionMeasurement& m) {
   return std::isfinite(m.stamp) && m.position.allFinite() && m.covariance.allFinite() &&
@@ -19,6 +18,8 @@ bool finiteMeasurement(const PositionMeasurement& m) {
 
 std::string FilterConfig::invalidReason() const {
   if (!(accel_noise > 0.0)) return "accel_noise must be > 0";
+  if (!(pad_accel_std >= 0.0)) return "pad_accel_std must be >= 0";
+  if (!(pad_accel_tau_s > 0.0)) return "pad_accel_tau_s must be > 0";
   if (!(initial_velocity_std > 0.0)) return "initial_velocity_std must be > 0";
   if (!(gate_chi2 > 0.0)) return "gate_chi2 must be > 0";
   if (max_rejections < 1) return "max_rejections must be >= 1";
@@ -102,8 +103,10 @@ FilterState TargetFilter::start(const PositionMeasurement& m) const {
   s.x.head<3>() = m.position;
   s.P.setZero();
   s.P.topLeftCorner<3, 3>() = m.covariance;
-  s.P.bottomRightCorner<3, 3>() =
+  s.P.block<3, 3>(3, 3) =
       Eigen::Matrix3d::Identity() * config_.initial_velocity_std * config_.initial_velocity_std;
+  s.P.bottomRightCorner<3, 3>() =
+      Eigen::Matrix3d::Identity() * config_.pad_accel_std * config_.pad_accel_std;
   return s;
 }
 
@@ -112,26 +115,36 @@ FilterState TargetFilter::propagate(const FilterState& s, double t) const {
   FilterState o = s;
   o.stamp = t;
   if (dt <= 0.0) return o;
-  // Eq. 18: X_k = A X_{k-1} + U_k with A = [I dt*I; 0 I]. The pad keeps its velocity
-  // (eq. 11-12), so the relative velocity changes by minus the vehicle's (eq. 13) and the
-  // relative position by the pad's constant-velocity motion minus the vehicle's actual
-  // displacement (eq. 14).
+  // Eq. 18: X_k = A X_{k-1} + U_k. The pad keeps its velocity (eq. 11-12) up to its
+  // Singer acceleration a (decaying as e^(-t/tau)), so the relative velocity changes by
+  // the pad's velocity change minus the vehicle's (eq. 13) and the relative position by
+  // the pad's motion minus the vehicle's actual displacement (eq. 14).
   const Eigen::Vector3d v0 = velocityAt(s.stamp);
   const Eigen::Vector3d dv = velocityAt(t) - v0;
   const Eigen::Vector3d ds = displacement(s.stamp, t) - v0 * dt;
-  Mat6 A = Mat6::Identity();
-  A.topRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * dt;
+  const double tau = config_.pad_accel_tau_s, decay = std::exp(-dt / tau);
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  Mat9 A = Mat9::Identity();
+  A.block<3, 3>(0, 3) = I * dt;
+  A.block<3, 3>(0, 6) = I * tau * (dt - tau * (1.0 - decay));
+  A.block<3, 3>(3, 6) = I * tau * (1.0 - decay);
+  A.block<3, 3>(6, 6) = I * decay;
   o.x = A * s.x;
   o.x.head<3>() -= ds;
-  o.x.tail<3>() -= dv;
-  // Discrete white-acceleration process noise.
+  o.x.segment<3>(3) -= dv;
+  // Discrete white-acceleration noise on [p v] (the paper's model), plus the Singer
+  // acceleration's driving noise (spectral density 2 sigma^2 / tau, in the white-jerk
+  // form, accurate for dt well below tau).
   const double q = config_.accel_noise * config_.accel_noise;
-  Mat6 Q = Mat6::Zero();
-  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  Q.topLeftCorner<3, 3>() = I * q * dt * dt * dt / 3.0;
-  Q.topRightCorner<3, 3>() = I * q * dt * dt / 2.0;
-  Q.bottomLeftCorner<3, 3>() = I * q * dt * dt / 2.0;
-  Q.bottomRightCorner<3, 3>() = I * q * dt;
+  const double j = 2.0 * config_.pad_accel_std * config_.pad_accel_std / tau;
+  const double dt2 = dt * dt, dt3 = dt2 * dt;
+  Mat9 Q = Mat9::Zero();
+  Q.block<3, 3>(0, 0) = I * (q * dt3 / 3.0 + j * dt3 * dt2 / 20.0);
+  Q.block<3, 3>(0, 3) = Q.block<3, 3>(3, 0) = I * (q * dt2 / 2.0 + j * dt2 * dt2 / 8.0);
+  Q.block<3, 3>(3, 3) = I * (q * dt + j * dt3 / 3.0);
+  Q.block<3, 3>(0, 6) = Q.block<3, 3>(6, 0) = I * j * dt3 / 6.0;
+  Q.block<3, 3>(3, 6) = Q.block<3, 3>(6, 3) = I * j * dt2 / 2.0;
+  Q.block<3, 3>(6, 6) = I * config_.pad_accel_std * config_.pad_accel_std * (1.0 - decay * decay);
   o.P = A * s.P * A.transpose() + Q;
   return o;
 }
@@ -145,11 +158,11 @@ bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m
   *out = prior;
   if (ldlt.info() != Eigen::Success) return false;
   if (innovation.dot(ldlt.solve(innovation)) > config_.gate_chi2) return false;
-  const Eigen::Matrix<double, 6, 3> PHt = prior.P.leftCols<3>();
-  const Eigen::Matrix<double, 6, 3> K = ldlt.solve(PHt.transpose()).transpose();
+  const Eigen::Matrix<double, 9, 3> PHt = prior.P.leftCols<3>();
+  const Eigen::Matrix<double, 9, 3> K = ldlt.solve(PHt.transpose()).transpose();
   out->x = prior.x + K * innovation;
   // Joseph form keeps P symmetric positive definite.
-  Mat6 IKH = Mat6::Identity();
+  Mat9 IKH = Mat9::Identity();
   IKH.leftCols<3>() -= K;
   out->P = IKH * prior.P * IKH.transpose() + K * m.covariance * K.transpose();
   return true;

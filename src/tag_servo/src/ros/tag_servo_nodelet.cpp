@@ -181,6 +181,8 @@ class TagServoNodelet : public nodelet::Nodelet {
 
     FilterConfig fc;
     fc.accel_noise = param<double>(pnh, "accel_noise", 0.1, positive, "must be > 0");
+    fc.pad_accel_std = param<double>(pnh, "pad_accel_std", 0.0, non_negative, "must be >= 0");
+    fc.pad_accel_tau_s = param<double>(pnh, "pad_accel_tau", 2.0, positive, "must be > 0 (s)");
     fc.initial_velocity_std =
         param<double>(pnh, "initial_velocity_std", 1.0, positive, "must be > 0 (m/s)");
     fc.gate_chi2 = param<double>(pnh, "gate_chi2", 16.27, positive, "must be > 0");
@@ -453,8 +455,8 @@ class TagServoNodelet : public nodelet::Nodelet {
     Eigen::Matrix<double, 6, 6> Rb = Eigen::Matrix<double, 6, 6>::Zero();
     Rb.topLeftCorner<3, 3>() = R;
     Rb.bottomRightCorner<3, 3>() = R;
-    const Eigen::Matrix<double, 6, 1> x = Rb * s.x;
-    const Eigen::Matrix<double, 6, 6> P = Rb * s.P * Rb.transpose();
+    const Eigen::Matrix<double, 6, 1> x = Rb * s.x.head<6>();
+    const Eigen::Matrix<double, 6, 6> P = Rb * s.P.topLeftCorner<6, 6>() * Rb.transpose();
     landing_msgs::LandingTarget t;
     t.header.stamp = now;
     t.header.frame_id = stabilized_frame_;
