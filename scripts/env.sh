@@ -6,6 +6,7 @@ LANDING_WS=${LANDING_WS:-$LANDING_ROOT/catkin_ws}
 export LANDING_ROOT LANDING_WS
 export ROS_HOME=${ROS_HOME:-$LANDING_WS/logs/ros}
 export ROS_LOG_DIR=${ROS_LOG_DIR:-$ROS_HOME/log}
+mkdir -p "$LANDING_WS/logs"  # scripts write their logs here
 
 # Source the built workspace if there is one (quietly: scripts that need it check).
 landing_source_ws() {

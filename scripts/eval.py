@@ -58,9 +58,7 @@ def run_trial(args, index, seed, out_dir):
            "ns:=%s" % args.ns, "rviz:=false", "bag:=%s" % bag,
            "record_images:=%s" % ("true" if args.record else "false"),
            "real_time_factor:=%g" % args.real_time_factor]
-    with open(args.scenario) as f:
-        duration = float(yaml.safe_load(f).get("duration_s", 120))
-    wall_limit = args.wall_limit if args.wall_limit > 0 else duration * 2.0 + 60.0
+    wall_limit = args.wall_limit if args.wall_limit > 0 else args.duration_s * 2.0 + 60.0
     start = time.time()
     with open(log, "w") as logf:
         proc = subprocess.Popen(cmd, env=env, stdout=None if args.console else logf,
@@ -109,6 +107,7 @@ def main():
     with open(args.scenario) as f:
         scenario = yaml.safe_load(f)
     base_seed = args.seed if args.seed is not None else int(scenario.get("seed", 1))
+    args.duration_s = float(scenario.get("duration_s", 120))
     os.makedirs(args.out, exist_ok=True)
 
     trials = []
@@ -125,7 +124,7 @@ def main():
             for line in t.transitions:
                 print("    " + line)
     wall_total = time.time() - t0
-    summary = summarize(args, scenario, trials, wall_total)
+    summary = summarize(args, trials, wall_total)
     write_outputs(args.out, trials, summary)
     eval_plots.write_all(args.out, trials, summary, PAPER_TABLE1_CM)
     print("%d/%d landed; radial error mean %s cm, max %s cm; wall %.0f s; results in %s" % (
@@ -138,7 +137,7 @@ def fmt(v):
     return "n/a" if v is None else "%.2f" % v
 
 
-def summarize(args, scenario, trials, wall_total):
+def summarize(args, trials, wall_total):
     landed = [t for t in trials if t.success]
     summary = {
         "scenario": os.path.abspath(args.scenario),

@@ -1,5 +1,6 @@
 """Reads one trial's bag into a Trial: the landing result, the state transitions,
 and the time series the plots need (ground truth, raw and filtered vision)."""
+import bisect
 import math
 
 import rosbag
@@ -18,7 +19,6 @@ class Trial:
         self.vision_error_y_cm = None
         self.touchdown_speed = None
         self.flight_time_s = None
-        self.sim_time_s = None
         self.result_stamp = None
         self.wall_time_s = 0.0
         self.retries = 0
@@ -28,7 +28,10 @@ class Trial:
         self.pad_gt = []       # (t, x, y, z, yaw) world
         self.filtered = []     # (t, x, y, z, visible) pad relative to vehicle, base_stabilized
         self.raw = []          # (t_capture, x, y, z) pad relative to vehicle, base_stabilized
-        self.states = []       # (t, state)
+
+    @property
+    def sim_time_s(self):
+        return self.flight_time_s  # the simulator's flight time is the simulated trial
 
 
 def _yaw(q):
@@ -60,7 +63,7 @@ class _StaticChain:
 
     def __init__(self):
         self.static = {}     # child -> (parent, t, q)
-        self.stab = []       # (t, q) base_link -> base_stabilized
+        self.stab_t, self.stab_q = [], []  # base_link -> base_stabilized, in stamp order
 
     def add(self, tf, static):
         child, parent = tf.child_frame_id, tf.header.frame_id
@@ -69,7 +72,8 @@ class _StaticChain:
         if static:
             self.static[child] = entry
         elif child.endswith("base_stabilized"):
-            self.stab.append((tf.header.stamp.to_sec(), entry[2]))
+            self.stab_t.append(tf.header.stamp.to_sec())
+            self.stab_q.append(entry[2])
 
     def optical_in_base_link(self):
         frame, t, q = None, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)
@@ -88,13 +92,8 @@ class _StaticChain:
         return None
 
     def stab_at(self, stamp):
-        best = None
-        for t, q in self.stab:
-            if t <= stamp:
-                best = q
-            else:
-                break
-        return best
+        i = bisect.bisect_right(self.stab_t, stamp)
+        return self.stab_q[i - 1] if i else None
 
 
 def read_trial(path, ns):
@@ -137,14 +136,12 @@ def read_trial(path, ns):
                 trial.error_radial_cm = 100.0 * math.hypot(msg.error_x, msg.error_y)
                 trial.touchdown_speed = msg.touchdown_speed
                 trial.flight_time_s = msg.flight_time
-                trial.sim_time_s = msg.flight_time
                 trial.result_stamp = msg.header.stamp.to_sec()
             elif topic == "landing_fsm/status":
                 trial.retries = msg.retries
                 if msg.state != last_state:
                     trial.transitions.append("t=%6.2f s  %s -> %s  (%s)" % (
                         now - start, last_state or "start", msg.state, msg.reason))
-                    trial.states.append((now, msg.state))
                     last_state = msg.state
             elif topic == "tag_servo/target":
                 p = msg.position

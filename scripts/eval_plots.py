@@ -40,15 +40,15 @@ def trajectory_3d(path, trials):
 def raw_vs_filtered(path, trial):
     fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
     t0 = trial.vehicle_gt[0][0]  # the simulation's start
+    vis = [f for f in trial.filtered if f[4]]
+    gt = ground_truth_relative(trial)
     for k, (ax, name) in enumerate(zip(axes, ("x", "y"))):
         if trial.raw:
             ax.plot([r[0] - t0 for r in trial.raw], [r[1 + k] for r in trial.raw], ".", ms=4,
                     color="C3", label="raw detection (capture time)")
-        vis = [f for f in trial.filtered if f[4]]
         if vis:
             ax.plot([f[0] - t0 for f in vis], [f[1 + k] for f in vis], "-", lw=1, color="C0",
                     label="filtered, latency-compensated")
-        gt = ground_truth_relative(trial)
         if gt:
             ax.plot([g[0] - t0 for g in gt], [g[1 + k] for g in gt], "-", lw=1, color="k",
                     alpha=0.6, label="ground truth")

@@ -46,18 +46,17 @@ void Vehicle::step(double dt, const VehicleCommand& command, const Eigen::Vector
     const double norm = thrust.norm();
     if (norm > config_.max_accel) thrust *= config_.max_accel / norm;
     // Tilting takes the attitude loop's time; collective thrust is taken as immediate.
-    delivered_thrust_.head<2>() += (1.0 - std::exp(-dt / config_.attitude_tau_s)) *
-                                   (thrust.head<2>() - delivered_thrust_.head<2>());
-    delivered_thrust_.z() = thrust.z();
-    state_.thrust_accel = delivered_thrust_;
-    state_.acceleration = delivered_thrust_ + drag;
-    tiltForThrust(delivered_thrust_, state_.yaw, &state_.roll, &state_.pitch);
+    Eigen::Vector3d& delivered = state_.thrust_accel;
+    delivered.head<2>() +=
+        (1.0 - std::exp(-dt / config_.attitude_tau_s)) * (thrust.head<2>() - delivered.head<2>());
+    delivered.z() = thrust.z();
+    state_.acceleration = delivered + drag;
+    tiltForThrust(delivered, state_.yaw, &state_.roll, &state_.pitch);
     const double rate_sp = std::clamp(command.yaw_rate, -kMaxYawRate, kMaxYawRate);
     state_.yaw_rate += (1.0 - std::exp(-dt / config_.tau_s)) * (rate_sp - state_.yaw_rate);
   } else {
     // No thrust: ballistic, attitude frozen where the motors stopped.
     state_.thrust_accel = Eigen::Vector3d(0.0, 0.0, -kGravity);
-    delivered_thrust_.setZero();  // the motors restart from hover thrust
     state_.acceleration = state_.thrust_accel + drag;
     state_.yaw_rate = 0.0;
   }
@@ -74,7 +73,6 @@ void Vehicle::rest(const Eigen::Vector3d& position, const Eigen::Vector3d& surfa
   state_.velocity = surface_velocity;
   state_.acceleration.setZero();
   state_.thrust_accel.setZero();
-  delivered_thrust_.setZero();
   state_.roll = state_.pitch = 0.0;
   state_.yaw_rate = 0.0;
   state_.angular_velocity.setZero();

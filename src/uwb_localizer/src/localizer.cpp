@@ -119,18 +119,12 @@ MlSolution Localizer::refine(const std::vector<RangeMeasurement>& measurements,
   // minimum fits better, because along the weak z an NLOS range can pull the fix into the
   // mirror basin and fit there (the residual test and consensus then work on the right side).
   // The last fix comes from the same kind of data, so it only settles ambiguous cases.
-  if (prior.height && height_decides) {
-    fix->side_source = SideSource::kHeightPrior;
-    return std::abs(mirrored.position.z() - *prior.height) <
-                   std::abs(direct.position.z() - *prior.height)
-               ? mirrored
-               : direct;
+  const bool height_picks = prior.height && height_decides;
+  if (!height_picks && !fix->mirror_ambiguous) {
+    return direct.chi2 <= mirrored.chi2 ? direct : mirrored;
   }
-  if (!fix->mirror_ambiguous) return direct.chi2 <= mirrored.chi2 ? direct : mirrored;
-  SidePrior last_only;
-  last_only.last_position = prior.last_position;
-  const int side = sideFromPrior(direct.position, mirrored.position, last_only, height_decides,
-                                 &fix->side_source);
+  const int side =
+      sideFromPrior(direct.position, mirrored.position, prior, height_decides, &fix->side_source);
   if (side >= 0) return side == 1 ? mirrored : direct;
   fix->side_source = SideSource::kLowerResidual;
   return direct.chi2 <= mirrored.chi2 ? direct : mirrored;
@@ -265,7 +259,8 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
     if (best_index < 0) break;
     rejected.push_back(best_index);
     subset = best.used;
-    fix = solveSubset(measurements, subset, prior, true);
+    // With a height prior the best candidate was already solved with the mirror search.
+    fix = prior.height ? std::move(best) : solveSubset(measurements, subset, prior, true);
   }
   fix.rejected = rejected;
   if (fix.ok()) describe(measurements, &fix);

@@ -34,6 +34,17 @@ landing_msgs::UwbRangeArray epoch(const Eigen::Vector3d& tag, const ros::Time& s
   return msg;
 }
 
+// Spins (every period_s) until done() holds or timeout_s of wall time pass.
+template <class Done>
+bool spinUntil(Done done, double timeout_s, double period_s = 0.05) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (!done() && ros::WallTime::now() < deadline) {
+    ros::spinOnce();
+    ros::WallDuration(period_s).sleep();
+  }
+  return done();
+}
+
 class Node : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -42,12 +53,9 @@ class Node : public ::testing::Test {
           poses_.push_back(*m);
         });
     ranges_pub_ = nh_.advertise<landing_msgs::UwbRangeArray>("uwb/ranges", 100);
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-    while ((ranges_pub_.getNumSubscribers() == 0 || pose_sub_.getNumPublishers() == 0) &&
-           ros::WallTime::now() < deadline) {
-      ros::spinOnce();
-      ros::WallDuration(0.05).sleep();
-    }
+    spinUntil(
+        [&] { return ranges_pub_.getNumSubscribers() > 0 && pose_sub_.getNumPublishers() > 0; },
+        20.0);
     ASSERT_GT(ranges_pub_.getNumSubscribers(), 0u) << "node not on " << ranges_pub_.getTopic();
     ASSERT_GT(pose_sub_.getNumPublishers(), 0u) << "node not publishing " << pose_sub_.getTopic();
   }
@@ -92,11 +100,7 @@ TEST_F(Node, AnchorsAreLatchedAsMarkers) {
   visualization_msgs::MarkerArray::ConstPtr markers;
   ros::Subscriber sub = nh_.subscribe<visualization_msgs::MarkerArray>(
       "uwb/anchors", 1, [&](const visualization_msgs::MarkerArray::ConstPtr& m) { markers = m; });
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(10.0);
-  while (!markers && ros::WallTime::now() < deadline) {
-    ros::spinOnce();
-    ros::WallDuration(0.02).sleep();
-  }
+  spinUntil([&] { return markers != nullptr; }, 10.0, 0.02);
   ASSERT_TRUE(markers);
   ASSERT_EQ(markers->markers.size(), 2 * kAnchors.size());  // a sphere and a label each
   EXPECT_EQ(markers->markers[0].header.frame_id, "uwb");
@@ -212,12 +216,12 @@ TEST(NodeFloor, CoplanarAnchorsTakeTheSideFromTheHeightPriorTopic) {
       [&](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) { poses.push_back(*m); });
   ros::Publisher ranges = nh.advertise<landing_msgs::UwbRangeArray>("uwb/ranges", 10);
   ros::Publisher height = nh.advertise<sensor_msgs::Range>("height_prior", 10);
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-  while ((ranges.getNumSubscribers() == 0 || height.getNumSubscribers() == 0 ||
-          sub.getNumPublishers() == 0) &&
-         ros::WallTime::now() < deadline) {
-    ros::WallDuration(0.05).sleep();
-  }
+  spinUntil(
+      [&] {
+        return ranges.getNumSubscribers() > 0 && height.getNumSubscribers() > 0 &&
+               sub.getNumPublishers() > 0;
+      },
+      20.0);
   ASSERT_GT(height.getNumSubscribers(), 0u);
   const std::vector<Eigen::Vector3d> floor = {
       {-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}, {0, -12, 0}};
@@ -248,11 +252,7 @@ TEST(NodeFloor, CoplanarAnchorsTakeTheSideFromTheHeightPriorTopic) {
   ros::WallDuration(0.1).sleep();
   const ros::Time stamp = ros::Time::now();
   ranges.publish(epochTo(stamp));
-  const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(5.0);
-  while (poses.empty() && ros::WallTime::now() < wait) {
-    ros::spinOnce();
-    ros::WallDuration(0.01).sleep();
-  }
+  spinUntil([&] { return !poses.empty(); }, 5.0, 0.01);
   ASSERT_EQ(poses.size(), 1u);
   EXPECT_EQ(poses[0].header.stamp, stamp);
   EXPECT_NEAR(poses[0].pose.pose.position.z, below.z(), 1e-4);
@@ -266,22 +266,14 @@ TEST(NodeSmooth, SmoothingBlendsAJumpWithThePrediction) {
       "uwb/pose", 10,
       [&](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) { poses.push_back(*m); });
   ros::Publisher ranges = nh.advertise<landing_msgs::UwbRangeArray>("uwb/ranges", 10);
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-  while ((ranges.getNumSubscribers() == 0 || sub.getNumPublishers() == 0) &&
-         ros::WallTime::now() < deadline) {
-    ros::WallDuration(0.05).sleep();
-  }
+  spinUntil([&] { return ranges.getNumSubscribers() > 0 && sub.getNumPublishers() > 0; }, 20.0);
   ASSERT_GT(ranges.getNumSubscribers(), 0u);
   const Eigen::Vector3d first(-8, 6, 4), jumped(-7, 6, 4);  // 1 m in 0.1 s
   const ros::Time t0 = ros::Time::now();
   ranges.publish(epoch(first, t0));
   ros::WallDuration(0.05).sleep();
   ranges.publish(epoch(jumped, t0 + ros::Duration(0.1)));
-  const ros::WallTime wait = ros::WallTime::now() + ros::WallDuration(5.0);
-  while (poses.size() < 2 && ros::WallTime::now() < wait) {
-    ros::spinOnce();
-    ros::WallDuration(0.01).sleep();
-  }
+  spinUntil([&] { return poses.size() >= 2; }, 5.0, 0.01);
   ASSERT_EQ(poses.size(), 2u);
   EXPECT_NEAR(poses[0].pose.pose.position.x, first.x(), 1e-4);  // the first fix starts it
   EXPECT_EQ(poses[1].header.stamp, t0 + ros::Duration(0.1));

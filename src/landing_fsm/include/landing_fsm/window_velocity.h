@@ -12,7 +12,6 @@ namespace landing_fsm {
 class WindowVelocity {
  public:
   explicit WindowVelocity(double window_s = 2.0) : window_s_(window_s) {}
-  void setWindow(double window_s) { window_s_ = window_s; }
   void reset() { samples_.clear(); }
   // Adds a sample; samples not newer than the last one are ignored.
   void add(double stamp, const Eigen::Vector2d& position);

@@ -19,7 +19,7 @@ constexpr double kHeightDeadReckoningS = 5.0;
 // Window of the pad's UWB velocity fit.
 constexpr double kPadVelocityWindowS = 2.0;
 // Window of the pad's acceleration fit, and the largest acceleration believed. 2 s,
-// not 1 s: with a long lead (SITL: 1.1 s) the fit's noise is fed forward; a curving
+// not 1 s: with a long lead (up to 1.1 s) the fit's noise is fed forward; a curving
 // pad's acceleration turns slowly (fast.yaml: 8.6 deg/s), so the longer window costs
 // little lag.
 constexpr double kPadAccelerationWindowS = 2.0;
@@ -30,6 +30,17 @@ bool fresh(bool received, double stamp, double now, double timeout) {
 }
 
 Eigen::Matrix2d yawRotation(double yaw) { return Eigen::Rotation2Dd(yaw).toRotationMatrix(); }
+
+// Whether `condition` has held for at least `duration` s; *since is when it began to
+// hold (-1 while it does not).
+bool heldFor(bool condition, double now, double duration, double* since) {
+  if (!condition) {
+    *since = -1.0;
+    return false;
+  }
+  if (*since < 0.0) *since = now;
+  return now - *since >= duration;
+}
 
 }  // namespace
 
@@ -408,12 +419,7 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
   const double tolerance = descentTolerance(height);
   const double exit = params_.descent_exit_factor * tolerance;
   if (state_ == State::kDescending) {
-    if (error <= exit) {
-      exit_since_ = -1.0;
-    } else if (exit_since_ < 0.0) {
-      exit_since_ = in.now;
-    }
-    if (exit_since_ >= 0.0 && in.now - exit_since_ >= params_.descent_exit_s) {
+    if (heldFor(error > exit, in.now, params_.descent_exit_s, &exit_since_)) {
       transition(State::kTracking, "error_grew", in.now);
       track_height_ = std::clamp(height, params_.touch_height, params_.hover_height);
       command.z() = 0.0;
@@ -457,12 +463,8 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   const double error = relative.norm();
   const double relative_speed = (pad_track_.velocity - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
-  if (!still || now - state_since_ < params_.landed_time_s) {
-    landed_since_ = -1.0;
-  } else if (landed_since_ < 0.0) {
-    landed_since_ = now;
-  }
-  const bool landed = landed_since_ >= 0.0 && now - landed_since_ >= params_.landed_time_s;
+  const bool landed = heldFor(still && now - state_since_ >= params_.landed_time_s, now,
+                              params_.landed_time_s, &landed_since_);
   const bool low = landed || (std::isfinite(height) && height <= params_.disarm_height);
 
   if (low) {

@@ -62,7 +62,6 @@ class Vehicle {
   VehicleConfig config_;
   VehicleState state_;
   Eigen::Vector3d wind_estimate_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d delivered_thrust_ = Eigen::Vector3d::Zero();  // m/s^2, lagging the command
 };
 
 }  // namespace landing_sim

@@ -220,7 +220,7 @@ class SimNode {
   void pace(double t) {
     if (!publish_clock_) return;  // the foreign clock paces a follower
     double rtf = real_time_factor_;
-    if (rtf == 0.0 && lockstep_ && !have_setpoint_) rtf = 1.0;
+    if (rtf == 0.0 && lockstep_ && last_setpoint_stamp_.isZero()) rtf = 1.0;
     if (rtf != pace_rtf_) {
       pace_rtf_ = rtf;
       pace_wall_ = ros::WallTime::now();
@@ -348,7 +348,6 @@ class SimNode {
                     msg->header.stamp.toSec(), sim_.time());
     last_setpoint_stamp_ = std::max(last_setpoint_stamp_, msg->header.stamp);
     control_lockstep_active_ = true;
-    have_setpoint_ = true;
   }
 
   void onDetections(const landing_msgs::TagDetectionArray::ConstPtr& msg) {
@@ -673,7 +672,6 @@ class SimNode {
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::Time last_setpoint_stamp_, last_detection_stamp_;
-  bool have_setpoint_ = false;
   double pace_rtf_ = -1.0, pace_sim_ = 0.0;
   ros::WallTime pace_wall_;
   bool control_lockstep_active_ = false;  // a setpoint has arrived since the last timeout

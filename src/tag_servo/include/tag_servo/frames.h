@@ -32,8 +32,8 @@ Eigen::Quaterniond stabilizedInBody(const Eigen::Quaterniond& q_world_body);
 Eigen::Vector3d cameraToBody(const Eigen::Isometry3d& T_b_c, const Eigen::Vector3d& p_cam);
 
 // The pad normal must point up: 'up' (against gravity) in the camera frame, given
-// the camera's pose in the gravity-aligned base_stabilized frame.
-Eigen::Vector3d upInCamera(const Eigen::Isometry3d& T_bs_cam);
+// the camera's pose in a gravity-aligned frame (base_stabilized or the level frame).
+Eigen::Vector3d upInCamera(const Eigen::Isometry3d& T_level_cam);
 
 // Rotation about z by yaw (level <- base_stabilized).
 Eigen::Matrix3d yawRotation(double yaw);

@@ -52,8 +52,8 @@ Eigen::Vector3d cameraToBody(const Eigen::Isometry3d& T_b_c, const Eigen::Vector
   return T_b_c.linear() * p_cam + T_b_c.translation();
 }
 
-Eigen::Vector3d upInCamera(const Eigen::Isometry3d& T_bs_cam) {
-  return T_bs_cam.linear().transpose() * Eigen::Vector3d::UnitZ();
+Eigen::Vector3d upInCamera(const Eigen::Isometry3d& T_level_cam) {
+  return T_level_cam.linear().transpose() * Eigen::Vector3d::UnitZ();
 }
 
 Eigen::Matrix3d yawRotation(double yaw) {

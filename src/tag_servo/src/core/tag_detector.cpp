@@ -92,7 +92,6 @@ TagDetector::TagDetector(const DetectorConfig& config) : config_(config) {
   // Orthogonal iteration returns both planar solutions (cMo, cMo2) with their errors.
   detector_ = std::make_unique<vpDetectorAprilTag>(
       familyFromName(config.family), vpDetectorAprilTag::HOMOGRAPHY_ORTHOGONAL_ITERATION);
-  detector_->setAprilTagQuadDecimate(static_cast<float>(config.decimate));
   detector_->setAprilTagQuadSigma(static_cast<float>(config.quad_sigma));
   detector_->setAprilTagNbThreads(config.threads);
   detector_->setAprilTagRefineEdges(config.refine_edges);

@@ -286,22 +286,25 @@ class TagServoNodelet : public nodelet::Nodelet {
       process(*msg, &out);
     } catch (const std::exception& e) {  // e.g. a vpException on degenerate geometry
       out.detections.clear();
-      problem(std::string("image processing failed: ") + e.what());
+      problem("image processing failed", e.what());
     }
     // Every processed image is acknowledged, with or without tags (lockstep protocol).
     detections_pub_.publish(out);
   }
 
-  // Throttled per distinct message, so that one recurring problem does not hide another.
-  void problem(const std::string& what) {
+  // Throttled per kind of problem (`what`, a fixed text), so that one recurring problem
+  // does not hide another; `detail` (stamps, residuals, exception texts) varies per image
+  // and is only printed.
+  void problem(const std::string& what, const std::string& detail = "") {
     const ros::WallTime now = ros::WallTime::now();
+    const std::string text = detail.empty() ? what : what + ": " + detail;
     std::lock_guard<std::mutex> lock(mutex_);
     auto it = warned_.find(what);
     if (it == warned_.end() || (now - it->second).toSec() >= kThrottle) {
-      NODELET_WARN("tag_servo: %s", what.c_str());
+      NODELET_WARN("tag_servo: %s", text.c_str());
       warned_[what] = now;
     }
-    last_problem_ = what;
+    last_problem_ = text;
     last_problem_wall_ = now;
   }
 
@@ -336,8 +339,9 @@ class TagServoNodelet : public nodelet::Nodelet {
       T_bl_cam =
           toEigen(tf_buffer_->lookupTransform(base_frame_, out->header.frame_id, stamp).transform);
     } catch (const tf2::TransformException& e) {
-      return problem("no transform " + base_frame_ + " -> " + out->header.frame_id +
-                     " at the image stamp: " + e.what());
+      return problem(
+          "no transform " + base_frame_ + " -> " + out->header.frame_id + " at the image stamp",
+          e.what());
     }
     Eigen::Quaterniond q_world_body;
     bool have_attitude = false;
@@ -346,12 +350,11 @@ class TagServoNodelet : public nodelet::Nodelet {
       have_attitude = attitude_.attitudeAt(stamp.toSec(), &q_world_body);
     }
     if (!have_attitude) return problem("no IMU attitude at the image stamp");
-    // Eq. 9-10: camera in base_stabilized = roll/pitch at the capture (from the IMU,
-    // the same rotation as the published base_link -> base_stabilized) times the mount.
-    const Eigen::Isometry3d T_bs_cam =
-        Eigen::Isometry3d(stabilizedInBody(q_world_body).conjugate()) * T_bl_cam;
-    const double yaw = yawOf(q_world_body);
-    const Eigen::Vector3d up = upInCamera(T_bs_cam);
+    // Eq. 9-10: camera in the level frame = the IMU attitude at the capture (roll and
+    // pitch as in the published base_link -> base_stabilized, then the heading) times the
+    // mount.
+    const Eigen::Isometry3d T_level_cam = Eigen::Isometry3d(q_world_body) * T_bl_cam;
+    const Eigen::Vector3d up = upInCamera(T_level_cam);
     const TrackResult r = tracker_->process(stamp.toSec(), mono_, cam, &up);
     if (r.roi_hit) ++roi_hits_;
 
@@ -379,18 +382,17 @@ class TagServoNodelet : public nodelet::Nodelet {
       out->detections.push_back(d);
     }
     if (!r.pad_found) {
-      if (!out->detections.empty()) problem("board tags seen but no pose: " + r.why);
+      if (!out->detections.empty()) problem("board tags seen but no pose", r.why);
       publishDebug(msg, r);
       return;
     }
     ++pads_;
     const Eigen::Isometry3d T_cam_pad = tag_servo::toEigen(r.pad.cMp);
-    // Eq. 9: pad centre in base_stabilized; then about z into the level frame.
-    const Eigen::Matrix3d R_level_bs = yawRotation(yaw);
+    // Eq. 9: pad centre in the level frame.
     PositionMeasurement m;
     m.stamp = stamp.toSec();
-    m.position = R_level_bs * cameraToBody(T_bs_cam, T_cam_pad.translation());
-    const Eigen::Matrix3d R = R_level_bs * T_bs_cam.linear();
+    m.position = cameraToBody(T_level_cam, T_cam_pad.translation());
+    const Eigen::Matrix3d R = T_level_cam.linear();
     m.covariance = R * r.pad.covariance_cam * R.transpose();
     TargetFilter::Result result;
     {

@@ -67,18 +67,13 @@ double horizontalError(const Frame& f, const vpHomogeneousMatrix& cMp) {
   return d.head<2>().norm();
 }
 
-double normalError(const Frame& f, const vpHomogeneousMatrix& cMt) {
-  // Tag z points into the pad: its normal is -z; the true normal is up.
-  return padTilt(cMt, f.up);
-}
-
 // The chosen solution is the mirror: its normal is off by more than 10 deg and the
 // other solution would have been closer to the truth.
 bool isFlip(const Frame& f, const TagObservation& obs, const PoseCandidate& chosen) {
-  const double e = normalError(f, chosen.cMt);
+  const double e = padTilt(chosen.cMt, f.up);
   if (e <= 10 * kDeg) return false;
   for (const auto& c : obs.candidates) {
-    if (normalError(f, c.cMt) < e - 1e-9) return true;
+    if (padTilt(c.cMt, f.up) < e - 1e-9) return true;
   }
   return false;
 }
@@ -146,21 +141,27 @@ void benchDetection() {
   int frames_total = 0, plain_found = 0, full_found = 0, roi_found = 0, roi_hits = 0;
   std::printf("# per height: %u frames each, pad drifting at 0.3 m/s, noise %.0f grey levels\n",
               24 * kPasses, kNoise);
+  // Per height, three passes of the pad under the vehicle, from different starting
+  // offsets; the stamps continue so that the ROI tracker sees each pass as a new
+  // acquisition. Rendered once, measured at each decimation.
+  std::vector<std::vector<Frame>> frames_at(std::size(heights));
+  for (size_t i = 0; i < std::size(heights); ++i) {
+    const double h = heights[i];
+    for (unsigned pass = 0; pass < kPasses; ++pass) {
+      for (Frame& f : trackingFrames(scene, h, static_cast<unsigned>(h * 10) + 100 * pass)) {
+        f.stamp += 10.0 * pass;
+        frames_at[i].push_back(std::move(f));
+      }
+    }
+  }
   for (double decimate : {2.0, 1.0}) {
     roi_config.detector.decimate = full_config.detector.decimate = decimate;
     t_full = t_roi = t_plain = 0.0;
     frames_total = plain_found = full_found = roi_found = roi_hits = 0;
     PlainApriltag plain(decimate);
-    for (double h : heights) {
-      // Three passes of the pad under the vehicle, from different starting offsets; the
-      // stamps continue so that the ROI tracker sees each pass as a new acquisition.
-      std::vector<Frame> frames;
-      for (unsigned pass = 0; pass < kPasses; ++pass) {
-        for (Frame& f : trackingFrames(scene, h, static_cast<unsigned>(h * 10) + 100 * pass)) {
-          f.stamp += 10.0 * pass;
-          frames.push_back(std::move(f));
-        }
-      }
+    for (size_t i = 0; i < std::size(heights); ++i) {
+      const double h = heights[i];
+      const std::vector<Frame>& frames = frames_at[i];
       PadTracker full(scene.board(), full_config), roi(scene.board(), roi_config);
       std::vector<double> err, err_nograv;
       int flips = 0, flips_nograv = 0, poses = 0;
@@ -182,13 +183,10 @@ void benchDetection() {
         if (rr.pad_found) {
           ++poses;
           err.push_back(horizontalError(f, rr.pad.cMp));
+          // The solution the tracker chose (before level_pad replaces its tilt).
           for (const auto& obs : rr.observations) {
-            for (const auto& c : obs.candidates) {
-              if (translationDistance(c.cMt, rr.pad.tags[0].cMt) < 1e-9 &&
-                  rotationDistance(c.cMt, rr.pad.tags[0].cMt) < 1e-9) {
-                flips += isFlip(f, obs, c);
-              }
-            }
+            const int k = chooseFlip(obs.candidates, &f.up, roi_config.pose);
+            if (k >= 0) flips += isFlip(f, obs, obs.candidates[k]);
           }
         }
         // Baseline: the same candidates, lowest residual, no attitude.
