@@ -47,6 +47,7 @@ add_library(tag_servo_core
   src/core/pad_pose.cpp
   src/core/pad_tracker.cpp
   src/core/roi_predictor.cpp
+  src/core/stamp_guard.cpp
   src/core/tag_detector.cpp
   src/core/target_filter.cpp
 )

@@ -49,3 +49,9 @@ stabilized_frame: base_stabilized # published as base_link -> base_stabilized; t
 camera_frame: camera_optical_frame  # used when an image's header.frame_id is empty
 pad_frame: landing_pad    # child frame of the published camera -> pad transform
 publish_stabilized_tf: true  # publish base_link -> base_stabilized from mavros/imu/data
+
+# --- input timing ----------------------------------------------------------------------
+input_wait: 0.3           # s (wall), in [0, 1]: how long an image waits for the IMU sample and
+                          # vehicle velocity at or after its capture (they may still be in flight)
+imu_max_gap: 0.05         # s, the longest IMU interval interpolated across (a longer one is a dropout)
+max_future_stamp: 0.25    # s, IMU / velocity stamps further ahead of now are refused (clock jumps)

@@ -250,7 +250,7 @@ namespace tag_servo {
 namespace {
 
 TEST(AttitudeHistory, InterpolatesYawAcrossTheWrap) {
-  AttitudeHistory h(2.0);
+  AttitudeHistory h(2.0, /*max_gap_s=*/1.0);
   double yaw = 0.0;
   EXPECT_FALSE(h.yawAt(0.0, &yaw));
   h.add(0.0, Eigen::Quaterniond(rotationYawPitchRoll(M_PI - 0.1, 0.1, 0.0)));
@@ -264,6 +264,31 @@ TEST(AttitudeHistory, InterpolatesYawAcrossTheWrap) {
   h.add(0.5, Eigen::Quaterniond::Identity());  // out of order: ignored
   ASSERT_TRUE(h.latestYaw(&yaw));
   EXPECT_NEAR(yaw, -M_PI + 0.1, 1e-9);
+}
+
+// The attitude at a capture is only known once a sample at or after it has arrived: the
+// newest sample is not held forward (an image processed before the next IMU sample would
+// get another attitude than the same image processed after it), and it is not held
+// backward either.
+TEST(AttitudeHistory, KnowsOnlyBracketedStamps) {
+  AttitudeHistory h(2.0, /*max_gap_s=*/0.05);
+  const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
+  const Eigen::Quaterniond tilted(rotationYawPitchRoll(0.0, 0.2, 0.0));
+  Eigen::Quaterniond q;
+  EXPECT_TRUE(h.add(1.00, level));
+  EXPECT_TRUE(h.add(1.01, tilted));
+  EXPECT_DOUBLE_EQ(h.newest(), 1.01);
+  EXPECT_FALSE(h.attitudeAt(1.011, &q));  // after the newest: wait for the next sample
+  EXPECT_FALSE(h.attitudeAt(0.999, &q));  // before the oldest
+  ASSERT_TRUE(h.attitudeAt(1.01, &q));
+  EXPECT_TRUE(q.isApprox(tilted));
+  ASSERT_TRUE(h.attitudeAt(1.005, &q));
+  EXPECT_TRUE(q.isApprox(level.slerp(0.5, tilted)));
+  EXPECT_FALSE(h.add(1.01, level));  // duplicate stamp
+  EXPECT_TRUE(h.add(1.20, level));   // after a 0.19 s dropout
+  EXPECT_FALSE(h.attitudeAt(1.10, &q)) << "interpolated across an IMU dropout";
+  EXPECT_TRUE(h.attitudeAt(1.20, &q));
+  EXPECT_FALSE(h.add(std::nan(""), level));
 }
 
 }  // namespace

@@ -177,8 +177,11 @@ class SimNode {
       const double t = sim_.time();
       publishClock(t);
       logAutopilotEvents();
-      publishSensors(t);
+      // Telemetry (IMU) first: a frame captured now with no latency must not reach
+      // tag_servo before the attitude it is rotated with.
       publishTelemetry(t);
+      publishSensors(t);
+      waitForDetections();
       waitForControl(t);
       diagnostics_.update();
       pace(t);
@@ -460,14 +463,27 @@ class SimNode {
     ++frames_delivered_;
     if (lockstep_ && detection_lockstep_active_ && camera_pub_.getNumSubscribers() > 0 &&
         detections_sub_.getNumPublishers() > 0) {
-      if (!waitFor([&] { return last_detection_stamp_ >= capture; })) {
-        ROS_WARN_THROTTLE(5.0,
-                          "lockstep: no tag_servo/detections for the image stamped %.3f within "
-                          "%.2f s; not waiting for detections until the next one arrives",
-                          capture.toSec(), lockstep_timeout_s_);
-        detection_lockstep_active_ = false;
-        ++lockstep_timeouts_;
-      }
+      awaited_detection_ = std::max(awaited_detection_, capture);
+    }
+  }
+
+  // Lockstep (a) of docs/integration.md: the clock does not move on until tag_servo has
+  // answered the newest frame. tag_servo only processes a frame once an IMU sample at or
+  // after its capture has reached it (the attitude is interpolated, never held), so the
+  // wait starts once that sample is published: with a latency shorter than the IMU
+  // period it is published after the frame.
+  void waitForDetections() {
+    if (awaited_detection_.isZero() || last_imu_stamp_ < awaited_detection_) return;
+    const ros::Time capture = awaited_detection_;
+    awaited_detection_ = ros::Time();
+    if (!detection_lockstep_active_) return;
+    if (!waitFor([&] { return last_detection_stamp_ >= capture; })) {
+      ROS_WARN_THROTTLE(5.0,
+                        "lockstep: no tag_servo/detections for the image stamped %.3f within "
+                        "%.2f s; not waiting for detections until the next one arrives",
+                        capture.toSec(), lockstep_timeout_s_);
+      detection_lockstep_active_ = false;
+      ++lockstep_timeouts_;
     }
   }
 
@@ -503,6 +519,7 @@ class SimNode {
         imu.linear_acceleration_covariance[i] = 1e-4;
       }
       imu_pub_.publish(imu);
+      last_imu_stamp_ = now;
     }
     if (telemetry_gate_.due(t)) {
       geometry_msgs::PoseStamped pose;
@@ -672,6 +689,8 @@ class SimNode {
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::Time last_setpoint_stamp_, last_detection_stamp_;
+  ros::Time last_imu_stamp_;     // of the newest published IMU sample
+  ros::Time awaited_detection_;  // capture stamp of a frame whose answer is awaited; 0 = none
   double pace_rtf_ = -1.0, pace_sim_ = 0.0;
   ros::WallTime pace_wall_;
   bool control_lockstep_active_ = false;  // a setpoint has arrived since the last timeout

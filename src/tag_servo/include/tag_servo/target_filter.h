@@ -53,6 +53,10 @@ class TargetFilter {
   // time order (older ones are ignored). Between samples it is linear, beyond the last
   // one it is held.
   void addVehicleVelocity(double stamp, const Eigen::Vector3d& v);
+  // Stamp of the newest vehicle velocity sample; -inf when none.
+  double newestVehicleVelocity() const;
+  // Forgets the vehicle velocity samples (the clock went back).
+  void clearVehicleVelocity() { velocity_.clear(); }
 
   Result addMeasurement(const PositionMeasurement& m);
 

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace tag_servo {
 namespace {
@@ -67,6 +68,10 @@ void TargetFilter::addVehicleVelocity(double stamp, const Eigen::Vector3d& v) {
   if (!velocity_.empty() && stamp <= velocity_.back().first) return;
   velocity_.emplace_back(stamp, v);
   prune();
+}
+
+double TargetFilter::newestVehicleVelocity() const {
+  return velocity_.empty() ? -std::numeric_limits<double>::infinity() : velocity_.back().first;
 }
 
 Eigen::Vector3d TargetFilter::velocityAt(double t) const {

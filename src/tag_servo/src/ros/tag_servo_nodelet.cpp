@@ -17,7 +17,10 @@
 #include <tf2_ros/transform_listener.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -28,6 +31,7 @@
 #include "tag_servo/frames.h"
 #include "tag_servo/image_convert.h"
 #include "tag_servo/pad_tracker.h"
+#include "tag_servo/stamp_guard.h"
 #include "tag_servo/target_filter.h"
 
 namespace tag_servo {
@@ -212,7 +216,13 @@ class TagServoNodelet : public nodelet::Nodelet {
         "must not be empty");
     publish_stabilized_tf_ = param<bool>(
         pnh, "publish_stabilized_tf", true, [](bool) { return true; }, "");
-    attitude_ = AttitudeHistory(history_s_ + 1.0);
+    input_wait_s_ = param<double>(
+        pnh, "input_wait", 0.3, [](double v) { return v >= 0.0 && v <= 1.0; },
+        "must be in [0, 1] (s)");
+    max_future_stamp_s_ =
+        param<double>(pnh, "max_future_stamp", 0.25, positive, "must be > 0 (s)");
+    const double imu_max_gap = param<double>(pnh, "imu_max_gap", 0.05, positive, "must be > 0 (s)");
+    attitude_ = AttitudeHistory(history_s_ + 1.0, imu_max_gap);
   }
 
   // --- inputs on the default queue ---------------------------------------------------
@@ -225,9 +235,18 @@ class TagServoNodelet : public nodelet::Nodelet {
       return;
     }
     {
-      std::lock_guard<std::mutex> lock(mutex_);
+      std::unique_lock<std::mutex> lock(mutex_);
+      const StampVerdict v =
+          admit(msg->header.stamp, attitude_.newest(), [this] { attitude_.clear(); });
+      if (v != StampVerdict::kAccept) {
+        ++refused_imu_;
+        lock.unlock();
+        return refused("IMU", msg->header.stamp, v);
+      }
       attitude_.add(msg->header.stamp.toSec(), q);
+      attitude_stalled_ = false;
     }
+    inputs_cv_.notify_all();
     if (publish_stabilized_tf_) {
       geometry_msgs::TransformStamped tf;
       tf.header.stamp = msg->header.stamp;
@@ -246,9 +265,48 @@ class TagServoNodelet : public nodelet::Nodelet {
       NODELET_WARN_THROTTLE(kThrottle, "tag_servo: vehicle velocity is not finite; ignored");
       return;
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    // velocity_local is ENU (frame map), the filter's level-frame axes.
-    filter_->addVehicleVelocity(msg->header.stamp.toSec(), v);
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      const StampVerdict verdict = admit(msg->header.stamp, filter_->newestVehicleVelocity(),
+                                         [this] { filter_->clearVehicleVelocity(); });
+      if (verdict != StampVerdict::kAccept) {
+        ++refused_velocity_;
+        lock.unlock();
+        return refused("vehicle velocity", msg->header.stamp, verdict);
+      }
+      // velocity_local is ENU (frame map), the filter's level-frame axes.
+      filter_->addVehicleVelocity(msg->header.stamp.toSec(), v);
+      velocity_seen_ = true;
+      velocity_stalled_ = false;
+    }
+    inputs_cv_.notify_all();
+  }
+
+  // Stamp admission of one time-ordered input (called with mutex_ held): refuses stamps
+  // too far in the future and resets the input's history when the clock went back, so
+  // that one bad stamp can neither silence the input nor leave it waiting for real time
+  // to catch up.
+  template <typename Reset>
+  StampVerdict admit(const ros::Time& stamp, double newest, Reset reset) {
+    const ros::Time now = ros::Time::now();
+    if (now.isZero()) return StampVerdict::kAccept;  // simulated clock not started
+    StampVerdict v = checkStamp(stamp.toSec(), now.toSec(), newest, max_future_stamp_s_);
+    if (v == StampVerdict::kClockWentBack) {
+      reset();
+      clock_resets_++;
+      v = checkStamp(stamp.toSec(), now.toSec(), -std::numeric_limits<double>::infinity(),
+                     max_future_stamp_s_);
+    }
+    return v;
+  }
+
+  void refused(const char* input, const ros::Time& stamp, StampVerdict v) {
+    if (v == StampVerdict::kOutOfOrder) return;  // counted; a reordered sample is harmless
+    const double ahead = (stamp - ros::Time::now()).toSec();
+    problem(std::string(input) + " message " + name(v) + " ignored",
+            "stamp " + std::to_string(stamp.toSec()) + " is " + std::to_string(ahead) +
+                " s ahead of now (~max_future_stamp " + std::to_string(max_future_stamp_s_) +
+                " s)");
   }
 
   void onCameraInfo(const sensor_msgs::CameraInfoConstPtr& msg) {
@@ -344,12 +402,21 @@ class TagServoNodelet : public nodelet::Nodelet {
           e.what());
     }
     Eigen::Quaterniond q_world_body;
-    bool have_attitude = false;
+    bool have_attitude = false, have_velocity = true;
     {
-      std::lock_guard<std::mutex> lock(mutex_);
+      std::unique_lock<std::mutex> lock(mutex_);
+      waitForInputsAt(stamp.toSec(), &lock);
       have_attitude = attitude_.attitudeAt(stamp.toSec(), &q_world_body);
+      have_velocity = !velocity_seen_ || filter_->newestVehicleVelocity() >= stamp.toSec();
     }
-    if (!have_attitude) return problem("no IMU attitude at the image stamp");
+    if (!have_attitude) {
+      return problem("no IMU attitude at the image stamp",
+                     "no IMU samples around it within ~imu_max_gap, or none after it within "
+                     "~input_wait");
+    }
+    if (!have_velocity) {
+      problem("no vehicle velocity at the image stamp; the newest is held");
+    }
     // Eq. 9-10: camera in the level frame = the IMU attitude at the capture (roll and
     // pitch as in the published base_link -> base_stabilized, then the heading) times the
     // mount.
@@ -436,6 +503,27 @@ class TagServoNodelet : public nodelet::Nodelet {
     debug_pub_.publish(cv_bridge::CvImage(msg.header, "bgr8", bgr).toImageMsg());
   }
 
+  // The IMU sample and the vehicle velocity at or after a capture have normally arrived
+  // long before the image (the camera's latency is many IMU periods), but they travel on
+  // connections of their own and, in lockstep simulation or on a loaded computer, the
+  // image can overtake them. Processing it before them would rotate it with whatever
+  // attitude happened to be the newest, so it waits for them, bounded by ~input_wait of
+  // wall time: the wait is for message delivery, which only wall time measures (a
+  // simulator may hold the simulated clock until this image is answered). An input that
+  // did not arrive in time is not waited for again until its next sample arrives, so a
+  // dead stream costs one wait, not one per image.
+  void waitForInputsAt(double t, std::unique_lock<std::mutex>* lock) {
+    const auto covered = [&] {
+      return (attitude_stalled_ || attitude_.newest() >= t) &&
+             (!velocity_seen_ || velocity_stalled_ || filter_->newestVehicleVelocity() >= t);
+    };
+    if (covered() || input_wait_s_ <= 0.0) return;
+    if (inputs_cv_.wait_for(*lock, std::chrono::duration<double>(input_wait_s_), covered)) return;
+    ++input_wait_timeouts_;
+    if (attitude_.newest() < t) attitude_stalled_ = true;
+    if (velocity_seen_ && filter_->newestVehicleVelocity() < t) velocity_stalled_ = true;
+  }
+
   // --- fixed-rate output -----------------------------------------------------------
 
   void onTimer(const ros::TimerEvent&) {
@@ -496,6 +584,10 @@ class TagServoNodelet : public nodelet::Nodelet {
       stat.add(std::string("filter: ") + TargetFilter::name(static_cast<TargetFilter::Result>(i)),
                results_[i]);
     }
+    stat.add("IMU messages refused (stamp)", refused_imu_);
+    stat.add("velocity messages refused (stamp)", refused_velocity_);
+    stat.add("clock went back (histories reset)", clock_resets_);
+    stat.add("images that waited ~input_wait in vain", input_wait_timeouts_);
     stat.add("last problem", last_problem_);
   }
 
@@ -511,6 +603,8 @@ class TagServoNodelet : public nodelet::Nodelet {
   double target_rate_hz_ = 50.0;
   std::string base_frame_, stabilized_frame_, camera_frame_, pad_frame_;
   bool publish_stabilized_tf_ = true;
+  double input_wait_s_ = 0.3;
+  double max_future_stamp_s_ = 0.25;
 
   // Shared between the image thread and the default queue.
   std::mutex mutex_;
@@ -521,6 +615,10 @@ class TagServoNodelet : public nodelet::Nodelet {
   ros::WallTime last_problem_wall_;
   std::map<std::string, ros::WallTime> warned_;
   int results_[kResults] = {};
+  std::condition_variable inputs_cv_;  // an IMU or velocity sample was added
+  bool velocity_seen_ = false;
+  bool attitude_stalled_ = false, velocity_stalled_ = false;  // see waitForInputsAt
+  int refused_imu_ = 0, refused_velocity_ = 0, clock_resets_ = 0, input_wait_timeouts_ = 0;
   std::atomic<int> images_{0}, pads_{0}, roi_hits_{0};
   vpImage<unsigned char> mono_;  // image thread only
 
