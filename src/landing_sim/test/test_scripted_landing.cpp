@@ -50,7 +50,8 @@ class ScriptedPilot {
   geometry_msgs::Point first_pose, pose;
   landing_msgs::LandingResult result;
   std::atomic<bool> descend{false};
-  ros::Time first_setpoint;                      // when streaming started
+  ros::Time first_setpoint;  // when streaming started
+  ros::Time offboard_since;  // stamp (the simulator's clock) of the first OFFBOARD state
   std::vector<double> image_lags, image_stamps;  // s: receive time - stamp; stamp
   sensor_msgs::Image last_image;
   sensor_msgs::CameraInfo last_info;
@@ -61,6 +62,7 @@ class ScriptedPilot {
     std::lock_guard<std::mutex> l(mutex);
     state = s;
     have_state = true;
+    if (s.mode == "OFFBOARD" && offboard_since.isZero()) offboard_since = s.header.stamp;
   }
   void onPose(const geometry_msgs::PoseStamped& p) {
     std::lock_guard<std::mutex> l(mutex);
@@ -171,7 +173,6 @@ TEST(ScriptedLanding, FliesOntoThePadAndReportsTheError) {
     std::lock_guard<std::mutex> l(pilot.mutex);
     EXPECT_EQ(pilot.state.mode, "POSCTL");
   }
-  ros::Time accepted_at;
   ASSERT_TRUE(waitWall(
       [&] {
         {
@@ -179,17 +180,20 @@ TEST(ScriptedLanding, FliesOntoThePadAndReportsTheError) {
           if (pilot.state.mode == "OFFBOARD") return true;
         }
         ros::Duration(0.2).sleep();  // simulated time
-        accepted_at = ros::Time::now();
         set_mode.call(offboard);
         return false;
       },
       15.0));
   {
     std::lock_guard<std::mutex> l(pilot.mutex);
-    // accepted_at is taken just before the call; the simulator serves it a few of
-    // its steps later, hence the margin below 1 s.
-    EXPECT_GE((accepted_at - pilot.first_setpoint).toSec(), 0.85);
-    EXPECT_LE((accepted_at - pilot.first_setpoint).toSec(), 2.0);
+    // Both instants on the simulator's clock side: first_setpoint is this node's clock
+    // at the first publication, which can only lag the simulator's (so the simulator
+    // received it no earlier), and offboard_since is stamped by the simulator. Reading
+    // this node's clock at the accepting call instead compared two clocks and failed
+    // under load (0.34 s measured). The upper bound: retries every 0.2 s plus slack.
+    const double streamed = (pilot.offboard_since - pilot.first_setpoint).toSec();
+    EXPECT_GE(streamed, 1.0 - 0.01);
+    EXPECT_LE(streamed, 2.5);
   }
 
   // Disarm just above the pad.

@@ -53,5 +53,6 @@ publish_stabilized_tf: true  # publish base_link -> base_stabilized from mavros/
 # --- input timing ----------------------------------------------------------------------
 input_wait: 0.3           # s (wall), in [0, 1]: how long an image waits for the IMU sample and
                           # vehicle velocity at or after its capture (they may still be in flight)
-imu_max_gap: 0.05         # s, the longest IMU interval interpolated across (a longer one is a dropout)
-max_future_stamp: 0.25    # s, IMU / velocity stamps further ahead of now are refused (clock jumps)
+input_max_gap: 0.1        # s, the longest IMU / velocity interval interpolated across (a dropout)
+max_future_stamp: 1.0     # s, in (0, history): IMU / velocity stamps further ahead of now are
+                          # refused (clock jumps); above the clock lag of a loaded replay (0.26 s)

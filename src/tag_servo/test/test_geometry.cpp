@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <opencv2/calib3d.hpp>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "tag_servo/pad_board.h"
 #include "tag_servo/pad_pose.h"
 #include "tag_servo/roi_predictor.h"
+#include "tag_servo/stamp_guard.h"
 
 namespace tag_servo {
 namespace {
@@ -261,7 +263,7 @@ TEST(AttitudeHistory, InterpolatesYawAcrossTheWrap) {
   EXPECT_NEAR(yaw, M_PI - 0.05, 1e-3);  // slerp: nearly linear in yaw
   EXPECT_FALSE(h.yawAt(1.2, &yaw));     // beyond the newest sample: not known yet
   EXPECT_FALSE(h.yawAt(-0.5, &yaw));
-  h.add(0.5, Eigen::Quaterniond::Identity());  // out of order: ignored
+  h.add(0.5, Eigen::Quaterniond::Identity());  // late: kept in order, the newest stays
   ASSERT_TRUE(h.latestYaw(&yaw));
   EXPECT_NEAR(yaw, -M_PI + 0.1, 1e-9);
 }
@@ -289,6 +291,23 @@ TEST(AttitudeHistory, KnowsOnlyBracketedStamps) {
   EXPECT_FALSE(h.attitudeAt(1.10, &q)) << "interpolated across an IMU dropout";
   EXPECT_TRUE(h.attitudeAt(1.20, &q));
   EXPECT_FALSE(h.add(std::nan(""), level));
+  // A late sample fills in; it does not block the samples after it.
+  EXPECT_TRUE(h.add(1.16, tilted));
+  EXPECT_TRUE(h.attitudeAt(1.18, &q));
+  EXPECT_TRUE(h.add(1.21, tilted));
+  EXPECT_DOUBLE_EQ(h.newest(), 1.21);
+}
+
+TEST(StampGuard, RefusesFutureStampsAndResetsWhenTheClockGoesBack) {
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(checkStamp(10.0, 10.0, -inf, 1.0), StampVerdict::kAccept);
+  EXPECT_EQ(checkStamp(10.9, 10.0, 9.9, 1.0), StampVerdict::kAccept);  // a lagging clock
+  EXPECT_EQ(checkStamp(110.0, 10.0, 9.9, 1.0), StampVerdict::kFuture);
+  EXPECT_EQ(checkStamp(std::nan(""), 10.0, 9.9, 1.0), StampVerdict::kFuture);
+  EXPECT_EQ(checkStamp(9.5, 10.0, 10.5, 1.0), StampVerdict::kAccept);  // late, kept in order
+  // The history holds samples from before a clock jump back to 5 s.
+  EXPECT_EQ(checkStamp(5.0, 5.0, 10.5, 1.0), StampVerdict::kClockWentBack);
+  EXPECT_EQ(checkStamp(5.0, 5.0, -inf, 1.0), StampVerdict::kAccept);
 }
 
 }  // namespace

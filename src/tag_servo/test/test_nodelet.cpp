@@ -1,6 +1,9 @@
 // rostest of tag_servo_node: a generated image stream (landing_sim's renderer) with
 // camera_info, IMU, vehicle velocity and the static camera mount; checks the
 // detections acknowledgement, bad-input handling and the filtered target.
+// Wall time, not simulated time: every image is awaited (its acknowledgement, bounded
+// at 5 s), and the only rate asserted is the target timer's, measured on the targets'
+// own stamps; the 0.125 s pauses only space the frames like an 8 Hz camera.
 #include <geometry_msgs/TwistStamped.h>
 #include <gtest/gtest.h>
 #include <landing_msgs/LandingTarget.h>
@@ -233,6 +236,54 @@ TEST_F(NodeletTest, AcknowledgesEveryImageAndTracksThePad) {
   info_pub_.publish(bad);
   ros::WallDuration(0.2).sleep();
   EXPECT_TRUE(send().detections.empty());
+}
+
+// One IMU and one velocity message stamped 100 s ahead (a driver's clock jump) must not
+// silence the real ones: they are refused by name, and the detections keep their pose.
+TEST_F(NodeletTest, FutureStampedImuAndVelocityDoNotSilenceTheRealOnes) {
+  publishInfo();
+  ros::WallDuration(0.2).sleep();
+  sensor_msgs::Imu imu;
+  imu.header.stamp = ros::Time::now() + ros::Duration(100.0);
+  imu.header.frame_id = "base_link";
+  const Eigen::Quaterniond wrong(rotationYawPitchRoll(kYaw + 1.5, 0.0, 0.0));
+  imu.orientation.x = wrong.x();
+  imu.orientation.y = wrong.y();
+  imu.orientation.z = wrong.z();
+  imu.orientation.w = wrong.w();
+  imu_pub_.publish(imu);
+  geometry_msgs::TwistStamped v;
+  v.header.stamp = imu.header.stamp;
+  v.header.frame_id = "map";
+  v.twist.linear.x = 5.0;
+  vel_pub_.publish(v);
+  ros::WallDuration(0.2).sleep();
+  int with_pose = 0;
+  for (int k = 0; k < 12; ++k) {
+    const landing_msgs::TagDetectionArray d = send();
+    if (d.detections.size() == 1 && d.detections[0].pose_valid) {
+      ++with_pose;
+      EXPECT_NEAR(d.detections[0].pose.position.z, kHeight, 0.15);
+    }
+    ros::WallDuration(0.125).sleep();
+  }
+  EXPECT_GE(with_pose, 11);
+  // The target stays in the real heading's base_stabilized (the fake heading is 1.5 rad
+  // off: 0.5 m of error here) and follows the real, hovering vehicle velocity.
+  landing_msgs::LandingTarget last;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ASSERT_FALSE(targets_.empty());
+    last = targets_.back();
+  }
+  const Eigen::Vector3d truth =
+      yawRotation(kYaw).transpose() * padRelative((last.header.stamp - start_).toSec());
+  EXPECT_NEAR(last.position.x, truth.x(), 0.08);
+  EXPECT_NEAR(last.position.y, truth.y(), 0.08);
+  const Eigen::Vector2d v_truth =
+      yawRotation(kYaw).transpose().topLeftCorner<2, 2>() * Eigen::Vector2d(kPadSpeed, 0.0);
+  EXPECT_NEAR(last.velocity.x, v_truth.x(), 0.15);
+  EXPECT_NEAR(last.velocity.y, v_truth.y(), 0.15);
 }
 
 }  // namespace

@@ -21,8 +21,8 @@ class AttitudeHistory {
   explicit AttitudeHistory(double span_s, double max_gap_s = 0.05)
       : span_s_(span_s), max_gap_s_(max_gap_s) {}
 
-  // Samples must arrive in time order; older, duplicate or non-finite ones are ignored
-  // (returns false).
+  // Samples are kept in stamp order whatever order they arrive in; duplicate stamps,
+  // non-finite values and samples older than the kept span are ignored (returns false).
   bool add(double stamp, const Eigen::Quaterniond& q_world_body);
   // Attitude (world <- body) at t, slerp between the two samples around t (or the sample
   // at t); false when t is before the oldest or after the newest sample, or when the

@@ -49,12 +49,15 @@ class TargetFilter {
 
   explicit TargetFilter(const FilterConfig& config);
 
-  // Vehicle velocity (level frame = ENU, m/s) at `stamp`; samples must be added in
-  // time order (older ones are ignored). Between samples it is linear, beyond the last
-  // one it is held.
+  // Vehicle velocity (level frame = ENU, m/s) at `stamp`; samples are kept in stamp
+  // order whatever order they arrive in (duplicate stamps are ignored). Between samples
+  // it is linear, beyond the last one it is held.
   void addVehicleVelocity(double stamp, const Eigen::Vector3d& v);
   // Stamp of the newest vehicle velocity sample; -inf when none.
   double newestVehicleVelocity() const;
+  // True when samples bracket t no more than max_gap_s apart (or one is at t): the
+  // velocity at t is interpolated, not held.
+  bool hasVehicleVelocityAt(double t, double max_gap_s) const;
   // Forgets the vehicle velocity samples (the clock went back).
   void clearVehicleVelocity() { velocity_.clear(); }
 

@@ -10,9 +10,17 @@ namespace tag_servo {
 
 bool AttitudeHistory::add(double stamp, const Eigen::Quaterniond& q) {
   if (!std::isfinite(stamp) || !q.coeffs().allFinite() || q.norm() < 1e-6) return false;
-  if (!samples_.empty() && stamp <= samples_.back().first) return false;
-  samples_.emplace_back(stamp, q.normalized());
-  while (samples_.size() > 2 && samples_.front().first < stamp - span_s_) samples_.pop_front();
+  // Inserted in stamp order: a sample that arrives late (or one stamped a little ahead
+  // that was let in) must not make the following ones "older than the newest".
+  const auto at = std::lower_bound(samples_.begin(), samples_.end(), stamp,
+                                   [](const auto& s, double x) { return s.first < x; });
+  if (at != samples_.end() && at->first == stamp) return false;  // duplicate
+  if (at == samples_.begin() && !samples_.empty() && stamp < samples_.back().first - span_s_) {
+    return false;  // older than the span kept
+  }
+  samples_.emplace(at, stamp, q.normalized());
+  const double newest = samples_.back().first;
+  while (samples_.size() > 2 && samples_.front().first < newest - span_s_) samples_.pop_front();
   return true;
 }
 

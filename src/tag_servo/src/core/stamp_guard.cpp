@@ -5,19 +5,19 @@
 namespace tag_servo {
 
 StampVerdict checkStamp(double stamp, double now, double newest, double max_future_s) {
-  if (!std::isfinite(stamp)) return StampVerdict::kOutOfOrder;
-  if (stamp > now + max_future_s) return StampVerdict::kFuture;
+  if (!std::isfinite(stamp) || stamp > now + max_future_s) return StampVerdict::kFuture;
   if (newest > now + max_future_s) return StampVerdict::kClockWentBack;
-  if (stamp <= newest) return StampVerdict::kOutOfOrder;
   return StampVerdict::kAccept;
 }
 
 const char* name(StampVerdict v) {
   switch (v) {
-    case StampVerdict::kAccept: return "accepted";
-    case StampVerdict::kFuture: return "stamped in the future";
-    case StampVerdict::kOutOfOrder: return "out of order";
-    case StampVerdict::kClockWentBack: return "clock went back";
+    case StampVerdict::kAccept:
+      return "accepted";
+    case StampVerdict::kFuture:
+      return "stamped in the future";
+    case StampVerdict::kClockWentBack:
+      return "clock went back";
   }
   return "?";
 }

@@ -65,13 +65,24 @@ double TargetFilter::lastFusedStamp() const {
 
 void TargetFilter::addVehicleVelocity(double stamp, const Eigen::Vector3d& v) {
   if (!std::isfinite(stamp) || !v.allFinite()) return;
-  if (!velocity_.empty() && stamp <= velocity_.back().first) return;
-  velocity_.emplace_back(stamp, v);
+  // Kept in stamp order: one sample stamped ahead must not block the later real ones.
+  const auto at = std::lower_bound(velocity_.begin(), velocity_.end(), stamp,
+                                   [](const auto& s, double x) { return s.first < x; });
+  if (at != velocity_.end() && at->first == stamp) return;
+  velocity_.emplace(at, stamp, v);
   prune();
 }
 
 double TargetFilter::newestVehicleVelocity() const {
   return velocity_.empty() ? -std::numeric_limits<double>::infinity() : velocity_.back().first;
+}
+
+bool TargetFilter::hasVehicleVelocityAt(double t, double max_gap_s) const {
+  const auto hi = std::lower_bound(velocity_.begin(), velocity_.end(), t,
+                                   [](const auto& s, double x) { return s.first < x; });
+  if (hi == velocity_.end()) return false;
+  if (hi->first == t) return true;
+  return hi != velocity_.begin() && hi->first - (hi - 1)->first <= max_gap_s;
 }
 
 Eigen::Vector3d TargetFilter::velocityAt(double t) const {

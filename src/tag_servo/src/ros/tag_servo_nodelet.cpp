@@ -219,10 +219,11 @@ class TagServoNodelet : public nodelet::Nodelet {
     input_wait_s_ = param<double>(
         pnh, "input_wait", 0.3, [](double v) { return v >= 0.0 && v <= 1.0; },
         "must be in [0, 1] (s)");
-    max_future_stamp_s_ =
-        param<double>(pnh, "max_future_stamp", 0.25, positive, "must be > 0 (s)");
-    const double imu_max_gap = param<double>(pnh, "imu_max_gap", 0.05, positive, "must be > 0 (s)");
-    attitude_ = AttitudeHistory(history_s_ + 1.0, imu_max_gap);
+    max_future_stamp_s_ = param<double>(
+        pnh, "max_future_stamp", 1.0, [&](double v) { return v > 0.0 && v < history_s_; },
+        "must be in (0, ~history) (s)");
+    input_max_gap_s_ = param<double>(pnh, "input_max_gap", 0.1, positive, "must be > 0 (s)");
+    attitude_ = AttitudeHistory(history_s_ + 1.0, input_max_gap_s_);
   }
 
   // --- inputs on the default queue ---------------------------------------------------
@@ -301,7 +302,6 @@ class TagServoNodelet : public nodelet::Nodelet {
   }
 
   void refused(const char* input, const ros::Time& stamp, StampVerdict v) {
-    if (v == StampVerdict::kOutOfOrder) return;  // counted; a reordered sample is harmless
     const double ahead = (stamp - ros::Time::now()).toSec();
     problem(std::string(input) + " message " + name(v) + " ignored",
             "stamp " + std::to_string(stamp.toSec()) + " is " + std::to_string(ahead) +
@@ -407,11 +407,11 @@ class TagServoNodelet : public nodelet::Nodelet {
       std::unique_lock<std::mutex> lock(mutex_);
       waitForInputsAt(stamp.toSec(), &lock);
       have_attitude = attitude_.attitudeAt(stamp.toSec(), &q_world_body);
-      have_velocity = !velocity_seen_ || filter_->newestVehicleVelocity() >= stamp.toSec();
+      have_velocity = !velocity_seen_ || velocityKnownAt(stamp.toSec());
     }
     if (!have_attitude) {
       return problem("no IMU attitude at the image stamp",
-                     "no IMU samples around it within ~imu_max_gap, or none after it within "
+                     "no IMU samples around it within ~input_max_gap, or none after it within "
                      "~input_wait");
     }
     if (!have_velocity) {
@@ -513,15 +513,22 @@ class TagServoNodelet : public nodelet::Nodelet {
   // did not arrive in time is not waited for again until its next sample arrives, so a
   // dead stream costs one wait, not one per image.
   void waitForInputsAt(double t, std::unique_lock<std::mutex>* lock) {
+    Eigen::Quaterniond unused;
+    const auto attitude_known = [&] { return attitude_.attitudeAt(t, &unused); };
+    const auto velocity_known = [&] { return !velocity_seen_ || velocityKnownAt(t); };
     const auto covered = [&] {
-      return (attitude_stalled_ || attitude_.newest() >= t) &&
-             (!velocity_seen_ || velocity_stalled_ || filter_->newestVehicleVelocity() >= t);
+      return (attitude_stalled_ || attitude_known()) && (velocity_stalled_ || velocity_known());
     };
     if (covered() || input_wait_s_ <= 0.0) return;
     if (inputs_cv_.wait_for(*lock, std::chrono::duration<double>(input_wait_s_), covered)) return;
     ++input_wait_timeouts_;
-    if (attitude_.newest() < t) attitude_stalled_ = true;
-    if (velocity_seen_ && filter_->newestVehicleVelocity() < t) velocity_stalled_ = true;
+    if (!attitude_known()) attitude_stalled_ = true;
+    if (!velocity_known()) velocity_stalled_ = true;
+  }
+
+  // A vehicle velocity sample at or within ~input_max_gap after t (mutex_ held).
+  bool velocityKnownAt(double t) const {
+    return filter_->hasVehicleVelocityAt(t, input_max_gap_s_);
   }
 
   // --- fixed-rate output -----------------------------------------------------------
@@ -604,7 +611,8 @@ class TagServoNodelet : public nodelet::Nodelet {
   std::string base_frame_, stabilized_frame_, camera_frame_, pad_frame_;
   bool publish_stabilized_tf_ = true;
   double input_wait_s_ = 0.3;
-  double max_future_stamp_s_ = 0.25;
+  double max_future_stamp_s_ = 1.0;
+  double input_max_gap_s_ = 0.1;
 
   // Shared between the image thread and the default queue.
   std::mutex mutex_;
