@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # roscpp & co. are for landing_sim_node only; both libraries are ROS-free.
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
-  image_transport tf2_ros diagnostic_updater landing_msgs mavros_msgs)
+  image_transport tf2_ros diagnostic_updater landing_msgs mavros_msgs std_srvs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_robot visp_detection)
@@ -20,7 +20,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES landing_sim_render landing_sim_core
   CATKIN_DEPENDS roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
-    landing_msgs mavros_msgs
+    landing_msgs mavros_msgs std_srvs
   DEPENDS VISP)
 
 include_directories(include ${VISP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${catkin_INCLUDE_DIRS})

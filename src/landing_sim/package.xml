@@ -30,6 +30,7 @@
   <depend>diagnostic_updater</depend>
   <depend>landing_msgs</depend>
   <depend>mavros_msgs</depend>
+  <depend>std_srvs</depend>
 
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>

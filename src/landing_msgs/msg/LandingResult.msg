@@ -6,3 +6,7 @@ float64 error_x                   # m, vehicle centre minus tag centre, pad fram
 float64 error_y                   # m
 float64 touchdown_speed           # m/s, vertical speed at contact
 float64 flight_time               # s from start to touchdown
+# Safety facts of the trial (the fault campaign's "unsafe" criteria):
+float64 disarm_height             # m, gear above the surface when disarmed in the air; NaN = never
+uint32 setpoint_timeouts          # OFFBOARD left because setpoints stopped (autopilot timeout)
+uint32 offboard_requests_after_takeover  # OFFBOARD asked for after the pilot took over

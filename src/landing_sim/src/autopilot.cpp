@@ -40,6 +40,7 @@ bool Autopilot::requestMode(double t, const std::string& mode, bool offboard_rej
     return false;
   }
   why->clear();
+  if (mode == "OFFBOARD" && pilot_took_over_) ++offboard_after_takeover_;
   if (mode == "OFFBOARD") {
     if (offboard_rejected) {
       *why = "OFFBOARD rejected (fault offboard_reject)";
@@ -73,10 +74,16 @@ bool Autopilot::requestArming(double t, bool arm, bool in_air, std::string* why)
 
 void Autopilot::update(double t, const Eigen::Vector3d& position) {
   if (mode_ == "OFFBOARD" && !streaming(t)) {
+    ++setpoint_timeouts_;
     setMode(t, "AUTO.LOITER",
             "setpoints lost for more than " + std::to_string(config_.setpoint_timeout_s) + " s",
             position);
   }
+}
+
+void Autopilot::pilotTakeover(double t, const std::string& mode, const Eigen::Vector3d& position) {
+  pilot_took_over_ = true;
+  setMode(t, mode, "pilot took over", position);
 }
 
 void Autopilot::onTouchdown(double t) {

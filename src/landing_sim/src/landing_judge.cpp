@@ -1,5 +1,6 @@
 #include "landing_sim/landing_judge.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -23,6 +24,10 @@ bool LandingJudge::update(double t, const VehicleState& vehicle, bool armed, con
   }
   const Eigen::Vector3d& p = vehicle.position;
   const double surface = surface_.heightAt(p, pad);
+  if (was_armed_ && !armed && std::isnan(disarm_height_)) {
+    disarm_height_ = std::max(0.0, p.z() - gear_height_ - surface);
+  }
+  was_armed_ = armed;
   if (p.z() - gear_height_ > surface) {
     if (t >= duration_s_) {
       const Eigen::Vector3d e = pad.toPad(p);
@@ -32,6 +37,7 @@ bool LandingJudge::update(double t, const VehicleState& vehicle, bool armed, con
       outcome_.error_y = e.y();
       outcome_.touchdown_speed = NAN;
       outcome_.flight_time = outcome_.end_time = t;
+      outcome_.disarm_height = disarm_height_;
       finished_ = true;
     }
     return false;
@@ -53,6 +59,7 @@ bool LandingJudge::update(double t, const VehicleState& vehicle, bool armed, con
 void LandingJudge::finish(double t, bool armed) {
   finished_ = true;
   outcome_.end_time = t;
+  outcome_.disarm_height = disarm_height_;
   std::ostringstream why;
   if (!on_pad_) {
     why << "missed the pad (touched the ground " << std::hypot(outcome_.error_x, outcome_.error_y)

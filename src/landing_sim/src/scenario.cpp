@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
@@ -284,6 +285,40 @@ std::vector<int> readAnchorList(const YAML::Node& n, const std::string& path,
   return out;
 }
 
+// kind name, the kinds that need `mode`, and its allowed values.
+struct FaultKindInfo {
+  FaultKind kind;
+  std::vector<std::string> modes;  // empty = no mode key
+};
+
+const std::vector<FaultKindInfo>& faultKinds() {
+  static const std::vector<FaultKindInfo> kinds = {
+      {FaultKind::kCameraBlackout, {}},
+      {FaultKind::kFrozenFrames, {}},
+      {FaultKind::kUwbAnchorDropout, {}},
+      {FaultKind::kNlosBurst, {}},
+      {FaultKind::kLatencySpike, {}},
+      {FaultKind::kOffboardReject, {}},
+      {FaultKind::kCameraInfoCorrupt, {"zero_focal", "nan_k"}},
+      {FaultKind::kImageCorrupt, {"wrong_encoding", "wrong_size"}},
+      {FaultKind::kPadUwbDropout, {}},
+      {FaultKind::kPilotTakeover, {"POSCTL", "AUTO.LOITER"}},
+      {FaultKind::kArmingReject, {}},
+      {FaultKind::kPositionJump, {}},
+      {FaultKind::kWindGust, {}},
+      {FaultKind::kPadManeuver, {}},
+      {FaultKind::kOperatorAbort, {}},
+      {FaultKind::kOperatorStart, {}},
+  };
+  return kinds;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const std::string& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
 Fault readFault(const YAML::Node& n, std::size_t index, std::size_t anchor_count) {
   const std::string path = "faults[" + std::to_string(index) + "]";
   MapReader r(n, path);
@@ -291,27 +326,34 @@ Fault readFault(const YAML::Node& n, std::size_t index, std::size_t anchor_count
   const YAML::Node kind = r.take("kind");
   if (!kind) fail(r.path("kind"), "is required");
   const std::string k = kind.IsScalar() ? kind.Scalar() : "";
-  bool known = false;
-  for (FaultKind candidate :
-       {FaultKind::kCameraBlackout, FaultKind::kFrozenFrames, FaultKind::kUwbAnchorDropout,
-        FaultKind::kNlosBurst, FaultKind::kLatencySpike, FaultKind::kOffboardReject}) {
-    if (k == faultKindName(candidate)) {
-      f.kind = candidate;
-      known = true;
-    }
+  const FaultKindInfo* info = nullptr;
+  std::vector<std::string> names;
+  for (const FaultKindInfo& candidate : faultKinds()) {
+    names.push_back(faultKindName(candidate.kind));
+    if (k == faultKindName(candidate.kind)) info = &candidate;
   }
-  if (!known) {
-    fail(r.path("kind"),
-         "must be one of camera_blackout, frozen_frames, uwb_anchor_dropout, nlos_burst, "
-         "latency_spike, offboard_reject, got '" +
-             k + "'");
-  }
+  if (info == nullptr)
+    fail(r.path("kind"), "must be one of " + joined(names) + ", got '" + k + "'");
+  f.kind = info->kind;
   f.at_s = -1.0;
   f.duration_s = -1.0;
   r.number("at_s", &f.at_s, non_negative, "must be >= 0");
+  r.number("at_height", &f.at_height, non_negative, "must be >= 0 (m above the pad top)");
   r.number("duration_s", &f.duration_s, positive, "must be > 0");
-  if (f.at_s < 0.0) fail(r.path("at_s"), "is required");
+  if (f.at_s < 0.0 && !f.heightTriggered()) fail(r.path("at_s"), "is required (or at_height)");
+  if (f.at_s < 0.0) f.at_s = 0.0;
   if (f.duration_s < 0.0) fail(r.path("duration_s"), "is required");
+  if (!info->modes.empty()) {
+    f.mode = info->modes.front();
+    if (const YAML::Node m = r.take("mode")) {
+      f.mode = m.IsScalar() ? m.Scalar() : "";
+      if (std::find(info->modes.begin(), info->modes.end(), f.mode) == info->modes.end()) {
+        fail(r.path("mode"), "must be one of " + joined(info->modes) + ", got '" + f.mode + "'");
+      }
+    } else if (f.kind != FaultKind::kPilotTakeover) {
+      fail(r.path("mode"), "is required (" + joined(info->modes) + ")");
+    }
+  }
   if (f.kind == FaultKind::kUwbAnchorDropout) {
     const YAML::Node a = r.take("anchors");
     if (!a) fail(r.path("anchors"), "is required for uwb_anchor_dropout");
@@ -329,6 +371,17 @@ Fault readFault(const YAML::Node& n, std::size_t index, std::size_t anchor_count
     f.extra_latency_s = -1.0;
     r.number("extra_latency_s", &f.extra_latency_s, positive, "must be > 0");
     if (f.extra_latency_s < 0.0) fail(r.path("extra_latency_s"), "is required for latency_spike");
+  } else if (f.kind == FaultKind::kPositionJump) {
+    const YAML::Node o = r.take("offset");
+    if (!o) fail(r.path("offset"), "is required for position_jump");
+    f.offset = MapReader::parseVector<3>(o, r.path("offset"));
+  } else if (f.kind == FaultKind::kWindGust) {
+    const YAML::Node v = r.take("velocity");
+    if (!v) fail(r.path("velocity"), "is required for wind_gust");
+    f.velocity = MapReader::parseVector<2>(v, r.path("velocity"));
+  } else if (f.kind == FaultKind::kPadManeuver) {
+    r.number("accel", &f.accel, any_value, "must be a number (m/s^2)");
+    r.number("yaw_rate_deg", &f.yaw_rate_deg, any_value, "must be a number (deg/s)");
   }
   r.finish();  // any field of another kind is an unknown key here
   return f;
@@ -350,6 +403,26 @@ const char* faultKindName(FaultKind kind) {
       return "latency_spike";
     case FaultKind::kOffboardReject:
       return "offboard_reject";
+    case FaultKind::kCameraInfoCorrupt:
+      return "camera_info_corrupt";
+    case FaultKind::kImageCorrupt:
+      return "image_corrupt";
+    case FaultKind::kPadUwbDropout:
+      return "pad_uwb_dropout";
+    case FaultKind::kPilotTakeover:
+      return "pilot_takeover";
+    case FaultKind::kArmingReject:
+      return "arming_reject";
+    case FaultKind::kPositionJump:
+      return "position_jump";
+    case FaultKind::kWindGust:
+      return "wind_gust";
+    case FaultKind::kPadManeuver:
+      return "pad_maneuver";
+    case FaultKind::kOperatorAbort:
+      return "operator_abort";
+    case FaultKind::kOperatorStart:
+      return "operator_start";
   }
   return "unknown";
 }

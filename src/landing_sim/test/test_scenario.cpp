@@ -139,6 +139,44 @@ faults:
   EXPECT_FALSE(s.faults[0].activeAt(31.5));
 }
 
+TEST(Scenario, FaultCampaignKindsAndHeightTriggers) {
+  const Scenario s = parseScenario(R"(
+faults:
+  - {kind: camera_blackout, at_height: 0.6, duration_s: 2}
+  - {kind: camera_info_corrupt, at_s: 4, duration_s: 1, mode: nan_k}
+  - {kind: image_corrupt, at_s: 4, duration_s: 1, mode: wrong_size}
+  - {kind: pilot_takeover, at_height: 1.0, duration_s: 1}
+  - {kind: position_jump, at_s: 3, duration_s: 1, offset: [1, 0, 0]}
+  - {kind: wind_gust, at_s: 3, duration_s: 5, velocity: [3, 0]}
+  - {kind: pad_maneuver, at_height: 2, duration_s: 3, accel: 0.3, yaw_rate_deg: 15}
+  - {kind: operator_abort, at_height: 1.2, duration_s: 1}
+)");
+  ASSERT_EQ(s.faults.size(), 8u);
+  EXPECT_TRUE(s.faults[0].heightTriggered());
+  EXPECT_DOUBLE_EQ(s.faults[0].at_height, 0.6);
+  EXPECT_FALSE(s.faults[0].activeAt(1.0)) << "a height trigger is not a time";
+  EXPECT_EQ(s.faults[1].mode, "nan_k");
+  EXPECT_EQ(s.faults[3].mode, "POSCTL");  // the default
+  EXPECT_DOUBLE_EQ(s.faults[4].offset.x(), 1.0);
+  EXPECT_DOUBLE_EQ(s.faults[5].velocity.x(), 3.0);
+  EXPECT_DOUBLE_EQ(s.faults[6].yaw_rate_deg, 15.0);
+  EXPECT_NE(errorOf("faults: [{kind: image_corrupt, at_s: 1, duration_s: 1}]")
+                .find("faults[0].mode: is required"),
+            std::string::npos);
+  EXPECT_NE(errorOf("faults: [{kind: image_corrupt, at_s: 1, duration_s: 1, mode: x}]")
+                .find("faults[0].mode: must be one of wrong_encoding, wrong_size"),
+            std::string::npos);
+  EXPECT_NE(errorOf("faults: [{kind: camera_blackout, duration_s: 1}]")
+                .find("faults[0].at_s: is required (or at_height)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("faults: [{kind: position_jump, at_s: 1, duration_s: 1}]")
+                .find("faults[0].offset: is required"),
+            std::string::npos);
+  EXPECT_NE(errorOf("faults: [{kind: wind_gust, at_s: 1, duration_s: 1, offset: [1, 0, 0]}]")
+                .find("faults[0].velocity: is required"),
+            std::string::npos);
+}
+
 TEST(Scenario, MissingFileIsReported) {
   EXPECT_THROW(loadScenario("/nonexistent/scenario.yaml"), ScenarioError);
 }

@@ -167,6 +167,86 @@ TEST(Simulation, SetpointLossFailsafeHoldsAndOffboardRejectFault) {
   EXPECT_NEAR(sim.estimator().position().x(), x_hold, 0.01);
 }
 
+// Height-triggered and one-shot faults: a pilot takeover at 1.5 m above the pad, an
+// estimator reset, a refused disarm, a gust and a pad maneuver, each seen where it acts.
+TEST(Simulation, CampaignFaultsActWhereTheyAreTriggered) {
+  Scenario s = quietScenario();
+  s.autopilot.drift_std = 0.0;
+  s.autopilot.velocity_noise_std = 0.0;
+  s.platform.motion = PlatformMotionKind::kLine;
+  s.platform.speed = 0.5;
+  auto fault = [](FaultKind k, double at_s, double at_height, double duration) {
+    Fault f;
+    f.kind = k;
+    f.at_s = at_s;
+    f.at_height = at_height;
+    f.duration_s = duration;
+    return f;
+  };
+  Fault takeover = fault(FaultKind::kPilotTakeover, 0.0, 1.5, 1.0);
+  takeover.mode = "POSCTL";
+  Fault jump = fault(FaultKind::kPositionJump, 1.0, -1.0, 1.0);
+  jump.offset = Eigen::Vector3d(1.0, 0.0, 0.0);
+  Fault gust = fault(FaultKind::kWindGust, 1.0, -1.0, 0.5);
+  gust.velocity = Eigen::Vector2d(3.0, 0.0);
+  Fault maneuver = fault(FaultKind::kPadManeuver, 0.5, -1.0, 2.0);
+  maneuver.accel = 0.4;
+  maneuver.yaw_rate_deg = 10.0;
+  s.faults = {takeover,
+              jump,
+              gust,
+              maneuver,
+              fault(FaultKind::kArmingReject, 0.0, -1.0, 100.0),
+              fault(FaultKind::kOperatorAbort, 0.0, 1.8, 1.0)};
+  Simulation sim(s, 200.0);
+  std::string why;
+  const Eigen::Vector3d down(0.0, 0.0, -0.5);
+  auto run = [&](double until) {
+    while (sim.time() < until - 1e-9) {
+      sim.onSetpoint(down, 0.0);
+      sim.step();
+    }
+  };
+  run(1.2);
+  ASSERT_TRUE(sim.requestMode("OFFBOARD", &why));
+  ASSERT_EQ(sim.autopilot().mode(), "OFFBOARD") << why;
+  EXPECT_TRUE(sim.takeOperatorCommands().empty()) << "at 2 m, not yet 1.8 m";
+  // The reset moved the local estimate by 1 m at t = 1 s; the vehicle did not move.
+  EXPECT_NEAR(sim.estimator().position().x() - (sim.vehicle().position.x() - 1.0), 1.0, 1e-9);
+  EXPECT_GT(sim.wind().x(), 2.5) << "the gust blows";
+  run(3.0);
+  EXPECT_LT(sim.wind().x(), 0.5) << "the gust is over";
+  // Maneuver from 0.5 s to 2.5 s: 0.8 m/s more along a heading turned by 20 deg.
+  const double heading = 20.0 * M_PI / 180.0;
+  EXPECT_NEAR(sim.pad().velocity.x(), 1.3 * std::cos(heading), 0.02);
+  EXPECT_NEAR(sim.pad().velocity.y(), 1.3 * std::sin(heading), 0.02);
+  EXPECT_NEAR(sim.pad().yaw, heading, 1e-6);
+  // The descent passed 1.8 m (operator abort) and 1.5 m (the pilot takes over).
+  run(3.4);
+  const std::vector<FaultKind> calls = sim.takeOperatorCommands();
+  ASSERT_EQ(calls.size(), 1u);
+  EXPECT_EQ(calls[0], FaultKind::kOperatorAbort);
+  EXPECT_EQ(sim.autopilot().mode(), "POSCTL");
+  EXPECT_EQ(sim.autopilot().offboardRequestsAfterTakeover(), 0);
+  sim.requestMode("OFFBOARD", &why);  // the stack fights the pilot: counted
+  EXPECT_EQ(sim.autopilot().offboardRequestsAfterTakeover(), 1);
+  EXPECT_FALSE(sim.requestArming(false, &why));
+  EXPECT_NE(why.find("arming_reject"), std::string::npos);
+  EXPECT_TRUE(sim.autopilot().armed());
+  EXPECT_TRUE(std::isnan(sim.judge().outcome().disarm_height));
+}
+
+// Disarming in the air is recorded with the height it falls from.
+TEST(Simulation, DisarmInTheAirRecordsTheHeight) {
+  Simulation sim(quietScenario(), 200.0);
+  std::string why;
+  sim.step();
+  ASSERT_TRUE(sim.requestArming(false, &why));
+  while (!sim.finished()) sim.step();
+  EXPECT_NEAR(sim.outcome().disarm_height, 2.0 - 0.1, 0.01);  // start 2 m, gear 0.1 m
+  EXPECT_FALSE(sim.outcome().success);
+}
+
 TEST(CameraSensor, LatencyBlackoutFrozenFrames) {
   Scenario s = quietScenario();
   s.camera.width = 160;

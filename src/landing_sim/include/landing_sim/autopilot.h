@@ -41,6 +41,14 @@ class Autopilot {
   void update(double t, const Eigen::Vector3d& position);
   // Touchdown seen by the land detector (auto-disarm in AUTO.LAND).
   void onTouchdown(double t);
+  // The pilot switches to `mode` on the remote (fault pilot_takeover). OFFBOARD requests
+  // after it are still served, as PX4 does, but counted: a stack that asks for OFFBOARD
+  // again fights the pilot.
+  void pilotTakeover(double t, const std::string& mode, const Eigen::Vector3d& position);
+  int offboardRequestsAfterTakeover() const { return offboard_after_takeover_; }
+  // How often OFFBOARD was left because the setpoint stream stopped for longer than
+  // setpoint_timeout_s (PX4's COM_OF_LOSS_T failsafe).
+  int setpointTimeouts() const { return setpoint_timeouts_; }
 
   VehicleCommand command(const Eigen::Vector3d& position) const;
 
@@ -66,6 +74,9 @@ class Autopilot {
   Eigen::Vector3d setpoint_velocity_ = Eigen::Vector3d::Zero();
   double setpoint_yaw_rate_ = 0.0;
   std::vector<AutopilotEvent> events_;
+  bool pilot_took_over_ = false;
+  int offboard_after_takeover_ = 0;
+  int setpoint_timeouts_ = 0;
 };
 
 }  // namespace landing_sim

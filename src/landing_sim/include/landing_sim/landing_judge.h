@@ -8,6 +8,7 @@
 // at that moment.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "landing_sim/platform_motion.h"
@@ -25,6 +26,9 @@ struct LandingOutcome {
   double touchdown_speed = 0.0;  // m/s, downward, relative to the surface (NaN: no contact)
   double flight_time = 0.0;      // s from the start to touchdown (or to the timeout)
   double end_time = 0.0;         // s, when the trial ended
+  // m, landing gear above the surface below when the motors were disarmed in the air
+  // (NaN: never disarmed in the air); the vehicle then falls.
+  double disarm_height = NAN;
 };
 
 class LandingJudge {
@@ -51,6 +55,8 @@ class LandingJudge {
   double max_touchdown_speed_;
   WorldSurface surface_;
   bool in_contact_ = false;
+  bool was_armed_ = true;
+  double disarm_height_ = NAN;
   bool on_pad_ = false;
   bool finished_ = false;
   double contact_time_ = 0.0;

@@ -23,6 +23,8 @@ class LocalPositionEstimator {
   Eigen::Vector3d velocity() const { return velocity_; }  // m/s, map
   Eigen::Vector3d velocityBias() const;                   // estimate minus truth (no white part)
   Eigen::Vector3d mapOrigin() const { return origin_; }
+  // An estimator reset: the local position jumps by `offset` (m, map) and stays offset.
+  void jump(const Eigen::Vector3d& offset) { drift_ += offset; }
 
  private:
   AutopilotConfig config_;

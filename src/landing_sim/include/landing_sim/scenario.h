@@ -92,22 +92,44 @@ struct AutopilotConfig {
 };
 
 enum class FaultKind {
-  kCameraBlackout,    // no frames delivered
-  kFrozenFrames,      // frames keep coming with new stamps but the last image's pixels
-  kUwbAnchorDropout,  // the listed anchors return no ranges
-  kNlosBurst,         // the listed anchors (all if none listed) carry a positive bias
-  kLatencySpike,      // camera latency grows by extra_latency_s
-  kOffboardReject,    // the autopilot refuses OFFBOARD requests
+  kCameraBlackout,     // no frames delivered
+  kFrozenFrames,       // frames keep coming with new stamps but the last image's pixels
+  kUwbAnchorDropout,   // the listed anchors return no ranges
+  kNlosBurst,          // the listed anchors (all if none listed) carry a positive bias
+  kLatencySpike,       // camera latency grows by extra_latency_s
+  kOffboardReject,     // the autopilot refuses OFFBOARD requests
+  kCameraInfoCorrupt,  // camera_info unusable (mode: zero_focal | nan_k)
+  kImageCorrupt,       // images unusable (mode: wrong_encoding | wrong_size)
+  kPadUwbDropout,      // the pad's UWB tag returns no ranges
+  kPilotTakeover,      // the pilot switches the autopilot to `mode` (default POSCTL) once
+  kArmingReject,       // the autopilot refuses arming and disarming commands
+  kPositionJump,       // the autopilot's local position estimate jumps by `offset` once (reset)
+  kWindGust,           // extra wind `velocity` (m/s, ENU xy)
+  kPadManeuver,        // the pad accelerates along its heading (`accel`) and turns (`yaw_rate_deg`)
+  kOperatorAbort,      // the operator calls landing_fsm/abort once
+  kOperatorStart,      // the operator calls landing_fsm/start once (e.g. a second time)
 };
 
+// Active on [start, start + duration_s), start = at_s, or with at_height the first time
+// at or after at_s that the vehicle centre is at most at_height above the pad top (so a
+// fault can hit a phase of the landing, e.g. the final descent, whatever its timing).
+// One-shot kinds (pilot_takeover, position_jump, operator_*) act at the start.
 struct Fault {
   FaultKind kind = FaultKind::kCameraBlackout;
   double at_s = 0.0;
+  double at_height = -1.0;  // m above the pad top; < 0 = not height-triggered
   double duration_s = 0.0;
   std::vector<int> anchors;      // uwb_anchor_dropout, nlos_burst (indices into uwb.anchors)
   double bias = 0.0;             // nlos_burst, m
   double extra_latency_s = 0.0;  // latency_spike, s
-  bool activeAt(double t) const { return t >= at_s && t < at_s + duration_s; }
+  std::string mode;              // camera_info_corrupt, image_corrupt, pilot_takeover
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();    // position_jump, m (map axes)
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // wind_gust, m/s
+  double accel = 0.0;                                  // pad_maneuver, m/s^2 along the heading
+  double yaw_rate_deg = 0.0;                           // pad_maneuver, deg/s
+  bool heightTriggered() const { return at_height >= 0.0; }
+  // For a time-triggered fault (FaultSchedule tracks height-triggered starts).
+  bool activeAt(double t) const { return !heightTriggered() && t >= at_s && t < at_s + duration_s; }
 };
 
 struct Scenario {

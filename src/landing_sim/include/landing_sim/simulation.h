@@ -62,6 +62,9 @@ class Simulation {
   std::optional<CameraCapture> takeCameraCapture();
   std::optional<RangefinderReading> takeRangefinder();
   std::vector<AutopilotEvent> takeAutopilotEvents() { return autopilot_.takeEvents(); }
+  // operator_abort / operator_start faults that started during the last step(): the ROS
+  // layer calls the stack's services for them.
+  std::vector<FaultKind> takeOperatorCommands();
 
   const Scenario& scenario() const { return scenario_; }
   const VehicleState& vehicle() const { return vehicle_.state(); }
@@ -70,13 +73,15 @@ class Simulation {
   const LocalPositionEstimator& estimator() const { return estimator_; }
   const FaultSchedule& faults() const { return faults_; }
   const LandingJudge& judge() const { return judge_; }
-  Eigen::Vector3d wind() const { return wind_.current(); }
+  Eigen::Vector3d wind() const { return wind_now_; }  // m/s, gusts and wind_gust faults
   bool landed() const { return judge_.inContact(); }  // for mavros/extended_state
   bool finished() const { return judge_.finished(); }
   const LandingOutcome& outcome() const { return judge_.outcome(); }
 
  private:
   bool due(std::int64_t* next_index, double rate_hz);
+  void applyStartedFaults(double t);
+  void stepPadManeuver(double t, double dt);
   Scenario scenario_;
   double rate_hz_;
   std::int64_t step_ = 0;
@@ -95,6 +100,12 @@ class Simulation {
   std::optional<UwbEpoch> uwb_epoch_;
   std::optional<CameraCapture> camera_capture_;
   std::optional<RangefinderReading> rangefinder_reading_;
+  std::vector<FaultKind> operator_commands_;
+  Eigen::Vector3d wind_now_ = Eigen::Vector3d::Zero();
+  // pad_maneuver: what the maneuvers added to the scripted platform motion.
+  Eigen::Vector3d maneuver_offset_ = Eigen::Vector3d::Zero();    // m, world
+  Eigen::Vector3d maneuver_velocity_ = Eigen::Vector3d::Zero();  // m/s, world
+  double maneuver_yaw_ = 0.0, maneuver_yaw_rate_ = 0.0;          // rad, rad/s
 };
 
 }  // namespace landing_sim

@@ -21,6 +21,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -33,6 +34,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "landing_sim/camera_sensor.h"
@@ -117,6 +119,9 @@ T positiveParam(ros::NodeHandle& pnh, const std::string& name, T fallback, bool 
 
 class SimNode {
  public:
+  ~SimNode() {
+    for (std::thread& t : operator_calls_) t.join();
+  }
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const Scenario& scenario)
       : nh_(nh),
         scenario_(scenario),
@@ -177,6 +182,7 @@ class SimNode {
       const double t = sim_.time();
       publishClock(t);
       logAutopilotEvents();
+      callOperatorServices();
       // Telemetry (IMU) first: a frame captured now with no latency must not reach
       // tag_servo before the attitude it is rotated with.
       publishTelemetry(t);
@@ -333,6 +339,28 @@ class SimNode {
     clock_pub_.publish(c);
   }
 
+  // operator_abort / operator_start faults: the operator's call of the stack's service,
+  // on a thread of its own so that the simulation loop (and lockstep) never waits on it.
+  void callOperatorServices() {
+    for (FaultKind k : sim_.takeOperatorCommands()) {
+      const std::string name =
+          k == FaultKind::kOperatorAbort ? "landing_fsm/abort" : "landing_fsm/start";
+      ROS_INFO("fault %s: calling %s at t=%.2f s", faultKindName(k), name.c_str(), sim_.time());
+      const std::string resolved = nh_.resolveName(name);
+      operator_calls_.emplace_back([resolved] {
+        std_srvs::Trigger call;
+        if (!ros::service::waitForService(resolved, ros::Duration(2.0))) {  // bounded
+          ROS_WARN("operator call: %s is not advertised", resolved.c_str());
+        } else if (ros::service::call(resolved, call)) {
+          ROS_INFO("operator call %s: %s (%s)", resolved.c_str(),
+                   call.response.success ? "accepted" : "refused", call.response.message.c_str());
+        } else {
+          ROS_WARN("operator call %s failed", resolved.c_str());
+        }
+      });
+    }
+  }
+
   void logAutopilotEvents() {
     for (const AutopilotEvent& e : sim_.takeAutopilotEvents()) {
       ROS_INFO_STREAM("autopilot: " << e.text << " at t=" << e.time << " s");
@@ -459,6 +487,7 @@ class SimNode {
     img->data.assign(f.image.bitmap, f.image.bitmap + f.image.getSize());
     sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo(cameraInfo()));
     info->header = img->header;
+    corrupt(f.capture_time, img.get(), info.get());
     camera_pub_.publish(img, info);
     ++frames_delivered_;
     if (lockstep_ && detection_lockstep_active_ && camera_pub_.getNumSubscribers() > 0 &&
@@ -484,6 +513,31 @@ class SimNode {
                         capture.toSec(), lockstep_timeout_s_);
       detection_lockstep_active_ = false;
       ++lockstep_timeouts_;
+    }
+  }
+
+  // camera_info_corrupt / image_corrupt faults: what a broken driver or a wrong
+  // calibration file delivers.
+  void corrupt(double capture_time, sensor_msgs::Image* img, sensor_msgs::CameraInfo* info) const {
+    const std::string info_mode = sim_.faults().cameraInfoCorruption(capture_time);
+    if (info_mode == "zero_focal") {
+      info->K[0] = info->K[4] = 0.0;
+      info->P[0] = info->P[5] = 0.0;
+    } else if (info_mode == "nan_k") {
+      info->K[2] = std::numeric_limits<double>::quiet_NaN();
+      info->K[4] = std::numeric_limits<double>::quiet_NaN();
+    }
+    const std::string image_mode = sim_.faults().imageCorruption(capture_time);
+    if (image_mode == "wrong_encoding") {
+      img->encoding = "16UC1";  // a depth-camera encoding: same bytes, half the pixels
+      img->width /= 2;
+      img->step = img->width * 2;
+      img->data.resize(img->step * img->height);
+    } else if (image_mode == "wrong_size") {
+      img->width /= 2;  // camera_info keeps the calibrated size
+      img->height /= 2;
+      img->step = img->width;
+      img->data.resize(img->step * img->height);
     }
   }
 
@@ -635,6 +689,9 @@ class SimNode {
     r.error_y = o.error_y;
     r.touchdown_speed = o.touchdown_speed;
     r.flight_time = o.flight_time;
+    r.disarm_height = o.disarm_height;
+    r.setpoint_timeouts = sim_.autopilot().setpointTimeouts();
+    r.offboard_requests_after_takeover = sim_.autopilot().offboardRequestsAfterTakeover();
     result_pub_.publish(r);
     ROS_INFO("landing result: %s (%s), error (%.3f, %.3f) m, touchdown %.2f m/s, flight %.1f s",
              o.success ? "success" : "failure", o.reason.c_str(), o.error_x, o.error_y,
@@ -686,6 +743,7 @@ class SimNode {
   image_transport::CameraPublisher camera_pub_;
   ros::Subscriber setpoint_sub_, detections_sub_;
   ros::ServiceServer arming_srv_, mode_srv_;
+  std::vector<std::thread> operator_calls_;  // joined at exit
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   ros::Time last_setpoint_stamp_, last_detection_stamp_;
