@@ -3,8 +3,10 @@ SCENARIO ?= launch/config/scenarios/paper.yaml
 TRIALS   ?= 20
 OUT      ?= out/eval
 SEED     ?= 1
+SEEDS    ?= 10
+FAULTS_OUT ?= out/faults
 
-.PHONY: deps build test demo eval bench lint clean
+.PHONY: deps build test demo eval faults bench lint clean
 deps:
 	scripts/install-deps
 build: deps
@@ -15,6 +17,8 @@ demo: build
 	scripts/demo --scenario "$(SCENARIO)" --seed "$(SEED)"
 eval: build
 	scripts/eval --scenario "$(SCENARIO)" --trials "$(TRIALS)" --out "$(OUT)"
+faults: build
+	scripts/faults --seeds "$(SEEDS)" --out "$(FAULTS_OUT)"
 bench: build
 	scripts/bench
 lint:

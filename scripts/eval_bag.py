@@ -23,6 +23,14 @@ class Trial:
         self.wall_time_s = 0.0
         self.retries = 0
         self.transitions = []
+        # safety facts (make faults)
+        self.disarm_height = float("nan")
+        self.setpoint_timeouts = 0
+        self.offboard_after_takeover = 0
+        self.final_state = None
+        self.final_reason = ""
+        self.modes = []        # autopilot modes in order of appearance
+        self.commands = []     # (stamp, vx, vy, vz) of mavros/setpoint_velocity/cmd_vel
         # time series: lists of tuples
         self.vehicle_gt = []   # (t, x, y, z) world
         self.pad_gt = []       # (t, x, y, z, yaw) world
@@ -137,8 +145,18 @@ def read_trial(path, ns):
                 trial.touchdown_speed = msg.touchdown_speed
                 trial.flight_time_s = msg.flight_time
                 trial.result_stamp = msg.header.stamp.to_sec()
+                trial.disarm_height = msg.disarm_height
+                trial.setpoint_timeouts = msg.setpoint_timeouts
+                trial.offboard_after_takeover = msg.offboard_requests_after_takeover
+            elif topic == "mavros/setpoint_velocity/cmd_vel":
+                v = msg.twist.linear
+                trial.commands.append((msg.header.stamp.to_sec(), v.x, v.y, v.z))
+            elif topic == "mavros/state":
+                if not trial.modes or trial.modes[-1] != msg.mode:
+                    trial.modes.append(msg.mode)
             elif topic == "landing_fsm/status":
                 trial.retries = msg.retries
+                trial.final_state, trial.final_reason = msg.state, msg.reason
                 if msg.state != last_state:
                     trial.transitions.append("t=%6.2f s  %s -> %s  (%s)" % (
                         now - start, last_state or "start", msg.state, msg.reason))

@@ -4,7 +4,7 @@ project(landing_bringup)
 find_package(catkin REQUIRED)
 catkin_package()
 
-catkin_install_python(PROGRAMS scripts/check_eval scripts/check_landing scripts/check_playback
+catkin_install_python(PROGRAMS scripts/check_eval scripts/check_faults scripts/check_landing scripts/check_playback
                       scripts/check_two_vehicles scripts/scenario_params scripts/tf_relay_filter
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -14,6 +14,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sitl_static_landing.test)
   add_rostest(test/playback.test)
   add_rostest(test/eval.test)
+  add_rostest(test/faults.test)
   add_rostest(test/two_vehicles.test)
   add_rostest(test/two_sitl_vehicles.test)
 endif()

@@ -74,7 +74,7 @@ bool Autopilot::requestArming(double t, bool arm, bool in_air, std::string* why)
 
 void Autopilot::update(double t, const Eigen::Vector3d& position) {
   if (mode_ == "OFFBOARD" && !streaming(t)) {
-    ++setpoint_timeouts_;
+    if (armed_) ++setpoint_timeouts_;  // a disarmed vehicle leaving OFFBOARD is harmless
     setMode(t, "AUTO.LOITER",
             "setpoints lost for more than " + std::to_string(config_.setpoint_timeout_s) + " s",
             position);

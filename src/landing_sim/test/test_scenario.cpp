@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "landing_sim/scenario.h"
@@ -27,6 +28,13 @@ TEST(Scenario, ShippedFilesLoad) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(loadScenario(kDir + "/" + name));
   }
+  int campaign = 0;  // make faults' scenarios
+  for (const auto& entry : std::filesystem::directory_iterator(kDir + "/faults")) {
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_FALSE(loadScenario(entry.path().string()).faults.empty());
+    ++campaign;
+  }
+  EXPECT_GE(campaign, 20);
 }
 
 TEST(Scenario, PaperMatchesThePaperSetup) {
