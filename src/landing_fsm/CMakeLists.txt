@@ -25,6 +25,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 # ROS-free core: state machine, PID, ViSP servo law, command limits.
 add_library(${PROJECT_NAME}_core
   src/core/command_limiter.cpp
+  src/core/log_limiter.cpp
   src/core/params.cpp
   src/core/pid.cpp
   src/core/pid_law.cpp
@@ -71,6 +72,21 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_landing_fsm_state_machine test/test_state_machine.cpp)
   target_link_libraries(test_landing_fsm_state_machine ${PROJECT_NAME}_core)
 
+  catkin_add_gtest(test_landing_fsm_log_limiter test/test_log_limiter.cpp)
+  target_link_libraries(test_landing_fsm_log_limiter ${PROJECT_NAME}_core)
+
+  # Ranges vs the cfg (generated header, no master) and config/landing_fsm.yaml.
+  catkin_add_gtest(test_landing_fsm_params test/test_params.cpp)
+  target_link_libraries(test_landing_fsm_params ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES})
+  target_compile_definitions(test_landing_fsm_params PRIVATE
+    LANDING_FSM_CONFIG_YAML="${PROJECT_SOURCE_DIR}/config/landing_fsm.yaml")
+  add_dependencies(test_landing_fsm_params ${PROJECT_NAME}_gencfg)
+
+  # Every shipped parameter file (package, tests, launch/config/*) through loadParams.
+  add_rostest_gtest(test_landing_fsm_ros_params test/params_check.test test/test_ros_params.cpp)
+  target_link_libraries(test_landing_fsm_ros_params ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES})
+  add_dependencies(test_landing_fsm_ros_params ${PROJECT_NAME}_gencfg)
+
   # One fake-autopilot test executable, one launch file per scenario.
   add_rostest_gtest(test_landing_fsm_nodelet test/nominal.test test/test_nodelet.cpp)
   target_link_libraries(test_landing_fsm_nodelet ${catkin_LIBRARIES})
@@ -78,4 +94,12 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/camera_cut.test DEPENDENCIES test_landing_fsm_nodelet)
   add_rostest(test/uwb_cut.test DEPENDENCIES test_landing_fsm_nodelet)
   add_rostest(test/offboard_lost.test DEPENDENCIES test_landing_fsm_nodelet)
+
+  # Safety rostests in simulated time (the test publishes /clock): out-of-range and
+  # in-flight reconfigure, start after DONE, a service-call flood against rosout.
+  add_rostest_gtest(test_landing_fsm_safety test/reconfigure_range.test test/test_safety.cpp)
+  target_link_libraries(test_landing_fsm_safety ${catkin_LIBRARIES})
+  add_dependencies(test_landing_fsm_safety ${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
+  add_rostest(test/reconfigure_lock.test DEPENDENCIES test_landing_fsm_safety)
+  add_rostest(test/service_flood.test DEPENDENCIES test_landing_fsm_safety)
 endif()

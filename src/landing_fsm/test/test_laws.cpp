@@ -158,6 +158,30 @@ TEST(CommandLimiter, LimitsTheAcceleration) {
   EXPECT_NEAR(u.x(), 1.0, 1e-12);
 }
 
+// A limit lowered live (dynamic_reconfigure) holds from the next command on, even
+// though the slew limit alone would take a while to get there.
+TEST(CommandLimiter, ALoweredLimitActsAtOnce) {
+  Params p;
+  p.max_horizontal_speed = 2.5;
+  p.max_down_speed = 1.0;
+  p.max_accel = 1.0;
+  CommandLimiter limiter;
+  limiter.setParams(p);
+  Eigen::Vector3d u;
+  for (int k = 0; k < 200; ++k) u = limiter.limit(Eigen::Vector3d(3.0, 0.0, -2.0), 0.05);
+  ASSERT_NEAR(u.x(), 2.5, 1e-12);
+  ASSERT_NEAR(u.z(), -1.0, 1e-12);
+  p.max_horizontal_speed = 1.0;
+  p.max_down_speed = 0.5;
+  limiter.setParams(p);
+  u = limiter.limit(Eigen::Vector3d(3.0, 0.0, -2.0), 0.05);
+  EXPECT_NEAR(u.x(), 1.0, 1e-12);
+  EXPECT_NEAR(u.z(), -0.5, 1e-12);
+  // Slowing down further is slew-limited as before.
+  u = limiter.limit(Eigen::Vector3d::Zero(), 0.05);
+  EXPECT_NEAR(u.norm(), std::hypot(1.0, 0.5) - 0.05, 1e-12);
+}
+
 }  // namespace
 }  // namespace landing_fsm
 

@@ -85,9 +85,11 @@ class FakeWorld {
     publishSensors(t);
   }
 
-  bool callStart() {
+  bool callStart(std::string* message = nullptr) {
     std_srvs::Trigger srv;
-    return start_client_.call(srv) && srv.response.success;
+    const bool ok = start_client_.call(srv) && srv.response.success;
+    if (message) *message = srv.response.message;
+    return ok;
   }
 
   // Scripted faults.
@@ -326,6 +328,16 @@ TEST(LandingFsmNodelet, Scenario) {
     EXPECT_LT(world.contact_error_.norm(), 0.05)
         << "contact error " << world.contact_error_.transpose();
     EXPECT_FALSE(world.disarm_times.empty());
+    EXPECT_FALSE(world.armed());
+    // A stray start on the landed, disarmed vehicle: refused, nothing requested.
+    const size_t set_modes = world.set_mode_times.size(), arms = world.arm_times.size();
+    std::string message;
+    EXPECT_FALSE(world.callStart(&message));
+    EXPECT_NE(message.find("DONE"), std::string::npos) << message;
+    run(world, 1.5, [] { return false; });
+    EXPECT_EQ(world.state(), "DONE");
+    EXPECT_EQ(world.set_mode_times.size(), set_modes);
+    EXPECT_EQ(world.arm_times.size(), arms);
     EXPECT_FALSE(world.armed());
     std::printf("nominal landing: contact error %.4f m at %.2f s\n", world.contact_error_.norm(),
                 world.contact_time_ - world.started_at);

@@ -296,6 +296,57 @@ TEST_F(StateMachineTest, StartsOnlyWhenNotActiveAndAbortsToHold) {
   EXPECT_EQ(out.retries, 0u);
 }
 
+// A landed, disarmed vehicle must not be re-launched by a stray start.
+TEST_F(StateMachineTest, StartIsRefusedAfterDone) {
+  toTouchdown();
+  world.height = 0.05;
+  world.relative = {0.02, 0.01};
+  ASSERT_TRUE(step().request_disarm);
+  world.in.autopilot.armed = false;
+  ASSERT_EQ(step().state, State::kDone);
+  std::string why;
+  EXPECT_FALSE(machine.start(world.in.now, &why));
+  EXPECT_NE(why.find("DONE"), std::string::npos) << why;
+  EXPECT_FALSE(machine.abort(world.in.now, &why));
+  // Still DONE, zero setpoints, and never an OFFBOARD or arming request (arm_on_start).
+  Params p = testParams();
+  p.arm_on_start = true;
+  machine.setParams(p);
+  world.in.autopilot.mode = "POSCTL";
+  for (int k = 0; k < 90; ++k) {
+    const Output out = step();
+    ASSERT_EQ(out.state, State::kDone);
+    // The last touchdown command ramps to zero at the slew limit (< 1 s).
+    if (k >= 30) {
+      ASSERT_TRUE(out.velocity_enu.isZero()) << k;
+    }
+    ASSERT_FALSE(out.request_offboard || out.request_arm || out.request_disarm);
+  }
+  EXPECT_FALSE(machine.start(world.in.now, &why));
+  EXPECT_EQ(machine.state(), State::kDone);
+}
+
+// A second start while landing is refused and changes nothing: the retries spent
+// and the confirmed handshake stay as they were.
+TEST_F(StateMachineTest, StartWhileLandingIsRefusedAndChangesNothing) {
+  toTracking();
+  world.target_visible = false;
+  ASSERT_EQ(stepUntil(State::kUwbGuidance).retries, 1u);
+  std::string why;
+  EXPECT_FALSE(machine.start(world.in.now, &why));
+  EXPECT_EQ(why, "already landing (UWB_GUIDANCE)");
+  world.target_visible = true;
+  ASSERT_EQ(step().state, State::kTracking);
+  for (int k = 0; k < 10; ++k) {
+    EXPECT_FALSE(machine.start(world.in.now, &why));
+    const Output out = step();
+    EXPECT_EQ(out.state, State::kTracking);
+    EXPECT_EQ(out.reason, "tag_acquired");  // no transition (a start would say "start")
+    EXPECT_EQ(out.retries, 1u);
+    EXPECT_FALSE(out.request_offboard || out.request_arm);
+  }
+}
+
 TEST_F(StateMachineTest, RetriesAreBoundedThenHold) {
   toTracking();
   for (unsigned attempt = 1; attempt <= 2; ++attempt) {
@@ -676,7 +727,7 @@ TEST(Params, DefaultsAreValidAndBadValuesNamed) {
   EXPECT_NE(validate(p).find("touch_height"), std::string::npos);
   p = Params();
   p.pid_xy.kp = -1.0;
-  EXPECT_NE(validate(p).find("pid_xy_kp"), std::string::npos);
+  EXPECT_NE(validate(p).find("kp_xy"), std::string::npos);
   p = Params();
   p.max_accel = NAN;
   EXPECT_NE(validate(p).find("max_accel"), std::string::npos);

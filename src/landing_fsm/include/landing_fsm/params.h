@@ -3,6 +3,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "landing_fsm/types.h"
 
 namespace landing_fsm {
 
@@ -92,7 +95,7 @@ struct Params {
   double landed_speed = 0.05;         // m/s, |vz| below this while descending = on the pad
   double landed_time_s = 0.3;         // s the vehicle must stay still to count as landed
   double disarm_timeout_s = 3.0;      // s after the first disarm request before HOLD
-  unsigned max_retries = 3;           // fallbacks to UWB_GUIDANCE before HOLD
+  int max_retries = 3;                // fallbacks to UWB_GUIDANCE before HOLD
 
   // HOLD.
   double hold_climb_rate = 0.0;  // m/s climb in HOLD (0 = height hold)
@@ -105,9 +108,48 @@ struct Params {
   double max_accel = 3.0;             // m/s^2, slew limit of the command vector
 };
 
-// Empty when valid, else a message naming the first bad field.
+// The physically meaningful range of one parameter, in the unit of its key. Every
+// numeric parameter (incl. the ROS layer's ~rate_hz) has one; validate() enforces
+// them at start-up and at every dynamic_reconfigure request, and the cfg and
+// config/landing_fsm.yaml quote them (a test compares the three).
+struct ParamRange {
+  const char* key;   // the ~private parameter name
+  double min, max;   // inclusive
+  const char* unit;  // e.g. "m/s", "(m/s)/m"; "" for a plain number
+  const char* why;   // where the bounds come from
+};
+
+// Every range, in the order of config/landing_fsm.yaml.
+const std::vector<ParamRange>& paramRanges();
+// nullptr for a key without a range (strings, bools).
+const ParamRange* findParamRange(const std::string& key);
+// "[min, max] unit", as the cfg descriptions and the yaml comments write it.
+std::string rangeText(const ParamRange& range);
+// Empty when `value` lies in the range of `key`, else the message validate() gives:
+// key, value, range, unit and why. A key without a range is a programming error.
+std::string checkRange(const std::string& key, double value);
+
+// The value of a ranged Params field by its key (false: no such field in Params,
+// e.g. rate_hz). For generic checks and tests; the state machine reads the fields.
+bool getParam(const Params& params, const std::string& key, double* value);
+bool setParam(Params* params, const std::string& key, double value);
+// Keys whose values differ between `a` and `b` (ranged numeric fields only).
+std::vector<std::string> changedParams(const Params& a, const Params& b);
+
+// Empty when valid, else a message naming the first bad key (its value, range and
+// unit), or the first violated relation between two keys.
 std::string validate(const Params& params);
 
 ControllerType parseControllerType(const std::string& name, bool* ok);
+
+// When dynamic_reconfigure may change the parameters in force (~reconfigure_lock):
+// kNone always; kDescent not in DESCENDING / TOUCHDOWN (the last metres, where a
+// changed gain or limit acts before anyone can react); kFlight not while the stack
+// may be flying the vehicle: every active state and HOLD (HOLD may be hovering in
+// OFFBOARD on our setpoints). IDLE and DONE are always open.
+enum class ReconfigureLock { kNone, kDescent, kFlight };
+ReconfigureLock parseReconfigureLock(const std::string& name, bool* ok);
+const char* reconfigureLockName(ReconfigureLock lock);
+bool reconfigureAllowed(ReconfigureLock lock, State state);
 
 }  // namespace landing_fsm

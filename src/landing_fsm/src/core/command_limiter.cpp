@@ -18,6 +18,10 @@ Eigen::Vector3d CommandLimiter::saturate(const Eigen::Vector3d& desired) const {
 
 Eigen::Vector3d CommandLimiter::limit(const Eigen::Vector3d& desired, double dt) {
   const Eigen::Vector3d target = saturate(desired);
+  // Limits lowered live (dynamic_reconfigure) act at once: the previous command is
+  // brought inside them first, the only step that may exceed the slew limit (and
+  // only ever towards zero).
+  last_ = saturate(last_);
   // Both ends lie in the (convex) saturation set, so every point between does too.
   const Eigen::Vector3d step = target - last_;
   const double max_step = params_.max_accel * std::max(dt, 0.0);

@@ -86,8 +86,17 @@ void LandingStateMachine::setParams(const Params& params) {
 }
 
 bool LandingStateMachine::start(double now, std::string* why) {
+  // A second start while landing changes nothing (no reset of the retries or of the
+  // handshake): refused, the landing in progress goes on.
   if (isActive(state_)) {
     if (why) *why = std::string("already landing (") + stateName(state_) + ")";
+    return false;
+  }
+  // DONE: landed and disarmed on the pad. A stray start must not re-arm and lift a
+  // vehicle that may already be in someone's hands; a new landing needs a new
+  // landing_fsm (restart the nodelet).
+  if (state_ == State::kDone) {
+    if (why) *why = "landed and disarmed (DONE): restart landing_fsm for a new landing";
     return false;
   }
   retries_ = 0;
@@ -131,7 +140,7 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
 
 void LandingStateMachine::fallBack(const std::string& reason, double now) {
   ++retries_;
-  if (retries_ > params_.max_retries) {
+  if (static_cast<long>(retries_) > params_.max_retries) {
     transition(State::kHold, "retries_spent after " + reason, now);
   } else {
     transition(State::kUwbGuidance, reason, now);

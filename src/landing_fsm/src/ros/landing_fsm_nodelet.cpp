@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <vector>
 #include <pluginlib/class_list_macros.hpp>
 
 namespace landing_fsm {
@@ -38,10 +40,7 @@ void LandingFsmNodelet::onInit() {
     NODELET_ERROR_STREAM("invalid parameters, the landing cannot be started: " << params_error_);
     // Stream zero setpoints with safe defaults; `start` is refused.
     params_ = Params();
-    options_.rate_hz =
-        std::isfinite(options_.rate_hz) && options_.rate_hz >= 20.0 && options_.rate_hz <= 200.0
-            ? options_.rate_hz
-            : 30.0;
+    if (!checkRange("rate_hz", options_.rate_hz).empty()) options_.rate_hz = NodeOptions().rate_hz;
   }
   machine_.setParams(params_);
   if (params_.pad_static) {
@@ -88,25 +87,53 @@ void LandingFsmNodelet::onInit() {
   NODELET_INFO_STREAM("landing_fsm: streaming setpoints at "
                       << options_.rate_hz << " Hz, "
                       << (params_.controller == ControllerType::kPid ? "pid" : "visp_pbvs")
-                      << " controller" << (options_.auto_start ? ", auto start" : ""));
+                      << " controller" << (options_.auto_start ? ", auto start" : "")
+                      << ", reconfigure_lock " << reconfigureLockName(options_.reconfigure_lock));
 }
 
-void LandingFsmNodelet::reject(const std::string& input, const std::string& why) {
+void LandingFsmNodelet::logLimited(ros::console::levels::Level level, const std::string& kind,
+                                   const std::string& text) {
+  unsigned long suppressed = 0;
+  if (!logs_.allow(kind, ros::Time::now().toSec(), &suppressed)) return;
+  std::string line = "landing_fsm: " + text;
+  if (suppressed > 0) {
+    line += " (" + std::to_string(suppressed) + " more '" + kind + "' not logged)";
+  }
+  switch (level) {
+    case ros::console::levels::Debug:
+      NODELET_DEBUG_STREAM(line);
+      break;
+    case ros::console::levels::Info:
+      NODELET_INFO_STREAM(line);
+      break;
+    case ros::console::levels::Warn:
+      NODELET_WARN_STREAM(line);
+      break;
+    default:
+      NODELET_ERROR_STREAM(line);
+      break;
+  }
+}
+
+void LandingFsmNodelet::reject(const std::string& input, const std::string& kind,
+                               const std::string& why) {
   ++rejected_[input];
-  NODELET_WARN_STREAM_THROTTLE(2.0, "landing_fsm: ignoring " << input << ": " << why);
+  logLimited(ros::console::levels::Warn, "rejected " + input + " (" + kind + ")",
+             "ignoring " + input + ": " + why);
 }
 
 bool LandingFsmNodelet::acceptStamp(const std::string& input, const ros::Time& stamp,
                                     double previous, bool received, double* seconds) {
   const ros::Time now = ros::Time::now();
   if (stamp.isZero()) {
-    NODELET_WARN_STREAM_THROTTLE(5.0, "landing_fsm: " << input << " has no stamp, using receipt");
+    logLimited(ros::console::levels::Warn, "no stamp " + input,
+               input + " has no stamp, using the receipt time");
     *seconds = now.toSec();
     return true;
   }
   *seconds = std::min(stamp.toSec(), now.toSec());  // a future stamp must not stay fresh
   if (received && *seconds < previous) {
-    reject(input, "out-of-order stamp");
+    reject(input, "stamp", "out-of-order stamp");
     return false;
   }
   return true;
@@ -117,11 +144,12 @@ void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& ms
   TargetInput& t = inputs_.target;
   if (!finite(msg->position) || !finite(msg->velocity) || !std::isfinite(msg->age) ||
       msg->age < 0.0) {
-    reject("tag_servo/target", "non-finite position/velocity or bad age");
+    reject("tag_servo/target", "non-finite", "non-finite position/velocity or bad age");
     return;
   }
   if (!msg->header.frame_id.empty() && msg->header.frame_id != "base_stabilized") {
-    reject("tag_servo/target", "frame " + msg->header.frame_id + " is not base_stabilized");
+    reject("tag_servo/target", "frame",
+           "frame " + msg->header.frame_id + " is not base_stabilized");
     return;
   }
   double stamp = 0.0;
@@ -140,9 +168,11 @@ void LandingFsmNodelet::onVehicleUwb(
     const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   FixInput& fix = inputs_.vehicle_uwb;
-  if (!finite(msg->pose.pose.position)) return reject("uwb/pose", "non-finite position");
+  if (!finite(msg->pose.pose.position)) {
+    return reject("uwb/pose", "non-finite", "non-finite position");
+  }
   if (!msg->header.frame_id.empty() && msg->header.frame_id != "uwb") {
-    return reject("uwb/pose", "frame " + msg->header.frame_id + " is not uwb");
+    return reject("uwb/pose", "frame", "frame " + msg->header.frame_id + " is not uwb");
   }
   double stamp = 0.0;
   if (!acceptStamp("uwb/pose", msg->header.stamp, fix.stamp, fix.received, &stamp)) return;
@@ -155,9 +185,11 @@ void LandingFsmNodelet::onVehicleUwb(
 void LandingFsmNodelet::onPadUwb(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   FixInput& fix = inputs_.pad_uwb;
-  if (!finite(msg->pose.pose.position)) return reject("pad/uwb/pose", "non-finite position");
+  if (!finite(msg->pose.pose.position)) {
+    return reject("pad/uwb/pose", "non-finite", "non-finite position");
+  }
   if (!msg->header.frame_id.empty() && msg->header.frame_id != "uwb") {
-    return reject("pad/uwb/pose", "frame " + msg->header.frame_id + " is not uwb");
+    return reject("pad/uwb/pose", "frame", "frame " + msg->header.frame_id + " is not uwb");
   }
   double stamp = 0.0;
   if (!acceptStamp("pad/uwb/pose", msg->header.stamp, fix.stamp, fix.received, &stamp)) return;
@@ -188,7 +220,8 @@ void LandingFsmNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
   const auto& q = msg->pose.orientation;
   const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
   if (!finite(msg->pose.position) || !std::isfinite(norm) || norm < 1e-6) {
-    return reject("mavros/local_position/pose", "non-finite position or degenerate quaternion");
+    return reject("mavros/local_position/pose", "non-finite",
+                  "non-finite position or degenerate quaternion");
   }
   double stamp = 0.0;
   if (!acceptStamp("mavros/local_position/pose", msg->header.stamp, pose.stamp, pose.received,
@@ -207,7 +240,7 @@ void LandingFsmNodelet::onVelocity(const geometry_msgs::TwistStamped::ConstPtr& 
   std::lock_guard<std::mutex> lock(mutex_);
   VelocityInput& v = inputs_.velocity;
   if (!finite(msg->twist.linear)) {
-    return reject("mavros/local_position/velocity_local", "non-finite velocity");
+    return reject("mavros/local_position/velocity_local", "non-finite", "non-finite velocity");
   }
   double stamp = 0.0;
   if (!acceptStamp("mavros/local_position/velocity_local", msg->header.stamp, v.stamp, v.received,
@@ -277,8 +310,11 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
   status_pub_.publish(status);
 
   if (out.transitioned) {
-    NODELET_INFO_STREAM("landing_fsm: " << stateName(last_output_.state) << " -> "
-                                        << stateName(out.state) << " (" << out.reason << ")");
+    // One kind per transition and reason: a flood of start / abort calls toggles the
+    // state at up to the tick rate, yet the first HOLD of every reason stays visible.
+    const std::string transition = std::string(stateName(last_output_.state)) + " -> " +
+                                   stateName(out.state) + " (" + out.reason + ")";
+    logLimited(ros::console::levels::Info, "transition " + transition, transition);
   }
   if (out.request_offboard) requestOffboard();
   if (out.request_arm) requestArming(true);
@@ -293,11 +329,11 @@ void LandingFsmNodelet::requestOffboard() {
     srv.request.base_mode = 0;
     srv.request.custom_mode = mode;
     if (!set_mode_client_.call(srv)) {
-      NODELET_WARN_STREAM_THROTTLE(2.0, "landing_fsm: mavros/set_mode unavailable");
+      logLimited(ros::console::levels::Warn, "set_mode unavailable", "mavros/set_mode unavailable");
     } else if (!srv.response.mode_sent) {
-      NODELET_WARN_STREAM("landing_fsm: autopilot refused mode " << mode);
+      logLimited(ros::console::levels::Warn, "set_mode refused", "autopilot refused mode " + mode);
     } else {
-      NODELET_INFO_STREAM("landing_fsm: requested mode " << mode);
+      logLimited(ros::console::levels::Info, "set_mode sent", "requested mode " + mode);
     }
   });
 }
@@ -306,14 +342,15 @@ void LandingFsmNodelet::requestArming(bool arm) {
   worker_->post(arm ? "arm" : "disarm", [this, arm] {
     mavros_msgs::CommandBool srv;
     srv.request.value = arm;
-    const char* what = arm ? "arming" : "disarming";
+    const std::string what = arm ? "arming" : "disarming";
     if (!arming_client_.call(srv)) {
-      NODELET_WARN_STREAM_THROTTLE(2.0, "landing_fsm: mavros/cmd/arming unavailable");
+      logLimited(ros::console::levels::Warn, "arming unavailable", "mavros/cmd/arming unavailable");
     } else if (!srv.response.success) {
-      NODELET_WARN_STREAM("landing_fsm: autopilot refused " << what << " (result "
-                                                            << int(srv.response.result) << ")");
+      logLimited(ros::console::levels::Warn, what + " refused",
+                 "autopilot refused " + what + " (result " +
+                     std::to_string(int(srv.response.result)) + ")");
     } else {
-      NODELET_INFO_STREAM("landing_fsm: " << what << " accepted");
+      logLimited(ros::console::levels::Info, what + " accepted", what + " accepted");
     }
   });
 }
@@ -321,42 +358,74 @@ void LandingFsmNodelet::requestArming(bool arm) {
 bool LandingFsmNodelet::onStart(std_srvs::Trigger::Request& /*req*/,
                                 std_srvs::Trigger::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const ros::Time now = ros::Time::now();
   if (!params_error_.empty()) {
     res.success = false;
     res.message = "invalid parameters: " + params_error_;
-    return true;
-  }
-  const ros::Time now = ros::Time::now();
-  if (now.isZero()) {
+  } else if (now.isZero()) {
     res.success = false;
     res.message = "no clock yet";
-    return true;
+  } else {
+    res.success = machine_.start(now.toSec(), &res.message);
+    if (res.success) auto_start_pending_ = false;
   }
-  auto_start_pending_ = false;
-  res.success = machine_.start(now.toSec(), &res.message);
-  NODELET_INFO_STREAM("landing_fsm: start: " << res.message);
+  if (res.success) {
+    logLimited(ros::console::levels::Info, "start accepted", "start: " + res.message);
+  } else {
+    logLimited(ros::console::levels::Warn, "start refused", "start refused: " + res.message);
+  }
   return true;
 }
 
 bool LandingFsmNodelet::onAbort(std_srvs::Trigger::Request& /*req*/,
                                 std_srvs::Trigger::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto_start_pending_ = false;
+  auto_start_pending_ = false;  // an abort also cancels a pending auto start
   res.success = machine_.abort(ros::Time::now().toSec(), &res.message);
-  NODELET_WARN_STREAM("landing_fsm: abort: " << res.message);
+  if (res.success) {
+    logLimited(ros::console::levels::Warn, "abort accepted", "abort: " + res.message);
+  } else {
+    logLimited(ros::console::levels::Info, "abort refused", "abort refused: " + res.message);
+  }
   return true;
 }
 
 void LandingFsmNodelet::onReconfigure(LandingFsmConfig& config, uint32_t /*level*/) {
+  // The server does not clamp (the cfg sets no min/max), so `config` holds the raw
+  // request: validate() is the only judge. On refusal `config` is set back to the
+  // values in force, which the server then publishes and returns to the caller.
   std::lock_guard<std::mutex> lock(mutex_);
   Params candidate = params_;
   applyConfig(config, &candidate);
-  const std::string error = validate(candidate);
-  if (!error.empty()) {
-    NODELET_ERROR_STREAM("landing_fsm: reconfigure rejected: " << error);
+  const std::vector<std::string> changed = changedParams(params_, candidate);
+  if (changed.empty()) return;  // e.g. the server's initial call: nothing to judge
+  std::string request;
+  for (const std::string& key : changed) {
+    double from = 0.0, to = 0.0;
+    getParam(params_, key, &from);
+    getParam(candidate, key, &to);
+    std::ostringstream s;
+    s << (request.empty() ? "" : ", ") << key << " " << from << " -> " << to;
+    request += s.str();
+  }
+  const State state = machine_.state();
+  if (!reconfigureAllowed(options_.reconfigure_lock, state)) {
+    logLimited(ros::console::levels::Error, "reconfigure locked",
+               std::string("reconfigure refused in ") + stateName(state) + " (~reconfigure_lock " +
+                   reconfigureLockName(options_.reconfigure_lock) +
+                   "), the values in force are kept; requested: " + request);
     config = toConfig(params_);
     return;
   }
+  const std::string error = validate(candidate);
+  if (!error.empty()) {
+    logLimited(ros::console::levels::Error, "reconfigure rejected",
+               "reconfigure rejected, the values in force are kept: " + error);
+    config = toConfig(params_);
+    return;
+  }
+  logLimited(ros::console::levels::Info, "reconfigure accepted",
+             std::string("reconfigure accepted in ") + stateName(state) + ": " + request);
   params_ = candidate;
   machine_.setParams(params_);
 }
@@ -396,6 +465,15 @@ void LandingFsmNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
     if (a.required && (!a.received || value > a.timeout)) stale += std::string(" ") + a.name;
   }
   for (const auto& r : rejected_) status.add(r.first + " rejected", r.second);
+  // Service calls, reconfigure requests, transitions, requests and rejections by
+  // kind: how many, and how many of them the log limiter kept out of the log.
+  for (const auto& c : logs_.counts()) {
+    status.add("events: " + c.first,
+               std::to_string(c.second.total) + " (" + std::to_string(c.second.suppressed) +
+                   " not logged)");
+  }
+  status.add("log lines suppressed", logs_.totalSuppressed());
+  status.add("reconfigure_lock", reconfigureLockName(options_.reconfigure_lock));
   status.add("state", stateName(last_output_.state));
   status.add("reason", last_output_.reason);
   status.add("retries", last_output_.retries);

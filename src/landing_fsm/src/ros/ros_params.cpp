@@ -32,6 +32,13 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
   p->controller = parseControllerType(controller, &known);
   if (!known && error->empty()) *error = "~controller must be pid or visp_pbvs, not " + controller;
 
+  std::string lock = reconfigureLockName(o->reconfigure_lock);
+  ok &= read(pnh, "reconfigure_lock", &lock, error);
+  o->reconfigure_lock = parseReconfigureLock(lock, &known);
+  if (!known && error->empty()) {
+    *error = "~reconfigure_lock must be none, descent or flight, not '" + lock + "'";
+  }
+
   ok &= read(pnh, "arm_on_start", &p->arm_on_start, error);
   ok &= read(pnh, "offboard_mode", &p->offboard_mode, error);
   ok &= read(pnh, "stream_before_request_s", &p->stream_before_request_s, error);
@@ -60,20 +67,24 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
     if (!pnh.hasParam(param->name)) continue;
     XmlRpc::XmlRpcValue value;
     pnh.getParam(param->name, value);
-    const bool numeric = value.getType() == XmlRpc::XmlRpcValue::TypeDouble ||
-                         value.getType() == XmlRpc::XmlRpcValue::TypeInt;
+    // An int_t read as a double would silently keep the default (getParam fails).
+    const bool is_int = param->type == "int";
+    const bool numeric = value.getType() == XmlRpc::XmlRpcValue::TypeInt ||
+                         (!is_int && value.getType() == XmlRpc::XmlRpcValue::TypeDouble);
     if (!numeric) {
       ok = false;
-      if (error->empty()) *error = "parameter ~" + param->name + " must be a number";
+      if (error->empty()) {
+        *error = "parameter ~" + param->name + (is_int ? " must be an integer" : " must be a number");
+      }
     }
   }
+  // No clamping: the raw values reach validate() below.
   config.__fromServer__(pnh);
   applyConfig(config, p);
 
-  if (ok && !(std::isfinite(o->rate_hz) && o->rate_hz >= 20.0 && o->rate_hz <= 200.0)) {
-    std::ostringstream s;
-    s << "~rate_hz = " << o->rate_hz << " must be in [20, 200] (mavros needs >= 20 Hz)";
-    *error = s.str();
+  if (error->empty()) {
+    const std::string rate = checkRange("rate_hz", o->rate_hz);
+    if (!rate.empty()) *error = rate;
   }
   p->pad_static = !o->pad_static_position.empty();
   if (error->empty() && p->pad_static && o->pad_static_position.size() != 3) {
@@ -119,7 +130,7 @@ void applyConfig(const LandingFsmConfig& c, Params* p) {
   p->disarm_max_error = c.disarm_max_error;
   p->disarm_max_rel_speed = c.disarm_max_rel_speed;
   p->touchdown_max_error = c.touchdown_max_error;
-  p->max_retries = static_cast<unsigned>(std::max(0, c.max_retries));
+  p->max_retries = c.max_retries;  // validate() rejects a negative count
   p->max_horizontal_speed = c.max_horizontal_speed;
   p->max_up_speed = c.max_up_speed;
   p->max_down_speed = c.max_down_speed;
@@ -169,7 +180,7 @@ LandingFsmConfig toConfig(const Params& p) {
   c.disarm_max_error = p.disarm_max_error;
   c.disarm_max_rel_speed = p.disarm_max_rel_speed;
   c.touchdown_max_error = p.touchdown_max_error;
-  c.max_retries = static_cast<int>(p.max_retries);
+  c.max_retries = p.max_retries;
   c.max_horizontal_speed = p.max_horizontal_speed;
   c.max_up_speed = p.max_up_speed;
   c.max_down_speed = p.max_down_speed;

@@ -21,6 +21,7 @@
 #include <string>
 
 #include "landing_fsm/LandingFsmConfig.h"
+#include "landing_fsm/log_limiter.h"
 #include "landing_fsm/ros/ros_params.h"
 #include "landing_fsm/ros/service_worker.h"
 #include "landing_fsm/state_machine.h"
@@ -55,7 +56,15 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   // of the same input -> rejected (false). Counts and warns (throttled) on rejection.
   bool acceptStamp(const std::string& input, const ros::Time& stamp, double previous, bool received,
                    double* seconds);
-  void reject(const std::string& input, const std::string& why);
+  // Counts a dropped message of `input`; `kind` groups the reasons for the log
+  // limiter ("frame", "non-finite", ...), `why` is the text.
+  void reject(const std::string& input, const std::string& kind, const std::string& why);
+  // Everything logged per message, per service call or per request goes through
+  // here: the first message of each `kind` is logged, then at most one every
+  // kLogPeriodS (ROS time), with the count of those held back; all are counted in
+  // the diagnostics. Thread-safe (the service worker logs too).
+  void logLimited(ros::console::levels::Level level, const std::string& kind,
+                  const std::string& text);
 
   std::mutex mutex_;
   Params params_;
@@ -67,6 +76,9 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   bool auto_start_pending_ = false;
   ros::Time last_target_receipt_, last_uwb_receipt_;
   std::map<std::string, unsigned> rejected_;
+  // s (ROS time) between two log lines of one kind.
+  static constexpr double kLogPeriodS = 2.0;
+  LogLimiter logs_{kLogPeriodS};
 
   ros::Publisher cmd_pub_, status_pub_;
   ros::Subscriber target_sub_, uwb_sub_, pad_uwb_sub_, state_sub_, pose_sub_, velocity_sub_,

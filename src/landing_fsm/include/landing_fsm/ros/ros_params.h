@@ -19,10 +19,14 @@ struct NodeOptions {
   bool control_on_target = true;            // also run a control update on every new target
   std::vector<double> pad_static_position;  // [x, y, z] m in uwb; empty = pad/uwb/pose
   std::string frame_id = "map";             // frame of the cmd_vel setpoint
+  // States in which dynamic_reconfigure changes are refused (none | descent | flight).
+  // Not itself reconfigurable: a lock that a reconfigure could lift would be none.
+  ReconfigureLock reconfigure_lock = ReconfigureLock::kDescent;
 };
 
 // Fills `params` and `options` (defaults from the structs); false with `error` set
-// when a value is missing the right type or fails validation.
+// (naming the ~key) when a value has the wrong type, is unknown (controller,
+// reconfigure_lock) or fails validation (range, relations: validate()).
 bool loadParams(const ros::NodeHandle& pnh, Params* params, NodeOptions* options,
                 std::string* error);
 
