@@ -222,11 +222,11 @@ TEST(ReconfigureLock, ParsesItsThreeValuesOnly) {
 }
 
 TEST(ReconfigureLock, RefusesInTheLockedStatesOnly) {
-  const State all[] = {State::kIdle,       State::kUwbGuidance, State::kTracking, State::kDescending,
-                       State::kTouchdown,  State::kDone,        State::kHold};
+  const State all[] = {State::kIdle,      State::kUwbGuidance, State::kTracking, State::kDescending,
+                       State::kTouchdown, State::kDone,        State::kHold};
   const std::set<State> descent_locked = {State::kDescending, State::kTouchdown};
-  const std::set<State> flight_locked = {State::kUwbGuidance, State::kTracking,
-                                         State::kDescending,  State::kTouchdown, State::kHold};
+  const std::set<State> flight_locked = {State::kUwbGuidance, State::kTracking, State::kDescending,
+                                         State::kTouchdown, State::kHold};
   for (State s : all) {
     EXPECT_TRUE(reconfigureAllowed(ReconfigureLock::kNone, s)) << stateName(s);
     EXPECT_EQ(reconfigureAllowed(ReconfigureLock::kDescent, s), !descent_locked.count(s))

@@ -44,9 +44,9 @@
 
 namespace {
 
-constexpr double kStep = 0.005;         // s of simulated time per physics step
-constexpr double kTick = 1.0 / 30.0;    // s, the nodelet's rate_hz (fsm_test.yaml default)
-constexpr double kClockStart = 100.0;   // s, simulated time at the first /clock
+constexpr double kStep = 0.005;        // s of simulated time per physics step
+constexpr double kTick = 1.0 / 30.0;   // s, the nodelet's rate_hz (fsm_test.yaml default)
+constexpr double kClockStart = 100.0;  // s, simulated time at the first /clock
 // Wall-clock bounds. Lockstep: a tick takes < 1 ms of CPU, 2 s covers a starved
 // process on a loaded 2-core machine. Log delivery: the same.
 constexpr double kLockstepTimeoutS = 2.0;
@@ -485,7 +485,8 @@ void expectCommonInvariants(const SimWorld& world) {
   double max_gap = 0.0, gap_at = 0.0;
   for (size_t i = 1; i < world.cmd_stamps.size(); ++i) {
     if (world.cmd_stamps[i] < world.lockstep_since) continue;
-    const double gap = world.cmd_stamps[i] - std::max(world.cmd_stamps[i - 1], world.lockstep_since);
+    const double gap =
+        world.cmd_stamps[i] - std::max(world.cmd_stamps[i - 1], world.lockstep_since);
     if (gap > max_gap) {
       max_gap = gap;
       gap_at = world.cmd_stamps[i - 1];
@@ -497,13 +498,15 @@ void expectCommonInvariants(const SimWorld& world) {
 // Out-of-range requests never reach the state machine, whatever the state.
 void reconfigureRange(SimWorld& world) {
   const size_t logs_before = world.logs.size();
-  dynamic_reconfigure::Config c = world.reconfigure({{"kp_xy", 1e9}, {"max_horizontal_speed", kInf}});
+  dynamic_reconfigure::Config c =
+      world.reconfigure({{"kp_xy", 1e9}, {"max_horizontal_speed", kInf}});
   EXPECT_DOUBLE_EQ(SimWorld::value(c, "kp_xy"), 1.2);
   EXPECT_DOUBLE_EQ(SimWorld::value(c, "max_horizontal_speed"), 2.5);
   // The reason, with the key, value, range and unit, is logged as an ERROR.
-  EXPECT_TRUE(world.waitForLog("reconfigure rejected, the values in force are kept: kp_xy = "
-                               "1e+09 (m/s)/m is outside [0, 4.2] (m/s)/m",
-                               kDeliveryTimeoutS, logs_before, rosgraph_msgs::Log::ERROR));
+  EXPECT_TRUE(
+      world.waitForLog("reconfigure rejected, the values in force are kept: kp_xy = "
+                       "1e+09 (m/s)/m is outside [0, 4.2] (m/s)/m",
+                       kDeliveryTimeoutS, logs_before, rosgraph_msgs::Log::ERROR));
   // NaN and a negative count, and the values the old cfg bounds clamped to (10, 20).
   c = world.reconfigure({{"max_accel", std::nan("")}});
   EXPECT_DOUBLE_EQ(SimWorld::value(c, "max_accel"), 3.0);
@@ -532,8 +535,8 @@ void reconfigureRange(SimWorld& world) {
   ASSERT_TRUE(world.runUntilState("DONE", 40.0)) << join(world.sequence());
   world.run(1.0, [&] { return world.contact; });
   const auto seq = world.sequence();
-  EXPECT_TRUE(contains(seq, {"IDLE", "UWB_GUIDANCE", "TRACKING", "DESCENDING", "TOUCHDOWN",
-                             "DONE"}))
+  EXPECT_TRUE(
+      contains(seq, {"IDLE", "UWB_GUIDANCE", "TRACKING", "DESCENDING", "TOUCHDOWN", "DONE"}))
       << join(seq);
   EXPECT_FALSE(contains(seq, {"HOLD"})) << join(seq);
   EXPECT_TRUE(world.contact);
@@ -556,10 +559,11 @@ void reconfigureLock(SimWorld& world) {
   c = world.reconfigure({{"kp_xy", 0.8}, {"max_horizontal_speed", 0.5}});
   EXPECT_DOUBLE_EQ(SimWorld::value(c, "kp_xy"), 1.0);
   EXPECT_DOUBLE_EQ(SimWorld::value(c, "max_horizontal_speed"), 2.5);
-  EXPECT_TRUE(world.waitForLog("reconfigure refused in DESCENDING (~reconfigure_lock descent), "
-                               "the values in force are kept; requested: kp_xy 1 -> 0.8, "
-                               "max_horizontal_speed 2.5 -> 0.5",
-                               kDeliveryTimeoutS, logs_before, rosgraph_msgs::Log::ERROR));
+  EXPECT_TRUE(
+      world.waitForLog("reconfigure refused in DESCENDING (~reconfigure_lock descent), "
+                       "the values in force are kept; requested: kp_xy 1 -> 0.8, "
+                       "max_horizontal_speed 2.5 -> 0.5",
+                       kDeliveryTimeoutS, logs_before, rosgraph_msgs::Log::ERROR));
 
   ASSERT_TRUE(world.runUntilState("TOUCHDOWN", 20.0)) << join(world.sequence());
   c = world.reconfigure({{"touchdown_rate", 1.0}});

@@ -103,7 +103,8 @@ const std::vector<ParamRange> kRanges = {
     {"descent_exit_factor", 1.0, 5.0, "", "a hysteresis factor"},
     {"descent_exit_s", 0.0, 5.0, "s", "a few camera frames of a jumping estimate"},
     // Touchdown.
-    {"touch_height", 0.05, 2.0, "m", "the blind final metres: the tag leaves the view below ~0.25 m"},
+    {"touch_height", 0.05, 2.0, "m",
+     "the blind final metres: the tag leaves the view below ~0.25 m"},
     {"touchdown_rate", 0.05, 1.5, "m/s",
      "contact at 1.5 m/s equals an 11 cm free drop (PX4 MPC_LAND_SPEED 0.7)"},
     {"disarm_height", 0.0, 1.0, "m", "just above the height read standing on the pad"},
@@ -121,7 +122,8 @@ const std::vector<ParamRange> kRanges = {
     // Command limits.
     {"max_horizontal_speed", 0.05, 15.0, "m/s",
      "a multirotor's horizontal speed limit is ~15 m/s (PX4 MPC_XY_VEL_MAX 12)"},
-    {"max_up_speed", 0.05, 5.0, "m/s", "multirotor climb rates are a few m/s (PX4 MPC_Z_VEL_MAX_UP 3)"},
+    {"max_up_speed", 0.05, 5.0, "m/s",
+     "multirotor climb rates are a few m/s (PX4 MPC_Z_VEL_MAX_UP 3)"},
     {"max_down_speed", 0.05, 3.0, "m/s",
      "vertical descent above ~2-3 m/s enters the vortex ring state (PX4 MPC_Z_VEL_MAX_DN 1.5)"},
     {"max_accel", 0.1, 9.8, "m/s^2",
@@ -135,8 +137,12 @@ struct Field {
   std::function<void(Params&, double)> set;
 };
 
+// A ranged double member of Params by its key.
+// clang-format off
 #define LANDING_FSM_FIELD(key, member) \
-  Field { key, [](const Params& p) { return double(p.member); }, [](Params& p, double v) { p.member = v; } }
+  Field{key, [](const Params& p) { return double(p.member); }, \
+        [](Params& p, double v) { p.member = v; }}
+// clang-format on
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> kFields = {
@@ -310,8 +316,8 @@ std::string validate(const Params& p) {
              p.pid_xy.integral_limit, "not exceed", "output_limit_xy", p.pid_xy.output_limit);
   c.relation(p.pid_z.integral_limit <= p.pid_z.output_limit, "integral_limit_z",
              p.pid_z.integral_limit, "not exceed", "output_limit_z", p.pid_z.output_limit);
-  c.relation(p.pbvs_gain_zero >= p.pbvs_gain_inf, "pbvs_gain_zero", p.pbvs_gain_zero, "be >=",
-             "pbvs_gain_inf", p.pbvs_gain_inf);
+  c.relation(p.pbvs_gain_zero >= p.pbvs_gain_inf, "pbvs_gain_zero", p.pbvs_gain_zero,
+             "be >=", "pbvs_gain_inf", p.pbvs_gain_inf);
   c.relation(p.descent_rate_max >= p.descent_rate_min, "descent_rate_max", p.descent_rate_max,
              "be >=", "descent_rate_min", p.descent_rate_min);
   c.relation(p.touch_height < p.hover_height, "touch_height", p.touch_height, "be below",
@@ -322,8 +328,8 @@ std::string validate(const Params& p) {
              "touch_height", p.touch_height);
   c.relation(p.hold_climb_rate <= p.max_up_speed, "hold_climb_rate", p.hold_climb_rate,
              "not exceed", "max_up_speed", p.max_up_speed);
-  c.relation(p.touchdown_rate <= p.max_down_speed, "touchdown_rate", p.touchdown_rate,
-             "not exceed", "max_down_speed", p.max_down_speed);
+  c.relation(p.touchdown_rate <= p.max_down_speed, "touchdown_rate", p.touchdown_rate, "not exceed",
+             "max_down_speed", p.max_down_speed);
   return c.error();
 }
 

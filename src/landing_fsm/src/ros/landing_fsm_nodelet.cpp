@@ -6,9 +6,9 @@
 
 #include <cmath>
 #include <limits>
+#include <pluginlib/class_list_macros.hpp>
 #include <sstream>
 #include <vector>
-#include <pluginlib/class_list_macros.hpp>
 
 namespace landing_fsm {
 
@@ -468,9 +468,8 @@ void LandingFsmNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   // Service calls, reconfigure requests, transitions, requests and rejections by
   // kind: how many, and how many of them the log limiter kept out of the log.
   for (const auto& c : logs_.counts()) {
-    status.add("events: " + c.first,
-               std::to_string(c.second.total) + " (" + std::to_string(c.second.suppressed) +
-                   " not logged)");
+    status.add("events: " + c.first, std::to_string(c.second.total) + " (" +
+                                         std::to_string(c.second.suppressed) + " not logged)");
   }
   status.add("log lines suppressed", logs_.totalSuppressed());
   status.add("reconfigure_lock", reconfigureLockName(options_.reconfigure_lock));

@@ -74,7 +74,8 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
     if (!numeric) {
       ok = false;
       if (error->empty()) {
-        *error = "parameter ~" + param->name + (is_int ? " must be an integer" : " must be a number");
+        *error =
+            "parameter ~" + param->name + (is_int ? " must be an integer" : " must be a number");
       }
     }
   }
