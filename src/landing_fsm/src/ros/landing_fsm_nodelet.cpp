@@ -310,8 +310,9 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
   status_pub_.publish(status);
 
   if (out.transitioned) {
-    // One kind per transition and reason: a flood of start / abort calls toggles the
-    // state at up to the tick rate, yet the first HOLD of every reason stays visible.
+    // One kind per transition and reason: a chattering pair (DESCENDING <-> TRACKING on
+    // a noisy estimate) is bounded, yet the first HOLD of every reason stays visible.
+    // (start / abort are logged by their services; update() reports only its own.)
     const std::string transition = std::string(stateName(last_output_.state)) + " -> " +
                                    stateName(out.state) + " (" + out.reason + ")";
     logLimited(ros::console::levels::Info, "transition " + transition, transition);
