@@ -32,6 +32,12 @@ target_timeout_s: 0.5          # [0.05, 5] s, tag_servo/target older than this =
 target_max_age_s: 1.2          # [0.1, 5] s, detection age (msg.age + msg age) above this = tag lost; includes
                                #   the camera latency and a few missed frames
 max_prediction_s: 0.3          # [0, 2] s, longest forward prediction of a target to now
+vision_uwb_gate: 2.0           # [0, 20] m, a visible target further than this from where the UWB
+                               #   fixes put the pad (pad fix minus vehicle fix, both carried to now)
+                               #   is not used (a spoofed target, another tag); 0 = off. The two
+                               #   fixes' horizontal errors (~0.2 m each at 0.1 m range noise) and
+                               #   their carried-forward age (<= uwb_timeout_s x velocity error)
+                               #   stay well below 1 m; a pad misplaced by 2 m is a different one
 uwb_timeout_s: 1.0             # [0.05, 10] s, uwb/pose and pad/uwb/pose
 stale_grace_s: 2.0             # [0, 10] s, stale UWB (in UWB_GUIDANCE) or local pose/velocity: hover in place
                                #   this long (resume when fresh), then HOLD

@@ -598,6 +598,32 @@ TEST_F(StateMachineTest, TrackingConvertsBaseStabilizedToEnuWithTheYaw) {
   EXPECT_NEAR(out.error_x, 1.0, 1e-9);  // status error stays in base_stabilized
 }
 
+// The spoof the bad-input probe found: a fake tag_servo/target 2 m away while UWB put
+// the pad 9 m away made the vehicle descend onto the ground. The target is gated against
+// UWB: never followed, reported; a consistent one is.
+TEST_F(StateMachineTest, SpoofedTargetFarFromUwbIsNotFollowed) {
+  toUwbGuidance();
+  world.relative = Eigen::Vector2d(9.0, 0.0);  // UWB: the pad 9 m east
+  world.target_visible = true;
+  Output out;
+  for (int k = 0; k < 60; ++k) {
+    world.in.now += kDt;
+    world.refresh();
+    world.in.target.position = Eigen::Vector3d(-2.0, 0.5, -3.0);  // the spoof
+    out = machine.update(world.in);
+    check(out);
+    ASSERT_EQ(out.state, State::kUwbGuidance) << "followed the spoofed target at tick " << k;
+    ASSERT_TRUE(out.target_rejected);
+  }
+  EXPECT_NEAR(out.vision_uwb_distance, std::hypot(11.0, 0.5), 1e-6);
+  EXPECT_GT(out.velocity_enu.x(), 0.5) << "UWB guidance flies to the UWB pad";
+  // The same target within ~vision_uwb_gate of the UWB pad is the pad.
+  world.relative = Eigen::Vector2d(1.0, 0.0);
+  out = step();
+  EXPECT_FALSE(out.target_rejected);
+  EXPECT_EQ(out.state, State::kTracking);
+}
+
 TEST_F(StateMachineTest, TrackingFeedsThePadVelocityForward) {
   toTracking();
   world.relative = {0.0, 0.0};

@@ -39,7 +39,10 @@ struct Params {
   // latency (0.37 s in the paper) and must ride over a missed frame or two at 8 Hz
   double target_max_age_s = 1.2;
   double max_prediction_s = 0.3;  // s, longest forward prediction of a target
-  double uwb_timeout_s = 1.0;     // s, vehicle and pad UWB fixes
+  // m, a visible target further than this (horizontally) from where the UWB fixes put
+  // the pad is not used (0 = no check); see config/landing_fsm.yaml for its derivation
+  double vision_uwb_gate = 2.0;
+  double uwb_timeout_s = 1.0;  // s, vehicle and pad UWB fixes
   // s, after its timeout a stale UWB fix (vehicle or pad, in UWB_GUIDANCE) or local
   // pose / velocity (any active state) first hovers in place (zero horizontal
   // velocity) this long, resuming when fresh; only then HOLD. A node that falls

@@ -55,6 +55,8 @@ class LandingStateMachine {
   struct Freshness {
     bool autopilot = false, pose = false, velocity = false, vehicle_uwb = false, pad = false,
          rangefinder = false, target = false, target_current = false;
+    bool target_rejected = false;      // visible, but inconsistent with UWB (see freshness)
+    double vision_uwb_distance = 0.0;  // m, when both are known
   };
 
   void transition(State next, const std::string& reason, double now);

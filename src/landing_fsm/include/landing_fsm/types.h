@@ -90,6 +90,10 @@ struct Output {
   double height = 0.0;  // m above the pad (NaN when unknown)
   unsigned retries = 0;
   double time_in_state = 0.0;  // s
+  // The target was visible but further than vision_uwb_gate from where UWB puts the pad
+  // (a spoofed target, a wrong tag, a reflection): it was not used.
+  bool target_rejected = false;
+  double vision_uwb_distance = 0.0;  // m, horizontal, NaN when not both known
 };
 
 }  // namespace landing_fsm

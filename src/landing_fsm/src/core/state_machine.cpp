@@ -164,6 +164,31 @@ LandingStateMachine::Freshness LandingStateMachine::freshness(const Inputs& in) 
   f.target = fresh(t.received, t.stamp, now, params_.target_timeout_s) && t.visible &&
              t.detection_age + std::max(0.0, now - t.stamp) <= params_.target_max_age_s;
   f.target_current = f.target && now - t.stamp <= params_.max_prediction_s;
+  // One gate per source: the vision target must agree with UWB, which measures the same
+  // relative position independently (the pad's fix minus the vehicle's, each carried to
+  // now with its velocity). A target far from it is a spoof or the wrong tag, and
+  // following it lands the vehicle beside the pad.
+  if (f.target && f.pose && f.vehicle_uwb && f.pad) {
+    const Eigen::Vector2d pad_velocity =
+        params_.pad_static ? Eigen::Vector2d::Zero() : pad_uwb_velocity_.velocity();
+    const Eigen::Vector2d vehicle_velocity =
+        f.velocity ? Eigen::Vector2d(in.velocity.velocity.head<2>()) : Eigen::Vector2d::Zero();
+    const double pad_age = params_.pad_static ? 0.0 : std::max(0.0, now - in.pad_uwb.stamp);
+    const double vehicle_age = std::max(0.0, now - in.vehicle_uwb.stamp);
+    const Eigen::Vector2d uwb =
+        (in.pad_uwb.position.head<2>() + pad_velocity * pad_age) -
+        (in.vehicle_uwb.position.head<2>() + vehicle_velocity * vehicle_age);
+    const double horizon = std::max(0.0, now - t.stamp);
+    const Eigen::Vector2d vision =
+        yawRotation(in.pose.yaw) * (t.position.head<2>() + t.velocity * horizon);
+    f.vision_uwb_distance = (vision - uwb).norm();
+    if (params_.vision_uwb_gate > 0.0 && !(f.vision_uwb_distance <= params_.vision_uwb_gate)) {
+      f.target = f.target_current = false;
+      f.target_rejected = true;
+    }
+  } else {
+    f.vision_uwb_distance = std::numeric_limits<double>::quiet_NaN();
+  }
   return f;
 }
 
@@ -554,6 +579,8 @@ Output LandingStateMachine::update(const Inputs& in) {
   out.retries = retries_;
   out.time_in_state = now - state_since_;
   out.height = height;
+  out.target_rejected = f.target_rejected;
+  out.vision_uwb_distance = f.vision_uwb_distance;
 
   // The error shown is the one the current state acts on.
   Eigen::Vector2d relative;

@@ -5,6 +5,7 @@
 #include <mavros_msgs/SetMode.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <pluginlib/class_list_macros.hpp>
 #include <sstream>
@@ -317,6 +318,15 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
                                    stateName(out.state) + " (" + out.reason + ")";
     logLimited(ros::console::levels::Info, "transition " + transition, transition);
   }
+  if (out.target_rejected) {
+    ++targets_rejected_;
+    char text[160];
+    std::snprintf(text, sizeof(text),
+                  "tag_servo/target %.2f m from where UWB puts the pad (> ~vision_uwb_gate "
+                  "%.2f m): not used",
+                  out.vision_uwb_distance, params_.vision_uwb_gate);
+    logLimited(ros::console::levels::Warn, "target inconsistent with UWB", text);
+  }
   if (out.request_offboard) requestOffboard();
   if (out.request_arm) requestArming(true);
   if (out.request_disarm) requestArming(false);
@@ -473,6 +483,8 @@ void LandingFsmNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
                                          std::to_string(c.second.suppressed) + " not logged)");
   }
   status.add("log lines suppressed", logs_.totalSuppressed());
+  status.add("targets rejected (inconsistent with UWB)", targets_rejected_);
+  status.add("vision - UWB distance (m)", last_output_.vision_uwb_distance);
   status.add("reconfigure_lock", reconfigureLockName(options_.reconfigure_lock));
   status.add("state", stateName(last_output_.state));
   status.add("reason", last_output_.reason);

@@ -79,6 +79,7 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   // s (ROS time) between two log lines of one kind.
   static constexpr double kLogPeriodS = 2.0;
   LogLimiter logs_{kLogPeriodS};
+  unsigned long targets_rejected_ = 0;  // tag_servo/target inconsistent with UWB
 
   ros::Publisher cmd_pub_, status_pub_;
   ros::Subscriber target_sub_, uwb_sub_, pad_uwb_sub_, state_sub_, pose_sub_, velocity_sub_,
