@@ -23,7 +23,8 @@ add_library(${PROJECT_NAME}_core
   src/linear_multilateration.cpp
   src/localizer.cpp
   src/ml_refinement.cpp
-  src/range_check.cpp)
+  src/range_check.cpp
+  src/stamp_guard.cpp)
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
 add_executable(${PROJECT_NAME}_node
@@ -60,9 +61,13 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_uwb_localizer_smoother test/test_smoother.cpp)
   target_link_libraries(test_uwb_localizer_smoother ${PROJECT_NAME}_core)
 
+  catkin_add_gtest(test_uwb_localizer_stamp_guard test/test_stamp_guard.cpp)
+  target_link_libraries(test_uwb_localizer_stamp_guard ${PROJECT_NAME}_core)
+
   add_rostest_gtest(test_uwb_localizer_node test/uwb_localizer_node.test test/test_node.cpp)
   target_include_directories(test_uwb_localizer_node PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_uwb_localizer_node ${catkin_LIBRARIES})
   add_dependencies(test_uwb_localizer_node ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
   add_rostest(test/bad_anchors.test DEPENDENCIES test_uwb_localizer_node)
+  add_rostest(test/sim_clock.test DEPENDENCIES test_uwb_localizer_node)
 endif()

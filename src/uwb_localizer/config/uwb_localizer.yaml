@@ -33,6 +33,13 @@ max_range: 100.0
 # always dropped (out of order).
 max_stamp_age: 1.0
 
+# Messages stamped more than this (s) ahead of ros::Time::now() are dropped (a throttled
+# warning, counted in diagnostics): accepting one would make every later, correct message
+# look out of order. When the last accepted stamp is more than this ahead of now, the clock
+# went back (a bag looped, a simulation restarted): the node resets its timeline, last fix,
+# height prior and smoother and takes the message. Independent of max_stamp_age. > 0.
+max_future_stamp: 0.25
+
 # Outlier / NLOS rejection: chi-square test of the normalised range residuals; on failure
 # the range whose removal leaves the most consistent subset is dropped (leave-one-out
 # consensus), up to max_outliers times while a redundant range remains. If the test still

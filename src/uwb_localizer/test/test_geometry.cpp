@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "synthetic_ranges.h"
 #include "uwb_localizer/anchor_geometry.h"
@@ -208,6 +210,40 @@ TEST(RangeCheck, NamesEachProblem) {
   EXPECT_EQ(checkRange(150.0, 0.1, 100.0), RangeCheck::kTooLong);
   EXPECT_EQ(checkRange(5.0, -0.1, 100.0), RangeCheck::kBadStd);
   EXPECT_EQ(checkRange(5.0, std::nan(""), 100.0), RangeCheck::kBadStd);
+}
+
+// The log flood that was: 10,000 unknown ids in one message became one 457,779-character
+// warning. The summary stays short and says how many there were.
+TEST(RangeCheck, DroppedRangesSummaryIsBoundedWhateverTheInput) {
+  DroppedRanges dropped;
+  EXPECT_TRUE(dropped.empty());
+  EXPECT_EQ(dropped.summary(), "");
+  for (int i = 0; i < 10000; ++i) dropped.add("unknown anchor id", "Z" + std::to_string(i), 12.5);
+  dropped.add(toString(RangeCheck::kNotFinite), "A3", std::nan(""));
+  EXPECT_EQ(dropped.count(), 10001u);
+  EXPECT_EQ(dropped.summary(),
+            "10000 unknown anchor id ('Z0' 12.5 m, 'Z1' 12.5 m, 'Z2' 12.5 m, +9997 more); "
+            "1 range not finite ('A3' nan m)");
+  // Ids of any length or content: cut, non-printable bytes replaced.
+  dropped.clear();
+  EXPECT_TRUE(dropped.empty());
+  const std::string huge(100000, 'x');
+  dropped.add("duplicate anchor id", huge, 1.0);
+  dropped.add("duplicate anchor id", huge, 1.0);  // the same id is listed once
+  dropped.add("unknown anchor id", std::string("a\nb\0c\x7f", 6), 2.0);
+  EXPECT_EQ(dropped.summary(),
+            "2 duplicate anchor id ('xxxxxxxxxxxxxxxx...' 1 m, +1 more); "
+            "1 unknown anchor id ('a?b?c?' 2 m)");
+  // Any number of reasons and ids: never longer than the cap.
+  dropped.clear();
+  std::vector<std::string> reasons;
+  for (int i = 0; i < 50; ++i) reasons.push_back(std::string(200, 'r') + std::to_string(i));
+  for (int i = 0; i < 5000; ++i) {
+    dropped.add(reasons[i % reasons.size()].c_str(), huge + std::to_string(i), -1e300);
+  }
+  EXPECT_EQ(dropped.count(), 5000u);
+  EXPECT_LE(dropped.summary().size(), DroppedRanges::kMaxSummaryLength);
+  EXPECT_GT(dropped.summary().size(), 100u);
 }
 
 }  // namespace

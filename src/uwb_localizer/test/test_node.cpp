@@ -1,16 +1,22 @@
 // rostests of uwb_localizer_node, run inside a namespace (see the .test files):
 // Node.*      a synthetic range stream in, one fix per good message out, nothing for bad input.
 // BadConfig.* nodes with malformed parameters exit instead of running.
+// SimClock.*  simulated time published by this test (sim_clock.test): future stamps, the
+//             clock going back, a flood of unknown anchor ids and the size of the logs.
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <gtest/gtest.h>
 #include <landing_msgs/UwbRangeArray.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/Range.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -282,6 +288,241 @@ TEST(NodeSmooth, SmoothingBlendsAJumpWithThePrediction) {
   EXPECT_LT(poses[1].pose.pose.position.x, jumped.x() - 0.01);
 }
 
+// --- SimClock: see sim_clock.test. This node publishes /clock, so every stamp relative to
+// the uwb_localizer's ros::Time::now() is exact whatever the load; the waits below are wall
+// time and only bound how long a message may take to travel.
+
+class SimClock : public ::testing::Test {
+ protected:
+  using Values = std::map<std::string, std::string>;
+
+  void SetUp() override {
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    pose_sub_ = nh_.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
+        "uwb/pose", 100, [this](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) {
+          pose_stamps_.push_back(m->header.stamp);
+        });
+    ranges_pub_ = nh_.advertise<landing_msgs::UwbRangeArray>("uwb/ranges", 100);
+    diag_sub_ = nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
+        "/diagnostics", 100, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+          for (const auto& status : m->status) {
+            if (status.name != "sim/uwb_localizer: UWB fix") continue;
+            diag_stamp_ = m->header.stamp;
+            diag_.clear();
+            for (const auto& kv : status.values) diag_[kv.key] = kv.value;
+          }
+        });
+    rosout_sub_ = nh_.subscribe<rosgraph_msgs::Log>("/rosout", 1000,
+                                                    [this](const rosgraph_msgs::Log::ConstPtr& m) {
+                                                      if (m->name == "/sim/uwb_localizer")
+                                                        logs_.push_back(*m);
+                                                    });
+    // 20 s: the node and the master may start slowly on a loaded machine.
+    ASSERT_TRUE(spinUntil(
+        [&] {
+          return ranges_pub_.getNumSubscribers() > 0 && pose_sub_.getNumPublishers() > 0 &&
+                 clock_pub_.getNumSubscribers() > 0 && diag_sub_.getNumPublishers() > 0;
+        },
+        20.0))
+        << "uwb_localizer not connected in ns /sim";
+  }
+
+  void setClock(const ros::Time& t) {
+    rosgraph_msgs::Clock c;
+    c.clock = t;
+    clock_pub_.publish(c);
+    now_ = t;
+  }
+
+  // Advances the clock from `from` in 0.1 s steps until the node's diagnostics are stamped at
+  // or after `from` and at most 0.15 s before the newest clock sent. That proves the node's
+  // clock is within 0.15 s of this test's (so the next message, 0.05 s later, is no more than
+  // 0.2 s ahead of it, less than max_future_stamp) and that every message sent before was
+  // handled; returns their values. At most 80 steps (8 simulated s; the node publishes
+  // diagnostics every simulated second) and 20 s of wall time.
+  Values diagnosticsAfter(const ros::Time& from) {
+    setClock(from);
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+    const auto current = [&] {
+      return diag_stamp_ >= from && diag_stamp_ + ros::Duration(0.15) >= now_;
+    };
+    for (int step = 0; step < 80 && ros::WallTime::now() < deadline; ++step) {
+      if (spinUntil(current, 0.25, 0.01)) return diag_;
+      setClock(now_ + ros::Duration(0.1));
+    }
+    ADD_FAILURE() << "no diagnostics from /sim/uwb_localizer stamped >= " << from;
+    return {};
+  }
+
+  static std::string value(const Values& v, const std::string& key) {
+    const auto it = v.find(key);
+    return it == v.end() ? std::string() : it->second;
+  }
+
+  static unsigned long counter(const Values& v, const std::string& key) {
+    const auto it = v.find(key);
+    return it == v.end() ? 0 : std::stoul(it->second);
+  }
+
+  // Sends a message stamped `stamp` with exact ranges and waits (5 s wall) for its fix.
+  bool sendAndWaitForFix(const landing_msgs::UwbRangeArray& msg) {
+    ranges_pub_.publish(msg);
+    return waitForFix(msg.header.stamp, 5.0);
+  }
+
+  bool waitForFix(const ros::Time& stamp, double timeout_s) {
+    return spinUntil(
+        [&] {
+          return std::find(pose_stamps_.begin(), pose_stamps_.end(), stamp) != pose_stamps_.end();
+        },
+        timeout_s, 0.005);
+  }
+
+  ros::NodeHandle nh_;  // in ns /sim (the test runs there)
+  ros::Publisher clock_pub_, ranges_pub_;
+  ros::Subscriber pose_sub_, diag_sub_, rosout_sub_;
+  std::vector<ros::Time> pose_stamps_;
+  std::vector<rosgraph_msgs::Log> logs_;
+  Values diag_;
+  ros::Time diag_stamp_, now_;
+};
+
+// The reported fault: a message stamped now + 0.9 s every 0.5 s (within max_stamp_age) was
+// taken, and every real message after it was then out of order until the clock caught up.
+// Each test starts at its own time base, later than the previous test's (so the node's
+// diagnostics timer is never ahead of the clock).
+TEST_F(SimClock, FutureStampedMessagesDoNotBlockRealOnes) {
+  const ros::Time base(1000.0);
+  const Values before = diagnosticsAfter(base);
+  ASSERT_FALSE(before.empty());
+  const Eigen::Vector3d tag(1, 2, 4);
+  int future_sent = 0;
+  std::vector<ros::Time> future_stamps;
+  ros::Time t = now_;
+  for (int k = 1; k <= 60; ++k) {  // 3 s of 20 Hz ranging
+    t += ros::Duration(0.05);
+    setClock(t);
+    if (k % 10 == 0) {  // every 0.5 s
+      future_stamps.push_back(t + ros::Duration(0.9));
+      ranges_pub_.publish(epoch(tag, future_stamps.back()));
+      ++future_sent;
+    }
+    // The same connection delivers in order: this fix also proves the future one was handled.
+    ASSERT_TRUE(sendAndWaitForFix(epoch(tag, t))) << "no fix for the real message at " << t;
+  }
+  for (const auto& f : future_stamps) {
+    EXPECT_EQ(std::count(pose_stamps_.begin(), pose_stamps_.end(), f), 0) << "fix at " << f;
+  }
+  const Values after = diagnosticsAfter(t + ros::Duration(0.1));
+  EXPECT_EQ(counter(after, "messages dropped (stamp in the future)") -
+                counter(before, "messages dropped (stamp in the future)"),
+            static_cast<unsigned long>(future_sent));
+  EXPECT_EQ(counter(after, "clock went back (timeline resets)"),
+            counter(before, "clock went back (timeline resets)"));
+}
+
+// The clock goes back by 0.6 s (more than max_future_stamp, less than max_stamp_age): the
+// node resets its timeline at once instead of dropping every message as out of order until
+// the clock has caught up with the last stamp.
+TEST_F(SimClock, ClockJumpBackRecoversAtOnce) {
+  const ros::Time base(2000.0);
+  const Values before = diagnosticsAfter(base);
+  ASSERT_FALSE(before.empty());
+  const Eigen::Vector3d tag(-2, 3, 5);
+  ros::Time t = now_;
+  for (int k = 0; k < 10; ++k) {
+    t += ros::Duration(0.05);
+    setClock(t);
+    ASSERT_TRUE(sendAndWaitForFix(epoch(tag, t)));
+  }
+  t -= ros::Duration(0.6);
+  setClock(t);
+  t += ros::Duration(0.05);
+  // The /clock and ranges topics are separate connections, so the node may see this first
+  // message before the jump: it is resent (same stamp) until fixed. Before the jump it is
+  // out of order for any rule; after it only the reset lets it through.
+  const landing_msgs::UwbRangeArray first = epoch(tag, t);
+  bool fixed = false;
+  for (int attempt = 0; attempt < 20 && !fixed; ++attempt) {
+    ranges_pub_.publish(first);
+    fixed = waitForFix(t, 0.25);
+  }
+  ASSERT_TRUE(fixed) << "no fix after the clock went back to " << t;
+  for (int k = 0; k < 10; ++k) {  // still before the last stamp before the jump
+    t += ros::Duration(0.05);
+    setClock(t);
+    ASSERT_TRUE(sendAndWaitForFix(epoch(tag, t))) << "no fix at " << t;
+  }
+  const Values after = diagnosticsAfter(t + ros::Duration(0.1));
+  EXPECT_EQ(counter(after, "clock went back (timeline resets)") -
+                counter(before, "clock went back (timeline resets)"),
+            1u);
+  EXPECT_EQ(counter(after, "messages dropped (stamp in the future)"),
+            counter(before, "messages dropped (stamp in the future)"));
+}
+
+// 10,000 ranges with unknown anchor ids in each message once gave a 457,779-character warning.
+// Every log line of the node stays short, the warnings are throttled, and the good ranges in
+// the same messages still give fixes.
+TEST_F(SimClock, UnknownIdFloodKeepsLogsShortAndFew) {
+  const ros::Time base(3000.0);
+  ASSERT_FALSE(diagnosticsAfter(base).empty());
+  // Make sure this node receives the uwb_localizer's /rosout: a zero-stamped message draws a
+  // (throttled, 5 simulated s) warning; the clock moves on 6 s between tries.
+  landing_msgs::UwbRangeArray zero = epoch(Eigen::Vector3d(0, 0, 3), ros::Time(0));
+  const auto heard = [&] {
+    return std::any_of(logs_.begin(), logs_.end(), [](const rosgraph_msgs::Log& l) {
+      return l.msg.find("zero stamp") != std::string::npos;
+    });
+  };
+  for (int attempt = 0; attempt < 10 && !heard(); ++attempt) {
+    setClock(now_ + ros::Duration(6.0));
+    ranges_pub_.publish(zero);
+    spinUntil(heard, 1.0, 0.01);
+  }
+  ASSERT_TRUE(heard()) << "no /rosout from /sim/uwb_localizer";
+  const size_t first_log = logs_.size();
+
+  const Eigen::Vector3d tag(4, -1, 3);
+  ros::Time t = now_;
+  for (int k = 0; k < 20; ++k) {  // 2 simulated s
+    t += ros::Duration(0.1);
+    setClock(t);
+    landing_msgs::UwbRangeArray msg = epoch(tag, t);
+    landing_msgs::UwbRange unknown = msg.ranges[0];
+    for (int i = 0; i < 10000; ++i) {
+      unknown.anchor_id = "U" + std::to_string(k) + "_" + std::to_string(i);
+      msg.ranges.push_back(unknown);
+    }
+    ASSERT_TRUE(sendAndWaitForFix(msg)) << "no fix from the 6 good ranges at " << t;
+  }
+  const Values diag = diagnosticsAfter(t + ros::Duration(0.1));
+  const std::string dropped = value(diag, "ranges dropped (bad input)");
+  EXPECT_LT(dropped.size(), 1000u) << dropped.substr(0, 200);
+  EXPECT_NE(dropped.find("10000 unknown anchor id"), std::string::npos) << dropped.substr(0, 200);
+  // The node's log messages travel asynchronously: wait (up to 5 s) for the flood's warning,
+  // then 1 s more for any later one.
+  const auto flood_warnings = [&] {
+    return std::count_if(logs_.begin() + first_log, logs_.end(), [](const rosgraph_msgs::Log& l) {
+      return l.msg.find("unknown anchor id") != std::string::npos;
+    });
+  };
+  spinUntil([&] { return flood_warnings() > 0; }, 5.0, 0.01);
+  spinUntil([] { return false; }, 1.0, 0.05);
+  const long warnings = flood_warnings();
+  EXPECT_GE(warnings, 1);
+  EXPECT_LE(warnings, 1) << "20 messages in 2 simulated s, throttled to one per 5 s";
+  const size_t node_logs = logs_.size() - first_log;
+  EXPECT_LE(node_logs, 3u);
+  for (size_t i = first_log; i < logs_.size(); ++i) {
+    EXPECT_LT(logs_[i].msg.size(), 1000u) << logs_[i].msg.substr(0, 200);
+    if (logs_[i].msg.find("unknown anchor id") != std::string::npos) {
+      EXPECT_NE(logs_[i].msg.find("dropped 10000 of 10006 ranges"), std::string::npos)
+          << logs_[i].msg.substr(0, 200);
+    }
+  }
+}
+
 // --- BadConfig: see bad_anchors.test.
 
 bool nodeRunning(const std::string& name) {
@@ -292,7 +533,8 @@ bool nodeRunning(const std::string& name) {
 
 TEST(BadConfig, MalformedParametersMakeTheNodeExit) {
   const std::vector<std::string> bad = {"missing_anchors", "wrong_shape", "not_a_map",
-                                        "not_numbers",     "collinear",   "bad_method"};
+                                        "not_numbers",     "collinear",   "bad_method",
+                                        "bad_future_stamp"};
   // The control instance (valid anchors) proves the nodes had time to start.
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
   while (!nodeRunning("/bad/control") && ros::WallTime::now() < deadline) {

@@ -9,6 +9,7 @@
 
 #include "uwb_localizer/anchor_geometry.h"
 #include "uwb_localizer/range_check.h"
+#include "uwb_localizer/stamp_guard.h"
 
 namespace uwb_localizer {
 
@@ -80,6 +81,7 @@ bool UwbLocalizerRos::readParameters() {
           "non-empty frame name") &&
       readParam(pnh_, "max_range", &max_range_, kPositive, "> 0 m") &&
       readParam(pnh_, "max_stamp_age", &max_stamp_age_, kNonNegative, ">= 0 s, 0 = off") &&
+      readParam(pnh_, "max_future_stamp", &max_future_stamp_, kPositive, "> 0 s") &&
       readParam(pnh_, "reject_outliers", &options_.reject_outliers, kAnyBool, "bool") &&
       readParam(pnh_, "outlier_threshold_sigma", &options_.outlier_threshold_sigma, kPositive,
                 "> 0 sigma") &&
@@ -183,37 +185,73 @@ void UwbLocalizerRos::publishAnchorMarkers() {
   markers_pub_.publish(array);
 }
 
+void UwbLocalizerRos::resetTimeline() {
+  last_stamp_ = ros::Time();
+  last_fix_position_.reset();
+  height_prior_.reset();
+  smoother_.reset();
+}
+
 bool UwbLocalizerRos::checkStamp(const ros::Time& stamp) {
   const ros::Time now = ros::Time::now();  // zero until a simulated clock has started
-  // The clock went back (a simulation or bag restarted): forget the old timeline instead of
-  // calling every new message out of order.
-  if (!now.isZero() && !last_stamp_.isZero() &&
-      now + ros::Duration(std::max(max_stamp_age_, 1.0)) < last_stamp_) {
-    ROS_WARN("uwb_localizer: time moved back from %f to %f s; resetting", last_stamp_.toSec(),
-             now.toSec());
-    last_stamp_ = ros::Time();
-    last_fix_position_.reset();
-    height_prior_.reset();
-    smoother_.reset();
-  }
+  const double kNone = -std::numeric_limits<double>::infinity();
+  const double newest = last_stamp_.isZero() ? kNone : last_stamp_.toSec();
+  const std::string topic_name = ranges_sub_.getTopic();
+  const char* topic = topic_name.c_str();
   std::ostringstream s;
   if (stamp.isZero()) {
     s << "message with a zero stamp";
-  } else if (!last_stamp_.isZero() && stamp <= last_stamp_) {
-    s << "out-of-order stamp " << stamp << " <= last " << last_stamp_;
-  } else if (max_stamp_age_ > 0.0 && !now.isZero() && (now - stamp).toSec() > max_stamp_age_) {
+    last_problem_ = s.str();
+    ROS_WARN_THROTTLE(kWarnPeriod, "uwb_localizer: dropped %s: %s", topic, last_problem_.c_str());
+    return false;
+  }
+  StampVerdict verdict;
+  if (now.isZero()) {
+    // No clock yet (simulated time not started): only the order can be checked.
+    verdict = stamp.toSec() > newest ? StampVerdict::kAccept : StampVerdict::kOutOfOrder;
+  } else {
+    verdict = uwb_localizer::checkStamp(stamp.toSec(), now.toSec(), newest, max_future_stamp_);
+    if (verdict == StampVerdict::kClockWentBack) {
+      // A simulation or bag restarted: forget the old timeline instead of calling every
+      // new message out of order until the clock catches up with it.
+      ++clock_resets_;
+      ROS_WARN_THROTTLE(kWarnPeriod,
+                        "uwb_localizer: the clock went back (last stamp %.3f s is %.3f s ahead "
+                        "of now %.3f s, > ~max_future_stamp %.3f s); timeline, last fix, "
+                        "height prior and smoother reset",
+                        last_stamp_.toSec(), (last_stamp_ - now).toSec(), now.toSec(),
+                        max_future_stamp_);
+      resetTimeline();
+      verdict = uwb_localizer::checkStamp(stamp.toSec(), now.toSec(), kNone, max_future_stamp_);
+    }
+  }
+  switch (verdict) {
+    case StampVerdict::kFuture:
+      // Accepting it would make every later, correct message look out of order.
+      ++future_stamps_;
+      s << "stamp " << stamp << " is " << (stamp - now).toSec()
+        << " s in the future (> ~max_future_stamp " << max_future_stamp_ << " s)";
+      last_problem_ = s.str();
+      ROS_WARN_THROTTLE(kWarnPeriod, "uwb_localizer: dropped %s: %s (%lu so far)", topic,
+                        last_problem_.c_str(), future_stamps_);
+      return false;
+    case StampVerdict::kOutOfOrder:
+    case StampVerdict::kClockWentBack:  // cannot follow a reset (newest -inf)
+      s << "out-of-order stamp " << stamp << " <= last " << last_stamp_;
+      last_problem_ = s.str();
+      ROS_WARN_THROTTLE(kWarnPeriod, "uwb_localizer: dropped %s: %s", topic, last_problem_.c_str());
+      return false;
+    case StampVerdict::kAccept:
+      break;
+  }
+  if (max_stamp_age_ > 0.0 && !now.isZero() && (now - stamp).toSec() > max_stamp_age_) {
     s << "stale stamp " << stamp << ", " << (now - stamp).toSec() << " s old > max_stamp_age "
       << max_stamp_age_ << " s";
-  } else if (max_stamp_age_ > 0.0 && !now.isZero() && (stamp - now).toSec() > max_stamp_age_) {
-    // Accepting it would make every later, correct message look out of order.
-    s << "stamp " << stamp << " is " << (stamp - now).toSec() << " s in the future";
-  } else {
-    return true;
+    last_problem_ = s.str();
+    ROS_WARN_THROTTLE(kWarnPeriod, "uwb_localizer: dropped %s: %s", topic, last_problem_.c_str());
+    return false;
   }
-  last_problem_ = s.str();
-  ROS_WARN_THROTTLE(kWarnPeriod, "uwb_localizer: dropped %s: %s", ranges_sub_.getTopic().c_str(),
-                    last_problem_.c_str());
-  return false;
+  return true;
 }
 
 SidePrior UwbLocalizerRos::sidePrior(const ros::Time& stamp) const {
@@ -269,9 +307,7 @@ void UwbLocalizerRos::rangesCallback(const landing_msgs::UwbRangeArray::ConstPtr
       reason = toString(check);
     }
     if (reason) {
-      std::ostringstream s;
-      s << "'" << r.anchor_id << "' (" << reason << ", range " << r.range << " m)";
-      last_dropped_ranges_.push_back(s.str());
+      last_dropped_ranges_.add(reason, r.anchor_id, r.range);
       continue;
     }
     RangeMeasurement m;
@@ -282,8 +318,10 @@ void UwbLocalizerRos::rangesCallback(const landing_msgs::UwbRangeArray::ConstPtr
     ids.push_back(r.anchor_id);
   }
   if (!last_dropped_ranges_.empty()) {
-    ROS_WARN_THROTTLE(kWarnPeriod, "uwb_localizer: dropped ranges on %s: %s",
-                      ranges_sub_.getTopic().c_str(), join(last_dropped_ranges_).c_str());
+    // Bounded: counts and a few example ids, whatever the message holds.
+    ROS_WARN_THROTTLE(kWarnPeriod, "uwb_localizer: dropped %zu of %zu ranges on %s: %s",
+                      last_dropped_ranges_.count(), msg->ranges.size(),
+                      ranges_sub_.getTopic().c_str(), last_dropped_ranges_.summary().c_str());
   }
 
   last_fix_ = localizer_->solve(measurements, sidePrior(msg->header.stamp));
@@ -353,7 +391,7 @@ void UwbLocalizerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWra
   status.add("method", toString(options_.method));
   status.add("anchors used", join(last_used_ids_));
   status.add("anchors rejected (outliers)", join(last_rejected_ids_));
-  status.add("ranges dropped (bad input)", join(last_dropped_ranges_));
+  status.add("ranges dropped (bad input)", last_dropped_ranges_.summary());
   status.add("residual RMS (m)", last_fix_.residual_rms);
   status.add("GDOP", last_fix_.dop.pdop);
   status.add("HDOP", last_fix_.dop.hdop);
@@ -363,6 +401,8 @@ void UwbLocalizerRos::produceDiagnostics(diagnostic_updater::DiagnosticStatusWra
   status.add("messages", messages_);
   status.add("fixes published", fixes_);
   status.add("messages dropped (stamp)", dropped_messages_);
+  status.add("messages dropped (stamp in the future)", future_stamps_);
+  status.add("clock went back (timeline resets)", clock_resets_);
   status.add("epochs without fix", failed_fixes_);
 }
 

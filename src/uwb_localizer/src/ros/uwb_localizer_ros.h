@@ -17,6 +17,7 @@
 #include "ros/anchor_parameter.h"
 #include "uwb_localizer/constant_velocity_smoother.h"
 #include "uwb_localizer/localizer.h"
+#include "uwb_localizer/range_check.h"
 
 namespace uwb_localizer {
 
@@ -33,8 +34,12 @@ class UwbLocalizerRos {
   void publishAnchorMarkers();
   void rangesCallback(const landing_msgs::UwbRangeArray::ConstPtr& msg);
   void heightCallback(const sensor_msgs::Range::ConstPtr& msg);
-  // Drops the message (returns false) for a stamp that is zero, stale or not after the last.
+  // Drops the message (returns false) for a stamp that is zero, stale, more than
+  // max_future_stamp ahead of now or not after the last; resets the timeline first when the
+  // clock went back (see uwb_localizer/stamp_guard.h).
   bool checkStamp(const ros::Time& stamp);
+  // Forgets the last stamp, fix, height prior and smoother state (the clock went back).
+  void resetTimeline();
   SidePrior sidePrior(const ros::Time& stamp) const;
   void publishFix(const ros::Time& stamp, const Fix& fix);
   void produceDiagnostics(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -53,6 +58,7 @@ class UwbLocalizerRos {
   std::string frame_id_ = "uwb";
   double max_range_ = 100.0;
   double max_stamp_age_ = 1.0;
+  double max_future_stamp_ = 0.25;
   double last_fix_timeout_ = 1.0;
   double height_prior_timeout_ = 0.5;
   double height_prior_offset_ = 0.0;
@@ -70,9 +76,11 @@ class UwbLocalizerRos {
 
   // Diagnostics of the latest message and totals since start.
   Fix last_fix_;
-  std::vector<std::string> last_used_ids_, last_rejected_ids_, last_dropped_ranges_;
+  std::vector<std::string> last_used_ids_, last_rejected_ids_;
+  DroppedRanges last_dropped_ranges_;
   std::string last_problem_;
   unsigned long messages_ = 0, fixes_ = 0, dropped_messages_ = 0, failed_fixes_ = 0;
+  unsigned long future_stamps_ = 0, clock_resets_ = 0;
 };
 
 }  // namespace uwb_localizer
