@@ -4,7 +4,7 @@ TRIALS   ?= 20
 OUT      ?= out/eval
 SEED     ?= 1
 
-.PHONY: deps build test demo eval bench lint clean
+.PHONY: deps build test demo eval bench lint fuzz clean
 deps:
 	scripts/install-deps
 build: deps
@@ -19,5 +19,8 @@ bench: build
 	scripts/bench
 lint:
 	scripts/lint
+# libFuzzer targets on the ROS-free cores (clang, not catkin); FUZZ_RUNS=N per target.
+fuzz: deps
+	scripts/fuzz
 clean:
 	rm -rf catkin_ws/build catkin_ws/devel

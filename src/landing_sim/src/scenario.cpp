@@ -69,7 +69,10 @@ class MapReader {
 
   void finish() const {
     for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
+      // A list, map or null as a key (`{[1, 2]: 3}`) names nothing: as<std::string>() would
+      // throw a YAML exception instead of a ScenarioError.
+      if (!kv.first.IsScalar()) fail(path_.empty() ? "<root>" : path_, "a key is not a name");
+      const std::string key = kv.first.Scalar();
       if (!used_.count(key)) fail(join(path_, key), "unknown key");
     }
   }

@@ -201,6 +201,47 @@ TEST(TargetFilter, RejectsStaleDuplicateAndInvalidMeasurements) {
   EXPECT_EQ(filter.addMeasurement(measure(3.1, padAt(3.1))), TargetFilter::Result::kFused);
 }
 
+// fuzz_target_filter (make fuzz) found this: a covariance with a positive diagonal but
+// indefinite (|off-diagonal| > diagonal) was fused, and the Joseph update's K R K^T term
+// then gave the state a negative variance. Reproducer: the fuzzer's config and its last two
+// measurements. Such a covariance, or a non-symmetric one, is now refused as invalid.
+TEST(TargetFilter, FuzzRegressionIndefiniteCovarianceIsRefused) {
+  FilterConfig config;
+  config.accel_noise = 8.5820010108635181;
+  config.pad_accel_std = 0.0;
+  config.pad_accel_tau_s = 0.85799604185638456;
+  config.initial_velocity_std = 4.1776274307605012;
+  config.gate_chi2 = 64.518215915464367;
+  config.max_rejections = 1;
+  config.history_s = 7.1222299582173996;
+  config.reset_timeout_s = 9.5905378500066707;
+  ASSERT_EQ(config.invalidReason(), "");
+  TargetFilter filter(config);
+  PositionMeasurement first;
+  first.stamp = 54.542869248505895;
+  first.position = {7.5535634347512435, 2.457106081259461, -13.840694951159286};
+  first.covariance =
+      Eigen::Vector3d(0.99434336758607456, 0.99434336758607456, 353267.38972125098).asDiagonal();
+  EXPECT_EQ(filter.addMeasurement(first), TargetFilter::Result::kStarted);
+  PositionMeasurement indefinite;
+  indefinite.stamp = 54.903849640662763;
+  indefinite.position = Eigen::Vector3d::Constant(12.156862745098039);
+  const double d = 2.5852226070742019, c = 4.7142294599588404;
+  indefinite.covariance << d, c, 0, c, d, -c, 0, -c, d;  // eigenvalues d +- c sqrt(2), d
+  EXPECT_EQ(filter.addMeasurement(indefinite), TargetFilter::Result::kInvalid);
+  FilterState s;
+  ASSERT_TRUE(filter.predict(indefinite.stamp, &s));
+  EXPECT_TRUE(s.P.allFinite());
+  EXPECT_GE(s.P.diagonal().minCoeff(), 0.0);
+  EXPECT_LT((s.x.head<3>() - first.position).norm(), 1e-9);  // the refused one left no trace
+  // Not symmetric: refused too; a valid one is still fused afterwards.
+  PositionMeasurement skew = measure(54.95, first.position);
+  skew.covariance(0, 1) = 1e-4;
+  EXPECT_EQ(filter.addMeasurement(skew), TargetFilter::Result::kInvalid);
+  EXPECT_EQ(filter.addMeasurement(measure(55.0, first.position, 0.5)),
+            TargetFilter::Result::kFused);
+}
+
 TEST(TargetFilter, ResetsCleanlyAfterALongLoss) {
   TargetFilter filter{FilterConfig()};  // reset_timeout_s = 2
   for (int k = 0; k < 16; ++k) filter.addMeasurement(measure(k * 0.125, padAt(k * 0.125)));

@@ -301,6 +301,7 @@ class SimClock : public ::testing::Test {
     pose_sub_ = nh_.subscribe<geometry_msgs::PoseWithCovarianceStamped>(
         "uwb/pose", 100, [this](const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m) {
           pose_stamps_.push_back(m->header.stamp);
+          pose_x_.push_back(m->pose.pose.position.x);
         });
     ranges_pub_ = nh_.advertise<landing_msgs::UwbRangeArray>("uwb/ranges", 100);
     diag_sub_ = nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
@@ -382,6 +383,7 @@ class SimClock : public ::testing::Test {
   ros::Publisher clock_pub_, ranges_pub_;
   ros::Subscriber pose_sub_, diag_sub_, rosout_sub_;
   std::vector<ros::Time> pose_stamps_;
+  std::vector<double> pose_x_;
   std::vector<rosgraph_msgs::Log> logs_;
   Values diag_;
   ros::Time diag_stamp_, now_;
@@ -395,23 +397,25 @@ TEST_F(SimClock, FutureStampedMessagesDoNotBlockRealOnes) {
   const ros::Time base(1000.0);
   const Values before = diagnosticsAfter(base);
   ASSERT_FALSE(before.empty());
-  const Eigen::Vector3d tag(1, 2, 4);
+  // The future-stamped messages put the tag 6 m away from the real ones (their stamps
+  // coincide with later real ones), so that a fix from one shows.
+  const Eigen::Vector3d tag(1, 2, 4), elsewhere(7, 2, 4);
   int future_sent = 0;
-  std::vector<ros::Time> future_stamps;
   ros::Time t = now_;
   for (int k = 1; k <= 60; ++k) {  // 3 s of 20 Hz ranging
     t += ros::Duration(0.05);
     setClock(t);
     if (k % 10 == 0) {  // every 0.5 s
-      future_stamps.push_back(t + ros::Duration(0.9));
-      ranges_pub_.publish(epoch(tag, future_stamps.back()));
+      ranges_pub_.publish(epoch(elsewhere, t + ros::Duration(0.9)));
       ++future_sent;
     }
     // The same connection delivers in order: this fix also proves the future one was handled.
     ASSERT_TRUE(sendAndWaitForFix(epoch(tag, t))) << "no fix for the real message at " << t;
   }
-  for (const auto& f : future_stamps) {
-    EXPECT_EQ(std::count(pose_stamps_.begin(), pose_stamps_.end(), f), 0) << "fix at " << f;
+  EXPECT_EQ(pose_stamps_.size(), 60u);
+  for (size_t i = 0; i < pose_x_.size(); ++i) {
+    EXPECT_NEAR(pose_x_[i], tag.x(), 1e-3)
+        << "a fix from a future-stamped message at " << pose_stamps_[i];
   }
   const Values after = diagnosticsAfter(t + ros::Duration(0.1));
   EXPECT_EQ(counter(after, "messages dropped (stamp in the future)") -

@@ -43,6 +43,9 @@ class PadTracker {
   TrackResult process(double stamp, const vpImage<unsigned char>& image, const CameraModel& cam,
                       const Eigen::Vector3d* up_cam);
 
+  // Forgets the tracking history (the ROI prediction): the next image is searched whole.
+  void reset() { roi_.clear(); }
+
   const PadBoard& board() const { return board_; }
 
  private:

@@ -58,6 +58,7 @@ class TargetFilter {
   // Forgets the vehicle velocity samples (the clock went back).
   void clearVehicleVelocity() { velocity_.clear(); }
 
+  // kInvalid for a non-finite value or a covariance that is not symmetric positive definite.
   Result addMeasurement(const PositionMeasurement& m);
 
   // State predicted to time t (>= the last fused capture); false if no estimate.

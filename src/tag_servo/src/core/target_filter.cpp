@@ -10,9 +10,19 @@ namespace {
 
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 
-bool finiteMeasurement(const PositionMeasurement& m) {
-  return std::isfinite(m.stamp) && m.position.allFinite() && m.covariance.allFinite() &&
-         m.covariance.diagonal().minCoeff() > 0.0;
+// A usable measurement: finite, with a symmetric positive-definite covariance. A positive
+// diagonal is not enough: an indefinite covariance would make the Joseph update's K R K^T
+// term, and so the state's variances, negative.
+bool validMeasurement(const PositionMeasurement& m) {
+  if (!std::isfinite(m.stamp) || !m.position.allFinite() || !m.covariance.allFinite()) {
+    return false;
+  }
+  const double scale = m.covariance.cwiseAbs().maxCoeff();
+  if (!((m.covariance - m.covariance.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * scale)) {
+    return false;
+  }
+  const Eigen::LLT<Eigen::Matrix3d> llt(m.covariance);
+  return llt.info() == Eigen::Success && m.covariance.diagonal().minCoeff() > 0.0;
 }
 
 }  // namespace
@@ -44,7 +54,7 @@ const char* TargetFilter::name(Result r) {
     case Result::kDuplicate:
       return "duplicate capture stamp";
     case Result::kInvalid:
-      return "invalid (non-finite or non-positive covariance)";
+      return "invalid (non-finite, or covariance not symmetric positive definite)";
   }
   return "?";
 }
@@ -174,7 +184,7 @@ bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m
 }
 
 TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) {
-  if (!finiteMeasurement(m)) return Result::kInvalid;
+  if (!validMeasurement(m)) return Result::kInvalid;
   if (!history_.empty() && m.stamp - lastFusedStamp() > config_.reset_timeout_s) {
     reset();  // a long loss: the old velocity says nothing any more
   }
