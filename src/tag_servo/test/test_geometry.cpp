@@ -243,6 +243,61 @@ TEST(Json, PrintsTheContractFormat) {
             "[0.1, 0, 2], \"q\": [0, 0, 0, 1]}, \"residual\": 0.25}");
 }
 
+// fuzz_detector (make fuzz) found this: a tag seen obliquely (a sheared rendering, up tilted
+// 17 deg) whose free pose fits within max_residual_px (1.25 px) while its level pose does not
+// (4.12 px) but stays within the flip plausibility bound (3 x 1.25 + 0.5 px). The level pose
+// replaced the free one and the measurement went out with a residual above
+// max_residual_px. The fuzzer's observation of tag 0 (its second frame) as the detector gave
+// it: the level pose may only replace the free one when it meets max_residual_px too.
+TEST(PadPose, FuzzRegressionLevelPoseMustMeetMaxResidual) {
+  CameraModel cam;
+  cam.width = 200;
+  cam.height = 150;
+  cam.fx = cam.fy = 200.0;
+  cam.cx = 99.5;
+  cam.cy = 74.5;
+  PadBoard board;
+  board.pad_size = 1.0;
+  board.tags = {{0, 0.38, 0.0, 0.0}, {1, 0.08, 0.3, 0.3}, {2, 0.04, -0.3, 0.3}};
+  TagObservation obs;
+  obs.id = 0;
+  obs.size = 0.38;
+  const double corners[4][2] = {{76.812301635742202, 45.604194641113281},
+                                {116.80847930908202, 45.616954803466797},
+                                {102.83672332763672, 5.4854602813720659},
+                                {62.829509735107429, 5.3757119178772017}};
+  const double points[4][2] = {{-0.19, 0.19}, {0.19, 0.19}, {0.19, -0.19}, {-0.19, -0.19}};
+  for (int k = 0; k < 4; ++k) {
+    obs.corners_raw[k] = obs.corners[k] = {corners[k][0], corners[k][1]};
+    obs.points_tag[k] = {points[k][0], points[k][1], 0.0};
+  }
+  const double poses[2][12] = {
+      {0.83534702019308715, 0.30782098280870684, -0.45545757035887724, -0.070502529630376426,
+       -0.13186996237403073, 0.91653819653237867, 0.37758184188417382, -0.40497635635049323,
+       0.53367187379325287, -0.25535069383076958, 0.80621979278739075, 1.633574512260199},
+      {0.8725422843015227, 0.26718351606279334, 0.40900236044576044, -0.083738928996594714,
+       0.11908238848323476, 0.69562597442983476, -0.70846586964487668, -0.38763097015069853,
+       -0.47380306759138718, 0.66687140622676722, 0.57514622549237426, 1.6348974884315914}};
+  const double residuals[2] = {1.2469517365094362, 1.6271531816372087};
+  for (int c = 0; c < 2; ++c) {
+    PoseCandidate pc;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 4; ++j) pc.cMt[i][j] = poses[c][4 * i + j];
+    }
+    pc.residual_px = residuals[c];
+    obs.candidates.push_back(pc);
+  }
+  const Eigen::Vector3d up = Eigen::Vector3d(300, 0, -1000).normalized();
+  const PoseConfig config;
+  const PadPoseEstimator estimator(board, config);
+  PadMeasurement m;
+  std::string why;
+  ASSERT_TRUE(estimator.estimate({obs}, cam, &up, &m, &why)) << why;
+  EXPECT_LE(m.residual_px, config.max_residual_px);
+  EXPECT_NEAR(m.residual_px, residuals[0], 1e-6);  // the free pose, kept
+  EXPECT_TRUE(toEigen(m.cMp).matrix().allFinite());
+}
+
 }  // namespace
 }  // namespace tag_servo
 

@@ -1,6 +1,7 @@
 // The latency-compensating Kalman filter (paper eq. 11-19) on synthetic streams.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -240,6 +241,91 @@ TEST(TargetFilter, FuzzRegressionIndefiniteCovarianceIsRefused) {
   EXPECT_EQ(filter.addMeasurement(skew), TargetFilter::Result::kInvalid);
   EXPECT_EQ(filter.addMeasurement(measure(55.0, first.position, 0.5)),
             TargetFilter::Result::kFused);
+}
+
+// fuzz_target_filter (make fuzz) found this too: with the pad-acceleration state, a 5.6 s gap
+// between detections (within reset_timeout_s) gave the fused state a negative variance. The
+// Singer process noise was the white-jerk closed form, indefinite once dt nears tau; it is
+// now integrated exactly (positive semi-definite for any dt). The fuzzer's sequence:
+TEST(TargetFilter, FuzzRegressionLongGapKeepsVariancesPositive) {
+  FilterConfig config;
+  config.accel_noise = 1.2753465863789346;
+  config.pad_accel_std = 4.5883518325347561;
+  config.pad_accel_tau_s = 2.1386111986473089;
+  config.initial_velocity_std = 9.3326648900728415;
+  config.gate_chi2 = 4.863300620995914;
+  config.max_rejections = 7;
+  config.history_s = 9.9692705149591276;
+  config.reset_timeout_s = 6.8912330452133208;
+  ASSERT_EQ(config.invalidReason(), "");
+  TargetFilter filter(config);
+  const auto at = [](double t, const Eigen::Vector3d& p, const Eigen::Vector3d& variance) {
+    PositionMeasurement m;
+    m.stamp = t;
+    m.position = p;
+    m.covariance = variance.asDiagonal();
+    return m;
+  };
+  EXPECT_EQ(filter.addMeasurement(at(1700173743.2463982,
+                                     {-18.246810631281491, 13.046379606520802, -7.0081148864855898},
+                                     {3.0343079003487223, 3.0343079003487223, 2620479.0816791458})),
+            TargetFilter::Result::kStarted);
+  filter.addVehicleVelocity(1700173743.3120658,
+                            {5.070332736809597, 1.5085392793206402, -0.21150857420138891});
+  EXPECT_EQ(filter.addMeasurement(at(1700173743.4110317,
+                                     {18.716609768937566, -16.530319784649375, 12.850008802728311},
+                                     Eigen::Vector3d::Constant(1.1800037218971071))),
+            TargetFilter::Result::kGated);
+  EXPECT_EQ(filter.addMeasurement(at(1700173743.5666952,
+                                     {-6.9554692798707602, -1.9228592611090853, 12.039484586364445},
+                                     Eigen::Vector3d::Constant(0.041458449040813979))),
+            TargetFilter::Result::kGated);
+  const double t = 1700173749.1896536;
+  EXPECT_EQ(
+      filter.addMeasurement(at(t, {-16.150664412135221, 0.29420056037777087, -5.6469350735964614},
+                               Eigen::Vector3d::Constant(3.1789911503605235))),
+      TargetFilter::Result::kFused);
+  FilterState s;
+  ASSERT_TRUE(filter.predict(t, &s));
+  EXPECT_TRUE(s.P.allFinite());
+  EXPECT_GE(s.P.diagonal().minCoeff(), 0.0);
+  // And the prediction over any horizon up to 10 tau stays a covariance (PSD).
+  for (double dt : {0.05, 0.37, 1.0, 2.0, 5.0, 10.0, 21.0}) {
+    ASSERT_TRUE(filter.predict(t + dt, &s));
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(s.P);
+    EXPECT_GE(eig.eigenvalues().minCoeff(), -1e-9 * eig.eigenvalues().maxCoeff()) << "dt " << dt;
+  }
+}
+
+// The exact Singer noise against its closed form for the acceleration's own variance, and
+// the known small-dt limit (white jerk) of the position/velocity terms.
+TEST(TargetFilter, SingerProcessNoiseMatchesItsLimits) {
+  FilterConfig config;
+  config.accel_noise = 1e-9;  // the Singer part alone
+  config.pad_accel_std = 0.5;
+  config.pad_accel_tau_s = 2.0;
+  TargetFilter filter(config);
+  PositionMeasurement m;
+  m.stamp = 0.0;
+  m.position.setZero();
+  m.covariance = Eigen::Matrix3d::Identity() * 1e-4;
+  ASSERT_EQ(filter.addMeasurement(m), TargetFilter::Result::kStarted);
+  const double s2 = 0.25, tau = 2.0, j = 2.0 * s2 / tau;
+  for (double dt : {0.01, 0.5, 3.0, 30.0}) {
+    FilterState s;
+    ASSERT_TRUE(filter.predict(dt, &s));
+    // P_aa = e^(-2 dt/tau) P_aa(0) + sigma^2 (1 - e^(-2 dt/tau)) = sigma^2 (start at sigma^2).
+    EXPECT_NEAR(s.P(6, 6), s2, 1e-9 * s2) << "dt " << dt;
+  }
+  // dt << tau: the noise added to p is ~ j dt^5 / 20 plus the initial acceleration
+  // variance carried, sigma^2 (tau (dt - tau (1 - e^(-dt/tau))))^2.
+  const double dt = 0.01;
+  FilterState s;
+  ASSERT_TRUE(filter.predict(dt, &s));
+  const double carried = s2 * std::pow(tau * (dt - tau * (1.0 - std::exp(-dt / tau))), 2);
+  const double v0 = FilterConfig().initial_velocity_std;
+  EXPECT_NEAR(s.P(0, 0) - 1e-4 - v0 * v0 * dt * dt - carried, j * std::pow(dt, 5) / 20.0,
+              1e-3 * j * std::pow(dt, 5));
 }
 
 TEST(TargetFilter, ResetsCleanlyAfterALongLoss) {

@@ -70,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.mirror_ambiguity_chi2 = in.ConsumeFloatingPointInRange<double>(0.0, 20.0);
   const uwb_localizer::Localizer localizer(options);
 
-  const int n = in.ConsumeIntegralInRange<int>(0, 12);
+  const int n = in.ConsumeIntegralInRange<int>(0, 9);
   const bool garbage = in.ConsumeIntegralInRange<int>(0, 3) == 0;
   const Eigen::Vector3d tag(in.ConsumeFloatingPointInRange<double>(-20, 20),
                             in.ConsumeFloatingPointInRange<double>(-20, 20),

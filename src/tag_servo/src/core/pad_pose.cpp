@@ -179,8 +179,10 @@ bool PadPoseEstimator::estimate(const std::vector<TagObservation>& observations,
       // corners clearly disagree (the pad really is tilted).
       const vpHomogeneousMatrix level = refineLevelPose(cam, m.cMp, *up_cam, points_pad, pixels);
       const double level_residual = reprojectionRms(cam, level, points_pad, pixels);
+      // The level pose is what goes out, so it must meet max_residual_px as the free one did.
       if (level_residual <=
-          m.residual_px * config_.flip_residual_ratio + config_.flip_residual_px) {
+              m.residual_px * config_.flip_residual_ratio + config_.flip_residual_px &&
+          level_residual <= config_.max_residual_px) {
         m.cMp = level;
         m.residual_px = level_residual;
         for (auto& tp : m.tags) tp.cMt = level * board_.tagToPad(*board_.find(tp.id));

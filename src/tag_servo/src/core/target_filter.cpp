@@ -25,6 +25,34 @@ bool validMeasurement(const PositionMeasurement& m) {
   return llt.info() == Eigen::Success && m.covariance.diagonal().minCoeff() > 0.0;
 }
 
+// Covariance that the Singer acceleration's driving noise (spectral density j: da = -a/tau
+// dt + dw) adds to one axis' [p v a] over dt: j * integral over s in [0, dt] of g(s) g(s)^T,
+// g(s) the response of [p v a] at the end of the step to a unit impulse into a, s before it.
+// Gauss-Legendre quadrature on sub-intervals of at most tau / 2 (at most 64 of them; beyond
+// a few tau the integrand is a low-degree polynomial, integrated exactly): a sum of outer
+// products with positive weights, so positive semi-definite for every dt. The white-jerk
+// closed form used before is accurate only for dt well below tau and indefinite from about
+// dt = tau / 2: after a gap in the detections it made the state's variances negative.
+Eigen::Matrix3d singerNoise(double dt, double tau, double j) {
+  static constexpr double kNode[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                      0.5384693101056831, 0.9061798459386640};
+  static constexpr double kWeight[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                        0.4786286704993665, 0.2369268850561891};
+  Eigen::Matrix3d q = Eigen::Matrix3d::Zero();
+  if (!(dt > 0.0) || !(j > 0.0)) return q;
+  const int intervals = static_cast<int>(std::clamp(std::ceil(2.0 * dt / tau), 1.0, 64.0));
+  const double h = dt / intervals;
+  for (int k = 0; k < intervals; ++k) {
+    for (int i = 0; i < 5; ++i) {
+      const double s = h * (k + 0.5 * (kNode[i] + 1.0));
+      const double e = std::expm1(-s / tau);  // e^(-s/tau) - 1, exact for small s
+      const Eigen::Vector3d g(tau * (s + tau * e), -tau * e, 1.0 + e);
+      q.noalias() += (0.5 * h * kWeight[i] * j) * g * g.transpose();
+    }
+  }
+  return q;
+}
+
 }  // namespace
 
 std::string FilterConfig::invalidReason() const {
@@ -148,18 +176,19 @@ FilterState TargetFilter::propagate(const FilterState& s, double t) const {
   o.x.head<3>() -= ds;
   o.x.segment<3>(3) -= dv;
   // Discrete white-acceleration noise on [p v] (the paper's model), plus the Singer
-  // acceleration's driving noise (spectral density 2 sigma^2 / tau, in the white-jerk
-  // form, accurate for dt well below tau).
+  // acceleration's driving noise (spectral density 2 sigma^2 / tau), exact for any dt.
   const double q = config_.accel_noise * config_.accel_noise;
   const double j = 2.0 * config_.pad_accel_std * config_.pad_accel_std / tau;
   const double dt2 = dt * dt, dt3 = dt2 * dt;
-  Mat9 Q = Mat9::Zero();
-  Q.block<3, 3>(0, 0) = I * (q * dt3 / 3.0 + j * dt3 * dt2 / 20.0);
-  Q.block<3, 3>(0, 3) = Q.block<3, 3>(3, 0) = I * (q * dt2 / 2.0 + j * dt2 * dt2 / 8.0);
-  Q.block<3, 3>(3, 3) = I * (q * dt + j * dt3 / 3.0);
-  Q.block<3, 3>(0, 6) = Q.block<3, 3>(6, 0) = I * j * dt3 / 6.0;
-  Q.block<3, 3>(3, 6) = Q.block<3, 3>(6, 3) = I * j * dt2 / 2.0;
-  Q.block<3, 3>(6, 6) = I * config_.pad_accel_std * config_.pad_accel_std * (1.0 - decay * decay);
+  Eigen::Matrix3d axis = singerNoise(dt, tau, j);  // [p v a] of one axis
+  axis(0, 0) += q * dt3 / 3.0;
+  axis(0, 1) += q * dt2 / 2.0;
+  axis(1, 0) += q * dt2 / 2.0;
+  axis(1, 1) += q * dt;
+  Mat9 Q;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) Q.block<3, 3>(3 * r, 3 * c) = I * axis(r, c);
+  }
   o.P = A * s.P * A.transpose() + Q;
   return o;
 }
