@@ -297,6 +297,52 @@ TEST(TargetFilter, FuzzRegressionLongGapKeepsVariancesPositive) {
   }
 }
 
+// fuzz_target_filter (make fuzz), third find: a vehicle velocity of -1.09e308 m/s (finite, so
+// accepted) made the integrated displacement infinite and the predicted state non-finite.
+// Absurd velocities are ignored now, and absurd positions or covariances refused. The
+// fuzzer's config and the calls that matter:
+TEST(TargetFilter, FuzzRegressionAbsurdInputsLeaveTheStateFinite) {
+  FilterConfig config;
+  config.accel_noise = 1.2753465863789346;
+  config.pad_accel_std = 4.5883518325347561;
+  config.pad_accel_tau_s = 2.1386111986473089;
+  config.initial_velocity_std = 9.3326648900728415;
+  config.gate_chi2 = 4.863300620995914;
+  config.max_rejections = 7;
+  config.history_s = 9.9692705149591276;
+  config.reset_timeout_s = 6.8912330452133208;
+  TargetFilter filter(config);
+  PositionMeasurement m;
+  m.stamp = 1700173753.8659928;
+  m.position = {12.25276294264448, -2.2589724480905886, -15.023996068154975};
+  m.covariance = Eigen::Matrix3d::Identity() * 0.12690131392608153;
+  EXPECT_EQ(filter.addMeasurement(m), TargetFilter::Result::kStarted);
+  filter.addVehicleVelocity(1700173753.8813946, {-9.1482737183405014, 5.0807981998681928, 0.0});
+  m.stamp = 1700173756.8559165;
+  m.position = {17.811936601740172, 10.234034103613464, -9.1194718939377761};
+  m.covariance = Eigen::Matrix3d::Identity() * 1.2506632632732519;
+  EXPECT_EQ(filter.addMeasurement(m), TargetFilter::Result::kFused);
+  const double t = 1700173756.916697;
+  filter.addVehicleVelocity(t, {-5.7777392130241552, -1.089807088966652e+308, 0.15102013333119668});
+  EXPECT_LT(filter.newestVehicleVelocity(), t);  // ignored
+  FilterState s;
+  ASSERT_TRUE(filter.predict(t, &s));
+  EXPECT_TRUE(s.x.allFinite());
+  EXPECT_TRUE(s.P.allFinite());
+  // Absurd but finite measurements are refused, not fused into inf or NaN.
+  PositionMeasurement far = m;
+  far.stamp = t + 0.01;
+  far.position.x() = 1e300;
+  EXPECT_EQ(filter.addMeasurement(far), TargetFilter::Result::kInvalid);
+  PositionMeasurement loose = m;
+  loose.stamp = t + 0.02;
+  loose.covariance = Eigen::Matrix3d::Identity() * 1e300;
+  EXPECT_EQ(filter.addMeasurement(loose), TargetFilter::Result::kInvalid);
+  ASSERT_TRUE(filter.predict(t + 0.1, &s));
+  EXPECT_TRUE(s.x.allFinite());
+  EXPECT_TRUE(s.P.allFinite());
+}
+
 // The exact Singer noise against its closed form for the acceleration's own variance, and
 // the known small-dt limit (white jerk) of the position/velocity terms.
 TEST(TargetFilter, SingerProcessNoiseMatchesItsLimits) {

@@ -50,15 +50,16 @@ class TargetFilter {
   explicit TargetFilter(const FilterConfig& config);
 
   // Vehicle velocity (level frame = ENU, m/s) at `stamp`; samples must be added in
-  // time order (older ones are ignored). Between samples it is linear, beyond the last
-  // one it is held.
+  // time order (older ones are ignored, and so are non-finite ones and any component
+  // above 1000 m/s). Between samples it is linear, beyond the last one it is held.
   void addVehicleVelocity(double stamp, const Eigen::Vector3d& v);
   // Stamp of the newest vehicle velocity sample; -inf when none.
   double newestVehicleVelocity() const;
   // Forgets the vehicle velocity samples (the clock went back).
   void clearVehicleVelocity() { velocity_.clear(); }
 
-  // kInvalid for a non-finite value or a covariance that is not symmetric positive definite.
+  // kInvalid for a non-finite value, a position beyond 1e6 m, a covariance entry beyond
+  // 1e12 m^2 or a covariance that is not symmetric positive definite.
   Result addMeasurement(const PositionMeasurement& m);
 
   // State predicted to time t (>= the last fused capture); false if no estimate.

@@ -10,11 +10,21 @@ namespace {
 
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 
-// A usable measurement: finite, with a symmetric positive-definite covariance. A positive
-// diagonal is not enough: an indefinite covariance would make the Joseph update's K R K^T
-// term, and so the state's variances, negative.
+// Beyond these a value is a driver's garbage, not a measurement: refused, so that the
+// products in propagate() and update() cannot overflow into inf and NaN.
+constexpr double kMaxPosition = 1e6;      // m, pad relative to the vehicle
+constexpr double kMaxVariance = 1e12;     // m^2
+constexpr double kMaxVehicleSpeed = 1e3;  // m/s, per axis
+
+// A usable measurement: finite and within the bounds above, with a symmetric
+// positive-definite covariance. A positive diagonal is not enough: an indefinite covariance
+// would make the Joseph update's K R K^T term, and so the state's variances, negative.
 bool validMeasurement(const PositionMeasurement& m) {
   if (!std::isfinite(m.stamp) || !m.position.allFinite() || !m.covariance.allFinite()) {
+    return false;
+  }
+  if (m.position.cwiseAbs().maxCoeff() > kMaxPosition ||
+      m.covariance.cwiseAbs().maxCoeff() > kMaxVariance) {
     return false;
   }
   const double scale = m.covariance.cwiseAbs().maxCoeff();
@@ -82,7 +92,8 @@ const char* TargetFilter::name(Result r) {
     case Result::kDuplicate:
       return "duplicate capture stamp";
     case Result::kInvalid:
-      return "invalid (non-finite, or covariance not symmetric positive definite)";
+      return "invalid (non-finite or absurd value, or covariance not symmetric positive "
+             "definite)";
   }
   return "?";
 }
@@ -102,7 +113,9 @@ double TargetFilter::lastFusedStamp() const {
 }
 
 void TargetFilter::addVehicleVelocity(double stamp, const Eigen::Vector3d& v) {
-  if (!std::isfinite(stamp) || !v.allFinite()) return;
+  if (!std::isfinite(stamp) || !v.allFinite() || v.cwiseAbs().maxCoeff() > kMaxVehicleSpeed) {
+    return;
+  }
   if (!velocity_.empty() && stamp <= velocity_.back().first) return;
   velocity_.emplace_back(stamp, v);
   prune();
@@ -201,7 +214,8 @@ bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(S);
   *out = prior;
   if (ldlt.info() != Eigen::Success) return false;
-  if (innovation.dot(ldlt.solve(innovation)) > config_.gate_chi2) return false;
+  const double chi2 = innovation.dot(ldlt.solve(innovation));
+  if (!(chi2 <= config_.gate_chi2)) return false;  // NaN (an overflow) is gated too
   const Eigen::Matrix<double, 9, 3> PHt = prior.P.leftCols<3>();
   const Eigen::Matrix<double, 9, 3> K = ldlt.solve(PHt.transpose()).transpose();
   out->x = prior.x + K * innovation;
