@@ -6,7 +6,7 @@ SEED     ?= 1
 SEEDS    ?= 10
 FAULTS_OUT ?= out/faults
 
-.PHONY: deps build test demo eval faults bench lint clean
+.PHONY: deps build test demo eval faults bench lint fuzz clean
 deps:
 	scripts/install-deps
 build: deps
@@ -23,5 +23,8 @@ bench: build
 	scripts/bench
 lint:
 	scripts/lint
+# libFuzzer targets on the ROS-free cores (clang, not catkin); FUZZ_RUNS=N per target.
+fuzz: deps
+	scripts/fuzz
 clean:
 	rm -rf catkin_ws/build catkin_ws/devel

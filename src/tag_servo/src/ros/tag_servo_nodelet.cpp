@@ -220,7 +220,7 @@ class TagServoNodelet : public nodelet::Nodelet {
         pnh, "input_wait", 0.3, [](double v) { return v >= 0.0 && v <= 1.0; },
         "must be in [0, 1] (s)");
     max_future_stamp_s_ = param<double>(
-        pnh, "max_future_stamp", 1.0, [&](double v) { return v > 0.0 && v < history_s_; },
+        pnh, "max_future_stamp", 0.5, [&](double v) { return v > 0.0 && v < history_s_; },
         "must be in (0, ~history) (s)");
     input_max_gap_s_ = param<double>(pnh, "input_max_gap", 0.1, positive, "must be > 0 (s)");
     attitude_ = AttitudeHistory(history_s_ + 1.0, input_max_gap_s_);
@@ -611,7 +611,7 @@ class TagServoNodelet : public nodelet::Nodelet {
   std::string base_frame_, stabilized_frame_, camera_frame_, pad_frame_;
   bool publish_stabilized_tf_ = true;
   double input_wait_s_ = 0.3;
-  double max_future_stamp_s_ = 1.0;
+  double max_future_stamp_s_ = 0.5;
   double input_max_gap_s_ = 0.1;
 
   // Shared between the image thread and the default queue.
