@@ -87,19 +87,14 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_landing_fsm_ros_params ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES})
   add_dependencies(test_landing_fsm_ros_params ${PROJECT_NAME}_gencfg)
 
-  # One fake-autopilot test executable, one launch file per scenario.
+  # One fake-autopilot test executable in simulated time (it publishes /clock), one
+  # launch file per scenario: the landing and its failsafes, and the safety cases
+  # (out-of-range and in-flight reconfigure, start after DONE, a service-call flood).
   add_rostest_gtest(test_landing_fsm_nodelet test/nominal.test test/test_nodelet.cpp)
   target_link_libraries(test_landing_fsm_nodelet ${catkin_LIBRARIES})
   add_dependencies(test_landing_fsm_nodelet ${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
-  add_rostest(test/camera_cut.test DEPENDENCIES test_landing_fsm_nodelet)
-  add_rostest(test/uwb_cut.test DEPENDENCIES test_landing_fsm_nodelet)
-  add_rostest(test/offboard_lost.test DEPENDENCIES test_landing_fsm_nodelet)
-
-  # Safety rostests in simulated time (the test publishes /clock): out-of-range and
-  # in-flight reconfigure, start after DONE, a service-call flood against rosout.
-  add_rostest_gtest(test_landing_fsm_safety test/reconfigure_range.test test/test_safety.cpp)
-  target_link_libraries(test_landing_fsm_safety ${catkin_LIBRARIES})
-  add_dependencies(test_landing_fsm_safety ${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
-  add_rostest(test/reconfigure_lock.test DEPENDENCIES test_landing_fsm_safety)
-  add_rostest(test/service_flood.test DEPENDENCIES test_landing_fsm_safety)
+  foreach(scenario camera_cut uwb_cut offboard_lost reconfigure_range reconfigure_lock
+          service_flood)
+    add_rostest(test/${scenario}.test DEPENDENCIES test_landing_fsm_nodelet)
+  endforeach()
 endif()

@@ -180,17 +180,24 @@ TEST(ReconfigureCfg, DescriptionsQuoteTheRangesAndDefaultsMatchParams) {
   }
 }
 
-// config/landing_fsm.yaml: every ranged key is there with the Params default and
-// its range quoted in the comment.
-TEST(ConfigYaml, ListsEveryRangedKeyWithItsDefaultAndRange) {
+// config/landing_fsm.yaml: every ranged key is there with the Params default, its
+// range quoted at the start of the comment and its reason on the "why:" line.
+TEST(ConfigYaml, ListsEveryRangedKeyWithItsDefaultRangeAndReason) {
   std::ifstream file(LANDING_FSM_CONFIG_YAML);
   ASSERT_TRUE(file.good()) << LANDING_FSM_CONFIG_YAML;
-  std::map<std::string, std::string> lines;
-  std::string line;
+  std::map<std::string, std::string> lines, comments;  // key: rest of its line / comment block
+  std::string line, key;
   while (std::getline(file, line)) {
+    if (!line.empty() && line[0] == ' ' && !key.empty()) {  // continuation comment
+      comments[key] += line;
+      continue;
+    }
+    key.clear();
     const auto colon = line.find(':');
-    if (line.empty() || line[0] == '#' || line[0] == ' ' || colon == std::string::npos) continue;
-    lines[line.substr(0, colon)] = line.substr(colon + 1);
+    if (line.empty() || line[0] == '#' || colon == std::string::npos) continue;
+    key = line.substr(0, colon);
+    lines[key] = line.substr(colon + 1);
+    comments[key] = lines[key];
   }
   ASSERT_TRUE(lines.count("reconfigure_lock"));
   for (const ParamRange& r : paramRanges()) {
@@ -203,6 +210,8 @@ TEST(ConfigYaml, ListsEveryRangedKeyWithItsDefaultAndRange) {
     double expected = NodeOptions().rate_hz;
     getParam(Params(), r.key, &expected);
     EXPECT_DOUBLE_EQ(std::stod(rest.substr(0, hash)), expected) << r.key;
+    EXPECT_NE(comments[r.key].find(std::string("#   why: ") + r.why), std::string::npos)
+        << r.key << ": the yaml should give the reason of the range: " << r.why;
   }
 }
 
