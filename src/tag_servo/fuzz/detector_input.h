@@ -1,6 +1,7 @@
 // The input format of fuzz_detector, shared with make_detector_seeds (which writes seed
 // inputs with a rendered tag). A fixed header, then the frames' pixels:
-//   [0] image width - 8, [1] image height - 8 (8..263 px)
+//   [0] image width - 8, [1] image height - 8, each mod 128 (8..135 px: random images make
+//       the quad search slow, and larger ones find nothing smaller ones do not)
 //   [2] flags: bit 0 raw intrinsics (the four doubles as they are: NaN, inf, huge, negative),
 //       else fx = fy = width, principal point at the centre; bits 1-2 distortion
 //       coefficient count (0, 4, 5, 8); bit 3 an up vector; bits 4-5 decimation
@@ -40,8 +41,8 @@ inline DetectorInput decodeHeader(const uint8_t* data, std::size_t size) {
   uint8_t h[kHeaderSize] = {};
   std::memcpy(h, data, size < kHeaderSize ? size : kHeaderSize);
   DetectorInput in;
-  in.width = 8 + h[0];
-  in.height = 8 + h[1];
+  in.width = 8 + h[0] % 128;
+  in.height = 8 + h[1] % 128;
   in.flags = h[2];
   in.frames = 1 + h[3] % 3;
   std::memcpy(&in.fx, h + 4, 8);

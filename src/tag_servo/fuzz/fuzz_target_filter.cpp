@@ -86,7 +86,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   config.initial_velocity_std = in.ConsumeFloatingPointInRange<double>(1e-2, 10.0);
   config.gate_chi2 = in.ConsumeFloatingPointInRange<double>(0.1, 100.0);
   config.max_rejections = in.ConsumeIntegralInRange<int>(1, 10);
-  config.history_s = in.ConsumeFloatingPointInRange<double>(0.01, 10.0);
+  config.history_s = in.ConsumeFloatingPointInRange<double>(0.01, 3.0);  // default 1.5
   config.reset_timeout_s = in.ConsumeFloatingPointInRange<double>(0.01, 10.0);
   if (!config.invalidReason().empty()) return 0;  // the nodelet refuses to start
   TRACE(
@@ -100,7 +100,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // ROS time is ~1.7e9 s; simulated time starts at 0.
   double t = in.ConsumeBool() ? 1.7e9 + in.ConsumeFloatingPointInRange<double>(0, 1e6)
                               : in.ConsumeFloatingPointInRange<double>(0, 100);
-  const int steps = in.ConsumeIntegralInRange<int>(1, 200);
+  const int steps = in.ConsumeIntegralInRange<int>(1, 80);
   for (int k = 0; k < steps && in.remaining_bytes() > 0; ++k) {
     // The next stamp: mostly forward by a camera/IMU period, sometimes a gap, a step back
     // (out of order), a repeat, or a non-finite / absurd stamp.

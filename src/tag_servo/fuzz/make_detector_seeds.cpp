@@ -89,18 +89,18 @@ int main(int argc, char** argv) {
   write(dir, "seed_distorted", in, {{0, 70, 44, 4.5, 0.15}}, family);
 
   DetectorInput board;
-  board.width = 200;
-  board.height = 150;
+  board.width = 135;
+  board.height = 100;
   board.flags = 0x08 | (1 << 1);  // up vector, 4 coefficients (all zero)
   board.up[2] = -1000;
   board.frames = 2;
   board.period = 1;
-  write(dir, "seed_board", board, {{0, 80, 75, 6, 0, 3}, {1, 160, 40, 2.5, 0, 3}}, family);
+  write(dir, "seed_board", board, {{0, 50, 55, 4, 0, 3}, {1, 110, 25, 2, 0, 3}}, family);
 
   DetectorInput oblique = board;
   oblique.flags = 0x08 | 0x80;  // ROI tracking off
   oblique.up[0] = 300;
-  write(dir, "seed_oblique", oblique, {{0, 100, 75, 5, 0.35}}, family);
+  write(dir, "seed_oblique", oblique, {{0, 70, 50, 4, 0.35}}, family);
   tag36h11_destroy(family);
   return 0;
 }
