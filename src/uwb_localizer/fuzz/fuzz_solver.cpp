@@ -2,7 +2,7 @@
 // any count, layout and value (NaN, inf, huge, tiny, duplicated anchors, too few) through
 // Localizer::solve with fuzzed options and side prior, and the ROS layer's bounded summary
 // of dropped ranges. Any crash, sanitizer report or broken invariant aborts:
-//  - a measurement with a non-finite value or sigma <= 0 gives kInvalidInput;
+//  - a measurement with a non-finite or out-of-bounds value gives kInvalidInput;
 //  - an ok fix uses >= 3 valid, distinct indices (rejected ones distinct from them), and its
 //    position, covariance, residual and DOP are finite, the covariance symmetric PSD;
 //  - the dropped-range summary never exceeds its cap.
@@ -111,11 +111,33 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
 
   const uwb_localizer::Fix fix = localizer.solve(ms, prior);
+#ifdef FUZZ_TRACE  // -DFUZZ_TRACE: print the epoch, to turn a crash input into a gtest
+  std::fprintf(stderr,
+               "method %d reject %d max_outliers %d sigma %.17g planarity %.17g above %d "
+               "mirror %.17g\n",
+               static_cast<int>(options.method), options.reject_outliers, options.max_outliers,
+               options.outlier_threshold_sigma, options.planarity_tolerance,
+               options.assume_above_plane, options.mirror_ambiguity_chi2);
+  for (const auto& m : ms) {
+    std::fprintf(stderr, "anchor %.17g %.17g %.17g range %.17g sigma %.17g\n", m.anchor.x(),
+                 m.anchor.y(), m.anchor.z(), m.range, m.sigma);
+  }
+  if (prior.height) std::fprintf(stderr, "prior height %.17g\n", *prior.height);
+  if (prior.last_position) {
+    std::fprintf(stderr, "prior last %.17g %.17g %.17g\n", prior.last_position->x(),
+                 prior.last_position->y(), prior.last_position->z());
+  }
+  std::fprintf(stderr, "status %s position %.17g %.17g %.17g residual %.17g pdop %.17g\n",
+               uwb_localizer::toString(fix.status), fix.position.x(), fix.position.y(),
+               fix.position.z(), fix.residual_rms, fix.dop.pdop);
+#endif
 
   bool valid_input = true;
   for (const auto& m : ms) {
-    valid_input = valid_input && m.anchor.allFinite() && std::isfinite(m.range) &&
-                  std::isfinite(m.sigma) && m.sigma > 0.0;
+    valid_input = valid_input && m.anchor.allFinite() &&
+                  m.anchor.cwiseAbs().maxCoeff() <= uwb_localizer::kMaxCoordinate &&
+                  std::abs(m.range) <= uwb_localizer::kMaxCoordinate &&
+                  m.sigma >= uwb_localizer::kMinSigma && m.sigma <= uwb_localizer::kMaxSigma;
   }
   if (!valid_input && fix.status != FixStatus::kInvalidInput) fail("invalid input not reported");
   if (fix.ok()) {

@@ -43,7 +43,7 @@ const char* toString(FixStatus status) {
     case FixStatus::kInconsistent:
       return "ranges inconsistent after outlier rejection";
     case FixStatus::kInvalidInput:
-      return "invalid input (non-finite value or sigma <= 0)";
+      return "invalid input (non-finite or out-of-bounds value)";
     case FixStatus::kNumericalFailure:
       return "numerical failure";
   }
@@ -213,14 +213,17 @@ void Localizer::describe(const std::vector<RangeMeasurement>& all, Fix* fix) con
   }
   fix->residual_rms = std::sqrt(sum_sq / static_cast<double>(measurements.size()));
   fix->dop = dilutionOfPrecision(anchors, fix->position, options_.max_variance);
-  if (!fix->covariance.allFinite()) fix->status = FixStatus::kNumericalFailure;
+  if (!fix->covariance.allFinite() || !std::isfinite(fix->residual_rms) ||
+      !std::isfinite(fix->dop.pdop)) {
+    fix->status = FixStatus::kNumericalFailure;
+  }
 }
 
 Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
                      const SidePrior& prior) const {
   for (const auto& m : measurements) {
-    if (!m.anchor.allFinite() || !std::isfinite(m.range) || !std::isfinite(m.sigma) ||
-        !(m.sigma > 0.0)) {
+    if (!m.anchor.allFinite() || !(m.anchor.cwiseAbs().maxCoeff() <= kMaxCoordinate) ||
+        !(std::abs(m.range) <= kMaxCoordinate) || !(m.sigma >= kMinSigma && m.sigma <= kMaxSigma)) {
       Fix invalid;
       invalid.status = FixStatus::kInvalidInput;
       return invalid;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <vector>
 
 #include "uwb_localizer/localizer.h"
 
@@ -82,6 +83,61 @@ TEST(Fuzz, RandomEpochsNeverYieldANonFiniteFix) {
     }
   }
   EXPECT_GT(ok, 1000);  // the fuzzing also exercised the success path
+}
+
+// fuzz_solver (make fuzz) found this: finite but absurd ranges (1e307 m, sigma 1.8e308 m)
+// gave an "ok" paper_wls fix whose residual RMS was infinite (the squares overflowed). Such
+// measurements are now invalid input. The fuzzer's epoch, then each bound on its own:
+TEST(Fuzz, RegressionAbsurdMagnitudesAreInvalidInput) {
+  LocalizerOptions options;
+  options.method = SolverMethod::kPaperWls;
+  options.reject_outliers = false;
+  options.max_outliers = 2;
+  options.outlier_threshold_sigma = 6.4959398261663477;
+  options.planarity_tolerance = 0.70599678621056761;
+  options.assume_above_plane = false;
+  options.mirror_ambiguity_chi2 = 11.70960002349184;
+  const Localizer localizer(options);
+  const auto m = [](double x, double y, double z, double range, double sigma) {
+    RangeMeasurement r;
+    r.anchor = Eigen::Vector3d(x, y, z);
+    r.range = range;
+    r.sigma = sigma;
+    return r;
+  };
+  const double kBig = 1.7976931348623157e+308;
+  const Eigen::Vector3d a(-498.09283325183253, -835.01634270214299, 129.71149639655414);
+  const Eigen::Vector3d b(82.780906461526683, -7.8247820376060656e-60, 476.33075937449416);
+  std::vector<RangeMeasurement> epoch = {
+      m(-11.462755976228856, 1.9456724459483148, 0.5, 1.2070921841738191e+307, 0.10792308774797153),
+      m(a.x(), a.y(), a.z(), 1.2070921841738191e+307, 0.10649237889037722),
+      m(a.x(), a.y(), a.z(), kBig, kBig),
+      m(a.x(), a.y(), a.z(), kBig, kBig),
+      m(a.x(), a.y(), a.z(), kBig, kBig),
+      m(a.x(), a.y(), a.z(), kBig, 1.7976931348612154e+308),
+      m(b.x(), b.y(), b.z(), 483.52822429433468, 1.2388950154303002e+253),
+      m(b.x(), b.y(), b.z(), 1.2901091909011912e+308, 1.2901091909011912e+308)};
+  SidePrior prior;
+  prior.height = -4.9310878907615159e+307;
+  const Fix fix = localizer.solve(epoch, prior);
+  EXPECT_EQ(fix.status, FixStatus::kInvalidInput);
+  EXPECT_FALSE(fix.ok() && !std::isfinite(fix.residual_rms));
+
+  // A good epoch (default options), then one value past each bound.
+  const Localizer defaults;
+  const std::vector<Eigen::Vector3d> anchors = {{0, 0, 0}, {10, 0, 1}, {0, 10, 2}, {10, 10, 0.5}};
+  const Eigen::Vector3d tag(3, 4, 5);
+  std::vector<RangeMeasurement> good;
+  for (const auto& p : anchors) good.push_back(m(p.x(), p.y(), p.z(), (tag - p).norm(), 0.1));
+  ASSERT_TRUE(defaults.solve(good).ok());
+  for (int bad = 0; bad < 4; ++bad) {
+    std::vector<RangeMeasurement> epoch2 = good;
+    if (bad == 0) epoch2[1].anchor.x() = 2 * kMaxCoordinate;
+    if (bad == 1) epoch2[1].range = 2 * kMaxCoordinate;
+    if (bad == 2) epoch2[1].sigma = 2 * kMaxSigma;
+    if (bad == 3) epoch2[1].sigma = 0.5 * kMinSigma;
+    EXPECT_EQ(defaults.solve(epoch2).status, FixStatus::kInvalidInput) << "case " << bad;
+  }
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ enum class FixStatus {
   kCollinearAnchors,  // anchors on a line (or one point): position unobservable
   kAmbiguousSide,     // coplanar anchors and no way to choose the mirror side
   kInconsistent,      // residual test still fails after rejecting max_outliers ranges
-  kInvalidInput,      // a non-finite value or a sigma <= 0 in the measurements
+  kInvalidInput,      // a non-finite or out-of-bounds value in the measurements (see solve())
   kNumericalFailure,  // non-finite result
 };
 const char* toString(FixStatus status);
@@ -91,14 +91,22 @@ struct Fix {
 // Gaussian `sigma` threshold (Wilson-Hilferty approximation, within ~1% for dof >= 1).
 double chi2Threshold(int dof, double sigma);
 
+// Measurements beyond these bounds are not physical (a driver's garbage) and give
+// kInvalidInput, so that no square or product in the solvers can overflow (ranges of 1e307 m
+// once gave an "ok" fix with an infinite residual).
+constexpr double kMaxCoordinate = 1e6;  // m, |anchor coordinate| and range
+constexpr double kMinSigma = 1e-9;      // m
+constexpr double kMaxSigma = 1e6;       // m
+
 class Localizer {
  public:
   explicit Localizer(const LocalizerOptions& options = LocalizerOptions());
 
   const LocalizerOptions& options() const { return options_; }
 
-  // Any input is accepted; measurements with non-finite values or sigma <= 0 give
-  // kInvalidInput (screen them beforehand to solve from the rest).
+  // Any input is accepted; measurements with non-finite values, a coordinate or range
+  // beyond kMaxCoordinate or a sigma outside [kMinSigma, kMaxSigma] give kInvalidInput
+  // (screen them beforehand to solve from the rest).
   Fix solve(const std::vector<RangeMeasurement>& measurements,
             const SidePrior& prior = SidePrior()) const;
 
