@@ -183,33 +183,35 @@ faults:
   EXPECT_NE(errorOf("faults: [{kind: wind_gust, at_s: 1, duration_s: 1, offset: [1, 0, 0]}]")
                 .find("faults[0].velocity: is required"),
             std::string::npos);
-  // fuzz_scenario (make fuzz) found this: a key that is a list (here `{ [-4.0, -3.0]}` at the
-  // top, a mangled shipped scenario) escaped as YAML::TypedBadConversion instead of a
-  // ScenarioError naming where it is. The fuzzer's input, then the smallest forms.
-  TEST(Scenario, FuzzRegressionNonScalarKeyIsAScenarioError) {
-    const std::string fuzzer_input =
-        "\n{ [-4.0, -3.0]}\ntag: {family: tag36h11, id: 0, size: 0.38}\ncamera: {width: 640, "
-        "height: 480, hfov_deg: 94, rate_hz: 8, latency_s: 0.37, noise_std: 2.0, mount_rpy_deg: "
-        "[0, 0, 0]}\nuwb:\n  anchors: [[-10, -10, 0.2], [10, -10}";
-    for (const std::string& yaml : {fuzzer_input, std::string("{[1, 2]: 3}"),
-                                    std::string("? {a: 1}\n: 2"), std::string("~: 1")}) {
-      SCOPED_TRACE(yaml);
-      try {
-        parseScenario(yaml);
-        ADD_FAILURE() << "parsed";
-      } catch (const ScenarioError& e) {
-        EXPECT_EQ(std::string(e.what()).rfind("scenario: ", 0), 0u) << e.what();
-      } catch (const std::exception& e) {
-        ADD_FAILURE() << "not a ScenarioError: " << e.what();
-      }
-    }
-    EXPECT_EQ(errorOf("{[1, 2]: 3}"), "scenario: <root>: a key is not a name");
-    EXPECT_EQ(errorOf("vehicle: {[1]: 2}"), "scenario: vehicle: a key is not a name");
-  }
+}
 
-  TEST(Scenario, MissingFileIsReported) {
-    EXPECT_THROW(loadScenario("/nonexistent/scenario.yaml"), ScenarioError);
+// fuzz_scenario (make fuzz) found this: a key that is a list (here `{ [-4.0, -3.0]}` at the
+// top, a mangled shipped scenario) escaped as YAML::TypedBadConversion instead of a
+// ScenarioError naming where it is. The fuzzer's input, then the smallest forms.
+TEST(Scenario, FuzzRegressionNonScalarKeyIsAScenarioError) {
+  const std::string fuzzer_input =
+      "\n{ [-4.0, -3.0]}\ntag: {family: tag36h11, id: 0, size: 0.38}\ncamera: {width: 640, "
+      "height: 480, hfov_deg: 94, rate_hz: 8, latency_s: 0.37, noise_std: 2.0, mount_rpy_deg: "
+      "[0, 0, 0]}\nuwb:\n  anchors: [[-10, -10, 0.2], [10, -10}";
+  for (const std::string& yaml : {fuzzer_input, std::string("{[1, 2]: 3}"),
+                                  std::string("? {a: 1}\n: 2"), std::string("~: 1")}) {
+    SCOPED_TRACE(yaml);
+    try {
+      parseScenario(yaml);
+      ADD_FAILURE() << "parsed";
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("scenario: ", 0), 0u) << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a ScenarioError: " << e.what();
+    }
   }
+  EXPECT_EQ(errorOf("{[1, 2]: 3}"), "scenario: <root>: a key is not a name");
+  EXPECT_EQ(errorOf("vehicle: {[1]: 2}"), "scenario: vehicle: a key is not a name");
+}
+
+TEST(Scenario, MissingFileIsReported) {
+  EXPECT_THROW(loadScenario("/nonexistent/scenario.yaml"), ScenarioError);
+}
 
 }  // namespace
 }  // namespace landing_sim
