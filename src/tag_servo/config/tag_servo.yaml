@@ -8,9 +8,9 @@ tag_id: 0                 # id of the single landing tag (when board_file is emp
 tag_size: 0.38            # m, black-square edge of the single landing tag
 
 # --- detector (vpDetectorAprilTag) ---------------------------------------------------
-decimate: 2.0             # quad decimation >= 1: faster; 1 finds smaller (farther) tags
-quad_sigma: 0.0           # px, Gaussian blur before quad detection (0 = none; helps noisy images)
-threads: 1                # detector threads
+decimate: 2.0             # quad decimation in [1, 16]: faster; 1 finds smaller (farther) tags
+quad_sigma: 0.0           # px in [0, 10], Gaussian blur before quad detection (0 = none; helps noisy images)
+threads: 1                # detector threads, in [1, 64]
 refine_edges: true        # snap quad edges to image gradients (sub-pixel corners)
 
 # --- ROI tracking ----------------------------------------------------------------------

@@ -31,6 +31,7 @@
 #include "tag_servo/frames.h"
 #include "tag_servo/image_convert.h"
 #include "tag_servo/pad_tracker.h"
+#include "tag_servo/ros/tag_servo_params.h"
 #include "tag_servo/stamp_guard.h"
 #include "tag_servo/target_filter.h"
 
@@ -38,19 +39,6 @@ namespace tag_servo {
 namespace {
 
 constexpr double kThrottle = 2.0;  // s between repeats of one warning
-
-// Reads a private parameter with a default and a validity check; throws with a
-// message naming the parameter when the value is unacceptable.
-template <typename T, typename Check>
-T param(const ros::NodeHandle& pnh, const std::string& name, const T& def, Check ok,
-        const char* requirement) {
-  T value = def;
-  pnh.param(name, value, def);
-  if (!ok(value)) {
-    throw std::invalid_argument("~" + name + " " + requirement);
-  }
-  return value;
-}
 
 Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -135,94 +123,21 @@ class TagServoNodelet : public nodelet::Nodelet {
   }
 
   void readParameters(const ros::NodeHandle& pnh) {
-    const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
-    const auto non_negative = [](double v) { return v >= 0.0 && std::isfinite(v); };
-    const std::string board_file = param<std::string>(
-        pnh, "board_file", "", [](const std::string&) { return true; }, "");
-    TrackerConfig tc;
-    tc.detector.family = param<std::string>(
-        pnh, "tag_family", "tag36h11", [](const std::string&) { return true; }, "");
-    if (board_file.empty()) {
-      PadTag tag;
-      tag.id = param<int>(
-          pnh, "tag_id", 0, [](int v) { return v >= 0; }, "must be >= 0");
-      tag.size = param<double>(pnh, "tag_size", 0.38, positive, "must be > 0 (m)");
-      board_.family = tc.detector.family;
-      board_.tags = {tag};
-    } else {
-      board_ = loadPadBoard(board_file);  // throws with the file's problem
-      tc.detector.family = board_.family;
-    }
-    tc.detector.decimate = param<double>(
-        pnh, "decimate", 2.0, [](double v) { return v >= 1.0; }, "must be >= 1");
-    tc.detector.quad_sigma = param<double>(pnh, "quad_sigma", 0.0, non_negative, "must be >= 0");
-    tc.detector.threads = param<int>(
-        pnh, "threads", 1, [](int v) { return v >= 1; }, "must be >= 1");
-    tc.detector.refine_edges = param<bool>(
-        pnh, "refine_edges", true, [](bool) { return true; }, "");
-    tc.use_roi = param<bool>(
-        pnh, "use_roi", true, [](bool) { return true; }, "");
-    tc.roi.margin = param<double>(pnh, "roi_margin", 0.25, non_negative, "must be >= 0");
-    tc.roi.margin_px = param<int>(
-        pnh, "roi_margin_px", 16, [](int v) { return v >= 0; }, "must be >= 0");
-    tc.roi.max_age_s = param<double>(pnh, "roi_max_age", 0.5, positive, "must be > 0 (s)");
-    tc.roi.full_resolution_below_px =
-        param<double>(pnh, "roi_full_resolution_below_px", 60.0, non_negative, "must be >= 0 (px)");
-    tc.pose.flip_residual_ratio = param<double>(
-        pnh, "flip_residual_ratio", 3.0, [](double v) { return v >= 1.0; }, "must be >= 1");
-    tc.pose.flip_residual_px =
-        param<double>(pnh, "flip_residual_px", 0.5, non_negative, "must be >= 0 (px)");
-    tc.pose.max_tilt_deg = param<double>(
-        pnh, "max_tilt_deg", 35.0, [](double v) { return v > 0.0 && v <= 90.0; },
-        "must be in (0, 90] (deg)");
-    tc.pose.max_residual_px =
-        param<double>(pnh, "max_residual_px", 3.0, positive, "must be > 0 (px)");
-    tc.pose.pixel_noise_px =
-        param<double>(pnh, "pixel_noise_px", 0.5, positive, "must be > 0 (px)");
-    tc.pose.level_pad = param<bool>(
-        pnh, "level_pad", true, [](bool) { return true; }, "");
-    tracker_ = std::make_unique<PadTracker>(board_, tc);  // validates the combination
-
-    FilterConfig fc;
-    fc.accel_noise = param<double>(pnh, "accel_noise", 0.1, positive, "must be > 0");
-    fc.pad_accel_std = param<double>(pnh, "pad_accel_std", 0.0, non_negative, "must be >= 0");
-    fc.pad_accel_tau_s = param<double>(pnh, "pad_accel_tau", 2.0, positive, "must be > 0 (s)");
-    fc.initial_velocity_std =
-        param<double>(pnh, "initial_velocity_std", 1.0, positive, "must be > 0 (m/s)");
-    fc.gate_chi2 = param<double>(pnh, "gate_chi2", 16.27, positive, "must be > 0");
-    fc.max_rejections = param<int>(
-        pnh, "max_rejections", 4, [](int v) { return v >= 1; }, "must be >= 1");
-    fc.history_s = param<double>(pnh, "history", 1.5, positive, "must be > 0 (s)");
-    fc.reset_timeout_s = param<double>(pnh, "reset_timeout", 2.0, positive, "must be > 0 (s)");
-    filter_ = std::make_unique<TargetFilter>(fc);
-    history_s_ = fc.history_s;
-
-    visibility_timeout_ =
-        param<double>(pnh, "visibility_timeout", 1.0, positive, "must be > 0 (s)");
-    target_rate_hz_ = param<double>(
-        pnh, "target_rate", 50.0, [](double v) { return v >= 30.0 && v <= 1000.0; },
-        "must be in [30, 1000] (Hz)");
-    base_frame_ = param<std::string>(
-        pnh, "base_frame", "base_link", [](const std::string& s) { return !s.empty(); },
-        "must not be empty");
-    stabilized_frame_ = param<std::string>(
-        pnh, "stabilized_frame", "base_stabilized", [](const std::string& s) { return !s.empty(); },
-        "must not be empty");
-    camera_frame_ = param<std::string>(
-        pnh, "camera_frame", "camera_optical_frame",
-        [](const std::string& s) { return !s.empty(); }, "must not be empty");
-    pad_frame_ = param<std::string>(
-        pnh, "pad_frame", "landing_pad", [](const std::string& s) { return !s.empty(); },
-        "must not be empty");
-    publish_stabilized_tf_ = param<bool>(
-        pnh, "publish_stabilized_tf", true, [](bool) { return true; }, "");
-    input_wait_s_ = param<double>(
-        pnh, "input_wait", 0.3, [](double v) { return v >= 0.0 && v <= 1.0; },
-        "must be in [0, 1] (s)");
-    max_future_stamp_s_ = param<double>(
-        pnh, "max_future_stamp", 0.5, [&](double v) { return v > 0.0 && v < history_s_; },
-        "must be in (0, ~history) (s)");
-    input_max_gap_s_ = param<double>(pnh, "input_max_gap", 0.1, positive, "must be > 0 (s)");
+    const TagServoParams p = loadTagServoParams(pnh);  // throws naming the bad key
+    board_ = p.board;
+    tracker_ = std::make_unique<PadTracker>(board_, p.tracker);
+    filter_ = std::make_unique<TargetFilter>(p.filter);
+    history_s_ = p.filter.history_s;
+    visibility_timeout_ = p.visibility_timeout_s;
+    target_rate_hz_ = p.target_rate_hz;
+    base_frame_ = p.base_frame;
+    stabilized_frame_ = p.stabilized_frame;
+    camera_frame_ = p.camera_frame;
+    pad_frame_ = p.pad_frame;
+    publish_stabilized_tf_ = p.publish_stabilized_tf;
+    input_wait_s_ = p.input_wait_s;
+    max_future_stamp_s_ = p.max_future_stamp_s;
+    input_max_gap_s_ = p.input_max_gap_s;
     attitude_ = AttitudeHistory(history_s_ + 1.0, input_max_gap_s_);
   }
 
