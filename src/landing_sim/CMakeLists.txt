@@ -61,11 +61,13 @@ target_compile_definitions(landing_sim_bench PRIVATE
   LANDING_SIM_PAPER_SCENARIO="${landing_sim_scenario_dir}/paper.yaml")
 
 # The ROS layer: /clock, mavros interface, camera, UWB, tf, markers, result.
+add_library(landing_sim_ros src/ros/sim_node_params.cpp)
+target_link_libraries(landing_sim_ros landing_sim_core ${catkin_LIBRARIES})
 add_executable(landing_sim_node src/ros/landing_sim_node.cpp)
-target_link_libraries(landing_sim_node landing_sim_core ${catkin_LIBRARIES})
+target_link_libraries(landing_sim_node landing_sim_ros landing_sim_core ${catkin_LIBRARIES})
 add_dependencies(landing_sim_node ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS landing_sim_core landing_sim_bench landing_sim_node
+install(TARGETS landing_sim_core landing_sim_ros landing_sim_bench landing_sim_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -95,4 +97,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_scripted_landing.cpp)
   target_link_libraries(test_landing_sim_scripted_landing ${catkin_LIBRARIES})
   add_dependencies(test_landing_sim_scripted_landing landing_sim_node ${catkin_EXPORTED_TARGETS})
+  # Every shipped parameter set validates, broken ones are refused naming the key.
+  add_rostest_gtest(test_landing_sim_params test/params_check.test test/test_params.cpp)
+  target_link_libraries(test_landing_sim_params landing_sim_ros ${catkin_LIBRARIES})
+  target_compile_definitions(test_landing_sim_params PRIVATE
+    LANDING_SIM_SCENARIO_DIR="${landing_sim_scenario_dir}")
 endif()

@@ -4,8 +4,8 @@
 
 # scenario: ""              # required: path of a scenario YAML file (launch/config/scenarios/)
 seed: -1                    # overrides the scenario's seed when >= 0
-real_time_factor: 0.0       # 0 = as fast as possible, 1 = real time, k = k times real time
-physics_rate_hz: 200.0      # Hz, physics step; must be >= every sensor rate
+real_time_factor: 0.0       # in [0, 1000]: 0 = as fast as possible, 1 = real time, k = k times real time
+physics_rate_hz: 200.0      # Hz in [50, 5000], physics step; must be >= every sensor rate (checked at start)
 lockstep: true              # wait for the stack (docs/integration.md, lockstep)
 lockstep_timeout_s: 0.5     # s (wall), longest wait for a setpoint or a detection
 control_rate_hz: 30.0       # Hz, the stack's setpoint rate (must not exceed it)

@@ -24,9 +24,7 @@ std::string error(const std::string& ns, TagServoParams* params = nullptr) {
   }
 }
 
-bool startsWith(const std::string& s, const std::string& prefix) {
-  return s.rfind(prefix, 0) == 0;
-}
+bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
 TEST(ShippedParameterFiles, AllValidate) {
   TagServoParams p;

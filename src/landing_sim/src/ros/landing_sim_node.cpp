@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "landing_sim/camera_sensor.h"
+#include "landing_sim/ros/sim_node_params.h"
 #include "landing_sim/simulation.h"
 
 namespace landing_sim {
@@ -105,46 +106,34 @@ class RateGate {
   double next_ = 0.0;
 };
 
-template <typename T>
-T positiveParam(ros::NodeHandle& pnh, const std::string& name, T fallback, bool allow_zero) {
-  T v = fallback;
-  pnh.param(name, v, fallback);
-  if (!std::isfinite(static_cast<double>(v)) || v < 0 || (!allow_zero && v == 0)) {
-    ROS_ERROR_STREAM("~" << name << " must be " << (allow_zero ? ">= 0" : "> 0") << ", got " << v
-                         << "; using " << fallback);
-    return fallback;
-  }
-  return v;
-}
-
 class SimNode {
  public:
   ~SimNode() {
     for (std::thread& t : operator_calls_) t.join();
   }
-  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const Scenario& scenario)
+  SimNode(ros::NodeHandle& nh, const SimNodeParams& params, const Scenario& scenario)
       : nh_(nh),
         scenario_(scenario),
-        physics_rate_hz_(positiveParam(pnh, "physics_rate_hz", 200.0, false)),
+        physics_rate_hz_(params.physics_rate_hz),
         sim_(scenario, physics_rate_hz_),
         camera_(scenario, sim_.faults()),
         it_(nh) {
-    real_time_factor_ = positiveParam(pnh, "real_time_factor", 0.0, true);
-    pnh.param("lockstep", lockstep_, true);
-    pnh.param("publish_clock", publish_clock_, true);
+    real_time_factor_ = params.real_time_factor;
+    lockstep_ = params.lockstep;
+    publish_clock_ = params.publish_clock;
     if (!publish_clock_ && lockstep_) {
       ROS_INFO("~publish_clock is false: following /clock, so lockstep is off");
       lockstep_ = false;
     }
-    lockstep_timeout_s_ = positiveParam(pnh, "lockstep_timeout_s", 0.5, false);
-    control_rate_hz_ = positiveParam(pnh, "control_rate_hz", 30.0, false);
-    pnh.param("exit_on_result", exit_on_result_, true);
-    wait_for_stack_s_ = positiveParam(pnh, "wait_for_stack_s", 30.0, true);
-    linger_s_ = positiveParam(pnh, "linger_s", 2.0, true);
-    clock_start_s_ = positiveParam(pnh, "clock_start_s", 100.0, false);
-    imu_gate_ = RateGate(positiveParam(pnh, "imu_rate_hz", 100.0, false));
-    telemetry_gate_ = RateGate(positiveParam(pnh, "telemetry_rate_hz", 30.0, false));
-    marker_gate_ = RateGate(positiveParam(pnh, "marker_rate_hz", 5.0, false));
+    lockstep_timeout_s_ = params.lockstep_timeout_s;
+    control_rate_hz_ = params.control_rate_hz;
+    exit_on_result_ = params.exit_on_result;
+    wait_for_stack_s_ = params.wait_for_stack_s;
+    linger_s_ = params.linger_s;
+    clock_start_s_ = params.clock_start_s;
+    imu_gate_ = RateGate(params.imu_rate_hz);
+    telemetry_gate_ = RateGate(params.telemetry_rate_hz);
+    marker_gate_ = RateGate(params.marker_rate_hz);
 
     if (publish_clock_) {
       clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);  // global by definition
@@ -167,7 +156,7 @@ class SimNode {
                                     ros::TransportHints().tcpNoDelay());
     arming_srv_ = nh_.advertiseService("mavros/cmd/arming", &SimNode::onArming, this);
     mode_srv_ = nh_.advertiseService("mavros/set_mode", &SimNode::onSetMode, this);
-    readSubscriberWaits(pnh);
+    setSubscriberWaits(params.wait_for_subscribers);
     publishStaticTransforms();
     diagnostics_.setHardwareID("landing_sim");
     diagnostics_.add("simulator", this, &SimNode::diagnose);
@@ -244,7 +233,7 @@ class SimNode {
   // ~wait_for_subscribers maps some of our topics to the number of subscribers to
   // wait for (e.g. a rosbag recorder on top of the stack): in lockstep a whole trial can
   // be over before a late recorder has connected, and its bag would miss the start.
-  void readSubscriberWaits(ros::NodeHandle& pnh) {
+  void setSubscriberWaits(const std::map<std::string, int>& waits) {
     const std::map<std::string, std::function<std::uint32_t()>> counts = {
         {"camera/image_raw", [this] { return camera_pub_.getNumSubscribers(); }},
         {"sim/landing_result", [this] { return result_pub_.getNumSubscribers(); }},
@@ -252,30 +241,9 @@ class SimNode {
         {"uwb/ranges", [this] { return uwb_pub_.getNumSubscribers(); }},
         {"pad/uwb/ranges", [this] { return pad_uwb_pub_.getNumSubscribers(); }},
     };
-    XmlRpc::XmlRpcValue waits;
-    if (!pnh.getParam("wait_for_subscribers", waits)) return;
-    // The parameter server stores {camera/image_raw: 2} as nested maps.
-    std::function<void(XmlRpc::XmlRpcValue&, const std::string&)> read =
-        [&](XmlRpc::XmlRpcValue& v, const std::string& topic) {
-          if (v.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
-            for (auto& entry : v)
-              read(entry.second, topic.empty() ? entry.first : topic + "/" + entry.first);
-            return;
-          }
-          const auto count = counts.find(topic);
-          if (count == counts.end() || v.getType() != XmlRpc::XmlRpcValue::TypeInt ||
-              static_cast<int>(v) < 0) {
-            ROS_ERROR(
-                "~wait_for_subscribers: '%s' is not one of camera/image_raw, "
-                "sim/landing_result, mavros/state, uwb/ranges, pad/uwb/ranges with a count "
-                ">= 0; ignored",
-                topic.c_str());
-            return;
-          }
-          subscriber_waits_.push_back(
-              {topic, static_cast<std::uint32_t>(static_cast<int>(v)), count->second});
-        };
-    read(waits, "");
+    for (const auto& [topic, wanted] : waits) {  // names checked by loadSimNodeParams
+      subscriber_waits_.push_back({topic, static_cast<std::uint32_t>(wanted), counts.at(topic)});
+    }
   }
 
   // The first awaited topic that still lacks subscribers, or nullptr.
@@ -776,12 +744,11 @@ int main(int argc, char** argv) {
   }
   try {
     landing_sim::Scenario scenario = landing_sim::loadScenario(path);
-    int seed = -1;
-    pnh.param("seed", seed, -1);
-    if (seed >= 0) scenario.seed = static_cast<std::uint64_t>(seed);
+    const landing_sim::SimNodeParams params = landing_sim::loadSimNodeParams(pnh, scenario);
+    if (params.seed >= 0) scenario.seed = static_cast<std::uint64_t>(params.seed);
     ROS_INFO("landing_sim: scenario %s, seed %llu", path.c_str(),
              static_cast<unsigned long long>(scenario.seed));
-    landing_sim::SimNode node(nh, pnh, scenario);
+    landing_sim::SimNode node(nh, params, scenario);
     return node.run();
   } catch (const std::exception& e) {
     ROS_FATAL("landing_sim: %s", e.what());

@@ -1,10 +1,11 @@
 #include "tag_servo/ros/tag_servo_params.h"
 
+#include <xmlrpcpp/XmlRpcValue.h>
+
 #include <cmath>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
-#include <xmlrpcpp/XmlRpcValue.h>
 
 namespace tag_servo {
 namespace {
@@ -52,9 +53,7 @@ const std::function<bool(const double&)> kNonNegative = [](const double& v) {
   return v >= 0.0 && std::isfinite(v);
 };
 const std::function<bool(const bool&)> kAnyBool = [](const bool&) { return true; };
-const std::function<bool(const std::string&)> kAnyString = [](const std::string&) {
-  return true;
-};
+const std::function<bool(const std::string&)> kAnyString = [](const std::string&) { return true; };
 const std::function<bool(const std::string&)> kFrameName = [](const std::string& s) {
   return !s.empty();
 };
@@ -75,7 +74,8 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
   read(pnh, "tag_family", &tc.detector.family, kAnyString, "an AprilTag family name");
   if (board_file.empty()) {
     PadTag tag;
-    read<int>(pnh, "tag_id", &tag.id, [](const int& v) { return v >= 0; }, "must be >= 0");
+    read<int>(
+        pnh, "tag_id", &tag.id, [](const int& v) { return v >= 0; }, "must be >= 0");
     read(pnh, "tag_size", &tag.size, kPositive, "must be > 0 (m)");
     p.board.family = tc.detector.family;
     p.board.tags = {tag};

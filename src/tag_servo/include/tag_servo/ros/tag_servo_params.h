@@ -14,9 +14,9 @@
 namespace tag_servo {
 
 struct TagServoParams {
-  PadBoard board;          // ~board_file, or the single ~tag_id / ~tag_size of ~tag_family
-  TrackerConfig tracker;   // detector, ROI and pose options
-  FilterConfig filter;     // target filter
+  PadBoard board;         // ~board_file, or the single ~tag_id / ~tag_size of ~tag_family
+  TrackerConfig tracker;  // detector, ROI and pose options
+  FilterConfig filter;    // target filter
   double visibility_timeout_s = 1.0;
   double target_rate_hz = 50.0;
   std::string base_frame = "base_link";
