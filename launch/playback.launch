@@ -5,6 +5,10 @@
      filter that drops the transforms tag_servo publishes again.
 
        roslaunch launch/playback.launch bag:=/path/flight.bag [ns:=uav] [rate:=1] [rviz:=true] [out:=rerun.bag]
+
+     A bag whose recorder fell behind (loaded computer, lockstep simulator) replays its
+     messages off the clock: re-time it with `rosrun landing_bringup bag_align_clock`
+     first (docs/vehicle.md, section 5).
 -->
 <launch>
   <arg name="bag" doc="recorded bag (absolute path)"/>

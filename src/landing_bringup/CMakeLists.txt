@@ -4,7 +4,7 @@ project(landing_bringup)
 find_package(catkin REQUIRED)
 catkin_package()
 
-catkin_install_python(PROGRAMS scripts/check_eval scripts/check_faults scripts/check_landing scripts/check_playback
+catkin_install_python(PROGRAMS scripts/bag_align_clock scripts/check_eval scripts/check_faults scripts/check_landing scripts/check_playback
                       scripts/check_two_vehicles scripts/scenario_params scripts/tf_relay_filter
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 

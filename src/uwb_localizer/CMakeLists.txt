@@ -27,18 +27,23 @@ add_library(${PROJECT_NAME}_core
   src/stamp_guard.cpp)
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
-add_executable(${PROJECT_NAME}_node
-  src/uwb_localizer_node.cpp
+# Thin ROS layer (a library so that its parameter checks are tested) and the node.
+add_library(${PROJECT_NAME}_ros
   src/ros/anchor_parameter.cpp
   src/ros/uwb_localizer_ros.cpp)
-target_include_directories(${PROJECT_NAME}_node PRIVATE src ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_ros PUBLIC src)
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+add_executable(${PROJECT_NAME}_node src/uwb_localizer_node.cpp)
+target_include_directories(${PROJECT_NAME}_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(${PROJECT_NAME}_bench bench/uwb_localizer_bench.cpp)
 target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core)
 
-install(TARGETS ${PROJECT_NAME}_core
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_node ${PROJECT_NAME}_bench
@@ -70,4 +75,8 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_uwb_localizer_node ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
   add_rostest(test/bad_anchors.test DEPENDENCIES test_uwb_localizer_node)
   add_rostest(test/sim_clock.test DEPENDENCIES test_uwb_localizer_node)
+  # Every shipped parameter set validates, broken ones are refused naming the key.
+  add_rostest_gtest(test_uwb_localizer_params test/params_check.test test/test_params.cpp)
+  target_include_directories(test_uwb_localizer_params PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_uwb_localizer_params ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 endif()

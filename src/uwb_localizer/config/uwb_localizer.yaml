@@ -1,18 +1,21 @@
-# uwb_localizer_node parameters (private, ~name). Values shown are the defaults except
-# `anchors`, which is required and set here to the paper scenario's layout.
+# uwb_localizer_node parameters (private, ~name). Values shown are the defaults.
 # Load with: <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml" />
+# then your own file with the surveyed `anchors` (launch/config/vehicle/uwb_localizer.yaml).
 
 # Anchor antenna positions, map {ID: [x, y, z]} in metres, frame `uwb` (ENU). IDs match
 # landing_msgs/UwbRange.anchor_id (the simulator names them A0, A1, ... in scenario order).
 # Required; the node exits with a fatal error if it is missing, not a map, an entry is not 3
-# finite numbers, or the anchors are fewer than 3 or collinear.
-anchors:
-  A0: [-10.0, -10.0, 0.2]
-  A1: [10.0, -10.0, 2.5]
-  A2: [10.0, 10.0, 0.2]
-  A3: [-10.0, 10.0, 2.5]
-  A4: [0.0, -12.0, 1.5]
-  A5: [0.0, 12.0, 1.0]
+# finite numbers, or the anchors are fewer than 3 or collinear. Deliberately not set here:
+# roslaunch merges a map loaded over another key by key, so anchors in this file would
+# survive next to yours as phantom anchors (in the layout check, the markers and a
+# mismatched ID's fix). Example, the paper scenario's layout:
+# anchors:
+#   A0: [-10.0, -10.0, 0.2]
+#   A1: [10.0, -10.0, 2.5]
+#   A2: [10.0, 10.0, 0.2]
+#   A3: [-10.0, 10.0, 2.5]
+#   A4: [0.0, -12.0, 1.5]
+#   A5: [0.0, 12.0, 1.0]
 
 # Solver: "ml" (paper eq. 2-7 linear WLS, then Levenberg-Marquardt maximum-likelihood
 # refinement, covariance = inverse Fisher information) or "paper_wls" (the paper's

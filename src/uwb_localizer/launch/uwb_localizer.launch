@@ -3,19 +3,22 @@
      Include it inside the vehicle namespace. The vehicle instance takes its height prior
      (side of the anchors' plane) from the rangefinder; the pad instance from pad_height. -->
 <launch>
-  <arg name="config" default="$(find uwb_localizer)/config/uwb_localizer.yaml" />
+  <!-- Your overrides of config/uwb_localizer.yaml, with the surveyed ~anchors (required). -->
+  <arg name="config" />
   <arg name="pad" default="false" />
   <arg name="height_prior" default="mavros/distance_sensor/rangefinder" />
   <!-- z of the pad's UWB tag in frame uwb, m; empty = no static prior. -->
   <arg name="pad_height" default="" />
 
   <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
+    <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml" />
     <rosparam command="load" file="$(arg config)" />
     <remap from="height_prior" to="$(arg height_prior)" />
   </node>
 
   <group ns="pad" if="$(arg pad)">
     <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
+      <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml" />
       <rosparam command="load" file="$(arg config)" />
       <param if="$(eval pad_height != '')" name="static_height_prior" type="double"
              value="$(arg pad_height)" />

@@ -25,20 +25,37 @@ std::string join(const std::vector<std::string>& items) {
   return s.str();
 }
 
-// Reads ~name (keeping the documented default when unset) and checks it; false after a
-// ROS_FATAL when the value is of the wrong type or fails `valid`.
+// Whether a parameter server value has the type of T: roscpp's getParam() would round
+// max_outliers: 1.5 to 2 and take any number for a bool-free int.
+bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const int*) {
+  return v.getType() == XmlRpc::XmlRpcValue::TypeInt;
+}
+bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const double*) {
+  return v.getType() == XmlRpc::XmlRpcValue::TypeInt ||
+         v.getType() == XmlRpc::XmlRpcValue::TypeDouble;
+}
+bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const bool*) {
+  return v.getType() == XmlRpc::XmlRpcValue::TypeBoolean;
+}
+bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const std::string*) {
+  return v.getType() == XmlRpc::XmlRpcValue::TypeString;
+}
+
+// Reads ~name (keeping the documented default when unset) and checks it; false with
+// `error` naming the key when the value is of the wrong type or fails `valid`.
 template <typename T>
 bool readParam(const ros::NodeHandle& pnh, const std::string& name, T* value,
-               const std::function<bool(const T&)>& valid, const char* requirement) {
-  if (pnh.hasParam(name) && !pnh.getParam(name, *value)) {
-    ROS_FATAL("uwb_localizer: parameter ~%s has the wrong type (%s)", name.c_str(), requirement);
+               const std::function<bool(const T&)>& valid, const char* requirement,
+               std::string* error) {
+  XmlRpc::XmlRpcValue raw;
+  if (pnh.getParam(name, raw) && (!hasTypeOf(raw, value) || !pnh.getParam(name, *value))) {
+    *error = "parameter ~" + name + " has the wrong type (" + requirement + ")";
     return false;
   }
   if (!valid(*value)) {
     std::ostringstream s;
-    s << *value;
-    ROS_FATAL("uwb_localizer: parameter ~%s = %s is invalid: %s", name.c_str(), s.str().c_str(),
-              requirement);
+    s << "parameter ~" << name << " = " << *value << " is invalid: " << requirement;
+    *error = s.str();
     return false;
   }
   return true;
@@ -57,55 +74,55 @@ const std::function<bool(const bool&)> kAnyBool = [](const bool&) { return true;
 UwbLocalizerRos::UwbLocalizerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh), pnh_(pnh), updater_(nh, pnh) {}
 
-bool UwbLocalizerRos::readParameters() {
+std::string UwbLocalizerRos::configure() {
+  std::string error;
   XmlRpc::XmlRpcValue anchors_value;
   if (!pnh_.getParam("anchors", anchors_value)) {
-    ROS_FATAL("uwb_localizer: required parameter ~anchors (map {ID: [x, y, z]}) is not set");
-    return false;
+    return "required parameter ~anchors (map {ID: [x, y, z]}) is not set";
   }
-  std::string error;
-  if (!parseAnchors(anchors_value, &anchors_, &error)) {
-    ROS_FATAL("uwb_localizer: parameter ~anchors %s", error.c_str());
-    return false;
-  }
+  if (!parseAnchors(anchors_value, &anchors_, &error)) return "parameter ~anchors " + error;
   std::string method = toString(options_.method);
   int max_outliers = options_.max_outliers;
   const bool ok =
       readParam<std::string>(
           pnh_, "method", &method,
           [this](const std::string& m) { return parseSolverMethod(m, &options_.method); },
-          "'ml' or 'paper_wls'") &&
-      readParam(pnh_, "default_range_std", &default_range_std_, kPositive, "> 0 m") &&
+          "'ml' or 'paper_wls'", &error) &&
+      readParam(pnh_, "default_range_std", &default_range_std_, kPositive, "> 0 m", &error) &&
       readParam<std::string>(
           pnh_, "frame_id", &frame_id_, [](const std::string& f) { return !f.empty(); },
-          "non-empty frame name") &&
-      readParam(pnh_, "max_range", &max_range_, kPositive, "> 0 m") &&
-      readParam(pnh_, "max_stamp_age", &max_stamp_age_, kNonNegative, ">= 0 s, 0 = off") &&
-      readParam(pnh_, "max_future_stamp", &max_future_stamp_, kPositive, "> 0 s") &&
-      readParam(pnh_, "reject_outliers", &options_.reject_outliers, kAnyBool, "bool") &&
+          "non-empty frame name", &error) &&
+      readParam(pnh_, "max_range", &max_range_, kPositive, "> 0 m", &error) &&
+      readParam(pnh_, "max_stamp_age", &max_stamp_age_, kNonNegative, ">= 0 s, 0 = off", &error) &&
+      readParam(pnh_, "max_future_stamp", &max_future_stamp_, kPositive, "> 0 s", &error) &&
+      readParam(pnh_, "reject_outliers", &options_.reject_outliers, kAnyBool, "bool", &error) &&
       readParam(pnh_, "outlier_threshold_sigma", &options_.outlier_threshold_sigma, kPositive,
-                "> 0 sigma") &&
+                "> 0 sigma", &error) &&
       readParam<int>(
-          pnh_, "max_outliers", &max_outliers, [](const int& n) { return n >= 0; }, ">= 0") &&
-      readParam(pnh_, "planarity_tolerance", &options_.planarity_tolerance, kNonNegative,
-                ">= 0 m") &&
-      readParam(pnh_, "assume_above_plane", &options_.assume_above_plane, kAnyBool, "bool") &&
+          pnh_, "max_outliers", &max_outliers, [](const int& n) { return n >= 0; }, ">= 0",
+          &error) &&
+      readParam(pnh_, "planarity_tolerance", &options_.planarity_tolerance, kNonNegative, ">= 0 m",
+                &error) &&
+      readParam(pnh_, "assume_above_plane", &options_.assume_above_plane, kAnyBool, "bool",
+                &error) &&
       readParam(pnh_, "mirror_ambiguity_chi2", &options_.mirror_ambiguity_chi2, kNonNegative,
-                ">= 0") &&
-      readParam(pnh_, "last_fix_timeout", &last_fix_timeout_, kNonNegative, ">= 0 s") &&
-      readParam(pnh_, "height_prior_timeout", &height_prior_timeout_, kNonNegative, ">= 0 s") &&
+                ">= 0", &error) &&
+      readParam(pnh_, "last_fix_timeout", &last_fix_timeout_, kNonNegative, ">= 0 s", &error) &&
+      readParam(pnh_, "height_prior_timeout", &height_prior_timeout_, kNonNegative, ">= 0 s",
+                &error) &&
       readParam<double>(
           pnh_, "height_prior_offset", &height_prior_offset_,
-          [](const double& v) { return std::isfinite(v); }, "finite m") &&
+          [](const double& v) { return std::isfinite(v); }, "finite m", &error) &&
       readParam<double>(
           pnh_, "static_height_prior", &static_height_prior_,
-          [](const double& v) { return !std::isinf(v); }, "finite m, or NaN/unset for none") &&
-      readParam(pnh_, "smoothing", &smoothing_, kAnyBool, "bool") &&
+          [](const double& v) { return !std::isinf(v); }, "finite m, or NaN/unset for none",
+          &error) &&
+      readParam(pnh_, "smoothing", &smoothing_, kAnyBool, "bool", &error) &&
       readParam(pnh_, "smoothing_acceleration_std", &smoother_options_.acceleration_std, kPositive,
-                "> 0 m/s^2") &&
+                "> 0 m/s^2", &error) &&
       readParam(pnh_, "smoothing_reset_timeout", &smoother_options_.reset_timeout, kPositive,
-                "> 0 s");
-  if (!ok) return false;
+                "> 0 s", &error);
+  if (!ok) return error;
   options_.max_outliers = max_outliers;
 
   std::vector<Eigen::Vector3d> positions;
@@ -116,11 +133,10 @@ bool UwbLocalizerRos::readParameters() {
   const AnchorGeometry geometry = analyzeAnchorGeometry(positions, options_.planarity_tolerance);
   if (anchors_.size() < 3 || geometry.layout == AnchorLayout::kCollinear ||
       geometry.layout == AnchorLayout::kSinglePoint) {
-    ROS_FATAL(
-        "uwb_localizer: the %zu anchors in ~anchors are %s: a tag position cannot be "
-        "determined (need >= 3 anchors not on one line, >= 4 not in one plane for a full fix)",
-        anchors_.size(), anchors_.size() < 3 ? "too few" : toString(geometry.layout));
-    return false;
+    return "the " + std::to_string(anchors_.size()) + " anchors in ~anchors are " +
+           (anchors_.size() < 3 ? "too few" : toString(geometry.layout)) +
+           ": a tag position cannot be determined (need >= 3 anchors not on one line, >= 4 "
+           "not in one plane for a full fix)";
   }
   if (geometry.layout == AnchorLayout::kCoplanar) {
     ROS_WARN(
@@ -134,11 +150,15 @@ bool UwbLocalizerRos::readParameters() {
         "in plane): z is poorly conditioned near their height; a height prior helps",
         geometry.spread(2), geometry.spread(1));
   }
-  return true;
+  return "";
 }
 
 bool UwbLocalizerRos::start() {
-  if (!readParameters()) return false;
+  const std::string problem = configure();
+  if (!problem.empty()) {
+    ROS_FATAL("uwb_localizer: %s", problem.c_str());
+    return false;
+  }
   localizer_.emplace(options_);
   smoother_ = ConstantVelocitySmoother(smoother_options_);
 

@@ -29,8 +29,11 @@ class UwbLocalizerRos {
   // ROS_FATAL naming the problem) on a configuration the node cannot run with.
   bool start();
 
+  // Reads and validates the parameters (called by start()): "" or the problem, naming the
+  // parameter. Warns about a coplanar anchor layout, which can run.
+  std::string configure();
+
  private:
-  bool readParameters();
   void publishAnchorMarkers();
   void rangesCallback(const landing_msgs::UwbRangeArray::ConstPtr& msg);
   void heightCallback(const sensor_msgs::Range::ConstPtr& msg);
