@@ -5,6 +5,10 @@ OUT      ?= out/eval
 SEED     ?= 1
 SEEDS    ?= 10
 FAULTS_OUT ?= out/faults
+# SANITIZE=1: ASan + UBSan build and test in catkin_ws_sanitize (scripts/env.sh);
+# exported so that `make test SANITIZE=1` reaches the scripts.
+SANITIZE ?= 0
+export SANITIZE
 
 .PHONY: deps build test demo eval faults bench lint clean
 deps:
@@ -24,4 +28,4 @@ bench: build
 lint:
 	scripts/lint
 clean:
-	rm -rf catkin_ws/build catkin_ws/devel
+	rm -rf catkin_ws/build catkin_ws/devel catkin_ws_sanitize/build catkin_ws_sanitize/devel
