@@ -29,6 +29,9 @@ double age(bool received, double stamp, double now) { return received ? now - st
 }  // namespace
 
 LandingFsmNodelet::~LandingFsmNodelet() {
+  // Logged first, so that a crash during an unload is attributable in the logs (the
+  // unload rostest also waits for this line).
+  NODELET_INFO("landing_fsm: unloading");
   timer_.stop();
   worker_.reset();  // joins the service thread before the clients go away
 }

@@ -89,6 +89,9 @@ geometry_msgs::Pose toPose(const Eigen::Isometry3d& T) {
 class TagServoNodelet : public nodelet::Nodelet {
  public:
   ~TagServoNodelet() override {
+    // Logged first, so that a crash during an unload is attributable in the logs (the
+    // unload rostest also waits for this line).
+    NODELET_INFO("tag_servo: unloading");
     if (spinner_) spinner_->stop();
   }
 
