@@ -37,6 +37,7 @@ target_link_libraries(${PROJECT_NAME}_core ${VISP_LIBRARIES})
 
 # Thin ROS layer.
 add_library(${PROJECT_NAME}_nodelet
+  src/ros/instance_slot.cpp
   src/ros/landing_fsm_nodelet.cpp
   src/ros/ros_params.cpp
   src/ros/service_worker.cpp)
@@ -74,6 +75,10 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_landing_fsm_log_limiter test/test_log_limiter.cpp)
   target_link_libraries(test_landing_fsm_log_limiter ${PROJECT_NAME}_core)
+
+  # One live instance per nodelet name (a restart waits for the previous instance).
+  catkin_add_gtest(test_landing_fsm_instance_slot test/test_instance_slot.cpp)
+  target_link_libraries(test_landing_fsm_instance_slot ${PROJECT_NAME}_nodelet)
 
   # Ranges vs the cfg (generated header, no master) and config/landing_fsm.yaml.
   catkin_add_gtest(test_landing_fsm_params test/test_params.cpp)

@@ -9,6 +9,7 @@
 #include <limits>
 #include <pluginlib/class_list_macros.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 namespace landing_fsm {
@@ -16,6 +17,9 @@ namespace landing_fsm {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// s (wall) a restart waits for the previous instance's destructor (which itself waits
+// for an autopilot call in flight; mavros answers or times out within a few seconds).
+constexpr double kPreviousInstanceTimeoutS = 10.0;
 
 bool finite(const geometry_msgs::Point& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
@@ -37,6 +41,26 @@ LandingFsmNodelet::~LandingFsmNodelet() {
 }
 
 void LandingFsmNodelet::onInit() {
+  // A restart (unload_nodelet, load_nodelet) can come while the previous instance of
+  // this name is still being destroyed on a manager worker thread; its services and
+  // its service worker must be gone before this one advertises and requests anything
+  // (instance_slot.h). Its destructor waits at most for one autopilot call.
+  double waited = 0.0;
+  if (!slot_.acquire(getName(), kPreviousInstanceTimeoutS, &waited)) {
+    NODELET_ERROR("landing_fsm: the previous %s is still being destroyed after %.1f s; not loaded",
+                  getName().c_str(), waited);
+    throw std::runtime_error("previous instance of " + getName() + " still being destroyed");
+  }
+  // The counterpart of the destructor's "unloading": with it, the log shows that the
+  // instances of one name never overlap (the unload rostest checks the order).
+  if (waited > 0.0) {
+    NODELET_INFO(
+        "landing_fsm: loading, after waiting %.3f s for the previous instance to be "
+        "destroyed",
+        waited);
+  } else {
+    NODELET_INFO("landing_fsm: loading");
+  }
   ros::NodeHandle& nh = getNodeHandle();
   ros::NodeHandle& pnh = getPrivateNodeHandle();
 

@@ -22,6 +22,7 @@
 
 #include "landing_fsm/LandingFsmConfig.h"
 #include "landing_fsm/log_limiter.h"
+#include "landing_fsm/ros/instance_slot.h"
 #include "landing_fsm/ros/ros_params.h"
 #include "landing_fsm/ros/service_worker.h"
 #include "landing_fsm/state_machine.h"
@@ -66,6 +67,9 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   void logLimited(ros::console::levels::Level level, const std::string& kind,
                   const std::string& text);
 
+  // First, so destroyed last: a restart's onInit waits until this instance, its
+  // services and its threads are gone (see instance_slot.h).
+  InstanceSlot slot_;
   std::mutex mutex_;
   Params params_;
   NodeOptions options_;
