@@ -26,4 +26,14 @@
   <exec_depend>tag_servo</exec_depend>
   <exec_depend>landing_fsm</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>roscpp</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>sensor_msgs</test_depend>
+  <test_depend>std_srvs</test_depend>
+  <test_depend>mavros_msgs</test_depend>
+  <test_depend>nodelet</test_depend>
+  <test_depend>tf2_ros</test_depend>
+  <test_depend>landing_msgs</test_depend>
+  <test_depend>landing_sim</test_depend>
 </package>
