@@ -180,6 +180,21 @@ TEST(RenderedDetection, UnconfiguredTagGivesNoPose) {
   EXPECT_FALSE(r.pad_found);
 }
 
+// fuzz_detector's crash (crash-439022131f...): a tag in view with a camera whose focal
+// length is positive but far below a pixel made vpCameraParameters throw out of
+// TagDetector::detect. Such a camera is invalid: the tag is reported without a pose.
+TEST(RenderedDetection, DenormalFocalLengthGivesNoPoseAndNoThrow) {
+  RenderedScene scene{landing_sim::Board()};
+  PadTracker tracker(scene.board(), TrackerConfig());
+  const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0, 0, 2.0), 9);
+  CameraModel cam = scene.camera();
+  cam.fx = 1e-300;
+  TrackResult r;
+  EXPECT_NO_THROW(r = tracker.process(0.0, f.image, cam, &f.up));
+  ASSERT_EQ(r.observations.size(), 1u);
+  EXPECT_FALSE(r.pad_found);
+}
+
 TEST(RenderedDetection, DistortedImageCornersAreUndistorted) {
   // Warp a rendered pinhole image with plumb-bob distortion, then detect with the
   // distortion in the camera model: the pose must match the undistorted truth.

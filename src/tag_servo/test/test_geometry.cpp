@@ -217,6 +217,10 @@ TEST(CameraModel, ValidatesAndUndistorts) {
   CameraModel nan = cam;
   nan.cy = std::nan("");
   EXPECT_FALSE(nan.valid());
+  // fuzz_detector's crash: a positive but denormal focal length passed and ViSP threw.
+  CameraModel tiny = cam;
+  tiny.fy = 1e-300;
+  EXPECT_EQ(tiny.invalidReason(), "focal length is below 1 px");
   cam.distortion = {-0.2, 0.05, 0.001, -0.001, 0.0};
   EXPECT_TRUE(cam.hasDistortion());
   // Distort known ideal points with OpenCV, then undistort them back.

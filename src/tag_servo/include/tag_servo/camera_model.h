@@ -10,6 +10,10 @@
 
 namespace tag_servo {
 
+// The smallest focal length (px) a camera_info may give: 1 px is a field of view within a
+// fraction of a degree of 180 deg for any image size.
+constexpr double kMinFocalPx = 1.0;
+
 struct CameraModel {
   int width = 0;
   int height = 0;
@@ -20,8 +24,8 @@ struct CameraModel {
   // OpenCV / plumb_bob order: k1 k2 p1 p2 [k3 [k4 k5 k6]]. Empty = no distortion.
   std::vector<double> distortion;
 
-  // Empty when usable, else why not (zero or non-finite intrinsics, bad size,
-  // unsupported number of coefficients).
+  // Empty when usable, else why not (a focal length below kMinFocalPx or non-finite
+  // intrinsics, bad size, unsupported number of coefficients).
   std::string invalidReason() const;
   bool valid() const { return invalidReason().empty(); }
   bool hasDistortion() const;

@@ -10,7 +10,10 @@ std::string CameraModel::invalidReason() const {
   for (double v : {fx, fy, cx, cy}) {
     if (!std::isfinite(v)) return "intrinsics are not finite";
   }
-  if (fx <= 0.0 || fy <= 0.0) return "focal length is zero or negative";
+  // Below 1 px a pinhole camera would see all but the last fraction of a degree of a
+  // hemisphere: no real camera_info, and ViSP's camera model refuses |f| < machine epsilon
+  // with an exception (fuzz_detector: fx = 1e-300 passed the former "> 0" check).
+  if (!(fx >= kMinFocalPx && fy >= kMinFocalPx)) return "focal length is below 1 px";
   for (double d : distortion) {
     if (!std::isfinite(d)) return "distortion coefficients are not finite";
   }
