@@ -4,13 +4,15 @@ TRIALS   ?= 20
 OUT      ?= out/eval
 SEED     ?= 1
 SEEDS    ?= 10
+N        ?= 100
+RANDOM_OUT ?= out/eval_random
 FAULTS_OUT ?= out/faults
 # SANITIZE=1: ASan + UBSan build and test in catkin_ws_sanitize (scripts/env.sh);
 # exported so that `make test SANITIZE=1` reaches the scripts.
 SANITIZE ?= 0
 export SANITIZE
 
-.PHONY: deps build test demo eval faults bench lint fuzz clean
+.PHONY: deps build test demo eval eval-random faults bench lint fuzz clean
 deps:
 	scripts/install-deps
 build: deps
@@ -21,6 +23,9 @@ demo: build
 	scripts/demo --scenario "$(SCENARIO)" --seed "$(SEED)"
 eval: build
 	scripts/eval --scenario "$(SCENARIO)" --trials "$(TRIALS)" --out "$(OUT)"
+# N feasible random scenarios (scripts/random_scenarios.py), generator seed SEED.
+eval-random: build
+	scripts/eval-random --n "$(N)" --seed "$(SEED)" --out "$(RANDOM_OUT)"
 faults: build
 	scripts/faults --seeds "$(SEEDS)" --out "$(FAULTS_OUT)"
 bench: build

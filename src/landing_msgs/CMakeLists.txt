@@ -7,6 +7,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
 
 add_message_files(
   FILES
+  BoardVisibility.msg
   LandingResult.msg
   LandingStatus.msg
   LandingTarget.msg

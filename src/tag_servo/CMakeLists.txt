@@ -44,6 +44,7 @@ add_library(tag_servo_core
   src/core/image_convert.cpp
   src/core/json_output.cpp
   src/core/pad_board.cpp
+  src/core/board_visibility.cpp
   src/core/pad_pose.cpp
   src/core/pad_tracker.cpp
   src/core/roi_predictor.cpp

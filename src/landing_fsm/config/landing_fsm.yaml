@@ -106,6 +106,9 @@ feedforward_gain: 1.0          # [0, 1.5], fraction of the pad velocity (vehicle
 accel_feedforward_s: 0.3       # [0, 2] s, lead: the pad's acceleration (2 s fit of its velocity) x this is fed
                                #   forward too, for pads on curves (0 = off) [dyn]
                                #   why: the lead covers the velocity loop and filter lag (<= ~1.1 s measured); longer feeds the fit's noise
+identify_response: true        # identify the vehicle's velocity response online (first-order lag tau + dead
+                               #   time, from the setpoints and mavros' velocity) and lead by tau + dead time
+                               #   instead of accel_feedforward_s (which stays the lead until identified)
 pbvs_gain_zero: 2.0            # [0.01, 4.2] 1/s, visp_pbvs vpAdaptiveGain at zero error [dyn]
                                #   why: PBVS is a P loop v = -lambda e: unstable above pi/(2 tau) = 4.2 with tau = 0.37 s
 pbvs_gain_inf: 0.8             # [0.01, 4.2] 1/s, visp_pbvs gain for large errors [dyn]
@@ -122,6 +125,9 @@ track_height_tolerance: 0.3    # [0.01, 5] m, |height - h| to start descending [
                                #   why: 1 cm is the rangefinder's noise
 track_dwell_s: 1.0             # [0, 10] s inside both tolerances before DESCENDING [dyn]
                                #   why: a few camera frames; > 10 s never descends on a moving pad
+align_settle_responses: 20.0   # [3, 200], TRACKING gives up (align_timeout -> retry) after track_dwell_s +
+                               #   2 x its initial error / the closing speed + this many response times (tau + dead)
+                               #   why: a well-damped loop settles in ~4 response times; 200 is minutes of a fast vehicle
 descent_rate_min: 0.2          # [0.01, 3] m/s; rate = min(min + per_m * height, max) [dyn]
                                #   why: vertical descent above ~2-3 m/s enters the vortex ring state (PX4 MPC_Z_VEL_MAX_DN 1.5)
 descent_rate_per_m: 0.25       # [0, 3] 1/s [dyn]
@@ -159,8 +165,17 @@ landed_time_s: 0.3             # [0.05, 5] s of standing still to count as lande
                                #   why: a few velocity samples
 disarm_timeout_s: 3.0          # [0.5, 30] s after the first disarm request without disarm -> HOLD
                                #   why: a disarm takes < 1 s
-max_retries: 3                 # [0, 10] fallbacks to UWB_GUIDANCE before HOLD (an integer) [dyn]
+max_retries: 3                 # [0, 10] fallbacks to UWB_GUIDANCE before retries_spent_action (an integer) [dyn]
                                #   why: each retry flies the whole approach again
+retries_spent_action: follow   # follow: FOLLOW the pad on UWB at the search height (a moving pad is not left
+                               #   behind; the operator decides); hold: HOLD in place; land: HOLD and ask the
+                               #   autopilot to land in place (land_mode)
+land_mode: AUTO.LAND           # custom_mode for retries_spent_action land (PX4: AUTO.LAND)
+follow_timeout_s: 300.0        # [0, 3600] s in FOLLOW before HOLD (follow_timeout)
+                               #   why: FOLLOW waits for the operator; an hour is a battery
+acquire_timeout_s: 20.0        # [1, 300] s in UWB_GUIDANCE over the pad (inside the camera footprint at the
+                               #   search height) without a detection -> retry (tag_not_found)
+                               #   why: a few camera frames find a decodable tag in the footprint; 5 min is a lost mission
 
 # --- HOLD ------------------------------------------------------------------------
 hold_climb_rate: 0.0           # [0, 5] m/s climb on entering HOLD (0 = hold height), <= max_up_speed [dyn]

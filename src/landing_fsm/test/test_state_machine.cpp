@@ -347,20 +347,191 @@ TEST_F(StateMachineTest, StartWhileLandingIsRefusedAndChangesNothing) {
   }
 }
 
-TEST_F(StateMachineTest, RetriesAreBoundedThenHold) {
-  toTracking();
+// Spends the retries of testParams() (2) by losing the tag in TRACKING three times.
+Output spendRetries(StateMachineTest* t) {
+  t->toTracking();
   for (unsigned attempt = 1; attempt <= 2; ++attempt) {
-    world.target_visible = false;
-    Output out = stepUntil(State::kUwbGuidance);
-    ASSERT_EQ(out.state, State::kUwbGuidance);
+    t->world.target_visible = false;
+    Output out = t->stepUntil(State::kUwbGuidance);
+    EXPECT_EQ(out.state, State::kUwbGuidance);
     EXPECT_EQ(out.retries, attempt);
-    world.target_visible = true;
-    ASSERT_EQ(step().state, State::kTracking);
+    t->world.target_visible = true;
+    EXPECT_EQ(t->step().state, State::kTracking);
   }
-  world.target_visible = false;
-  const Output out = stepUntil(State::kHold);
+  t->world.target_visible = false;
+  return t->stepUntil(State::kFollow);
+}
+
+TEST_F(StateMachineTest, RetriesSpentFollowsThePadOnUwbByDefault) {
+  Output out = spendRetries(this);
+  ASSERT_EQ(out.state, State::kFollow);
+  EXPECT_NE(out.reason.find("retries_spent after tag_lost: following the pad"), std::string::npos)
+      << out.reason;
+  // The pad drives away east at 1 m/s: the vehicle follows it, and never re-acquires
+  // (a visible tag in FOLLOW does not start another attempt on its own).
+  world.target_visible = true;
+  for (int k = 0; k < 90; ++k) {
+    world.in.pad_uwb.position.x() += 1.0 * kDt;
+    world.relative = {4.0, 0.0};
+    out = step();
+    ASSERT_EQ(out.state, State::kFollow);
+  }
+  EXPECT_GT(out.velocity_enu.x(), machine.params().uwb_max_speed);  // speed + pad velocity
+  EXPECT_NEAR(out.velocity_enu.y(), 0.0, 1e-6);
+  // The operator may try again from FOLLOW; an abort holds.
+  std::string why;
+  EXPECT_TRUE(machine.start(world.in.now, &why)) << why;
+  EXPECT_EQ(step().state, State::kTracking);
+  EXPECT_EQ(step().retries, 0u);
+}
+
+TEST_F(StateMachineTest, FollowEndsInHoldAfterItsTimeoutOrAnAbort) {
+  Params p = testParams();
+  p.follow_timeout_s = 2.0;
+  machine.setParams(p);
+  ASSERT_EQ(spendRetries(this).state, State::kFollow);
+  Output out = stepUntil(State::kHold, 90);
   EXPECT_EQ(out.state, State::kHold);
-  EXPECT_NE(out.reason.find("retries_spent"), std::string::npos) << out.reason;
+  EXPECT_EQ(out.reason, "follow_timeout");
+
+  p.follow_timeout_s = 300.0;
+  machine = LandingStateMachine(p);
+  has_last = false;
+  ASSERT_EQ(spendRetries(this).state, State::kFollow);
+  std::string why;
+  EXPECT_TRUE(machine.abort(world.in.now, &why));
+  EXPECT_EQ(step().state, State::kHold);
+}
+
+TEST_F(StateMachineTest, RetriesSpentHoldsWhenConfigured) {
+  Params p = testParams();
+  p.retries_spent_action = RetriesSpentAction::kHold;
+  machine.setParams(p);
+  const Output out = spendRetries(this);
+  EXPECT_EQ(out.state, State::kHold);
+  EXPECT_EQ(out.reason, "retries_spent after tag_lost");
+  EXPECT_FALSE(out.request_land);
+}
+
+TEST_F(StateMachineTest, RetriesSpentLandsInPlaceThroughTheAutopilotButNeverOverAPilot) {
+  Params p = testParams();
+  p.retries_spent_action = RetriesSpentAction::kLand;
+  machine.setParams(p);
+  Output out = spendRetries(this);
+  ASSERT_EQ(out.state, State::kHold);
+  EXPECT_NE(out.reason.find("landing in place (AUTO.LAND)"), std::string::npos) << out.reason;
+  // Requested at once, then every request_retry_s while still in OFFBOARD.
+  int requests = out.request_land ? 1 : 0;
+  for (int k = 0; k < 60; ++k) requests += step().request_land ? 1 : 0;  // 2 s
+  EXPECT_EQ(requests, 2);
+  // The pilot took over (POSCTL): never asked again.
+  world.in.autopilot.mode = "POSCTL";
+  for (int k = 0; k < 90; ++k) EXPECT_FALSE(step().request_land);
+}
+
+// The board's visibility (tag_servo/board_visibility) sets the heights.
+BoardInput board(double fit, double detect, double footprint_half_per_m) {
+  BoardInput b;
+  b.received = true;
+  b.fit_height = fit;
+  b.detect_height = detect;
+  b.footprint_half_per_m = footprint_half_per_m;
+  return b;
+}
+
+TEST_F(StateMachineTest, HeightsAreDerivedFromTheBoardsVisibility) {
+  const Params& p = machine.params();  // cruise 3 m, hover 2 m, touch 0.4 m, tolerance 0.15 m
+  // No board message: the configured heights.
+  Output out = step();
+  EXPECT_EQ(out.derived.search_height, p.cruise_height);
+  EXPECT_EQ(out.derived.hover_height, p.hover_height);
+  EXPECT_EQ(out.derived.blind_height, p.touch_height);
+  // A small tag, decodable only below 2.5 m: search at 80 % of it, hover below that.
+  world.in.board = board(0.3, 2.5, 0.75);
+  out = step();
+  EXPECT_NEAR(out.derived.search_height, 2.0, 1e-9);
+  EXPECT_NEAR(out.derived.hover_height, 2.0, 1e-9);  // the preferred 2 m fits under it
+  EXPECT_NEAR(out.derived.blind_height, 0.3 + 0.15 / 0.75, 1e-9);
+  // A large tag on a narrow camera (fits only above 1.5 m): hover high enough that the
+  // tag with the tolerance's offset stays in view, blind below 1.5 m + offset.
+  world.in.board = board(1.5, 30.0, 0.5);
+  out = step();
+  EXPECT_NEAR(out.derived.search_height, 3.0, 1e-9);
+  EXPECT_NEAR(out.derived.hover_height, 1.3 * 1.5 + 0.15 / 0.5, 1e-9);
+  EXPECT_NEAR(out.derived.blind_height, 1.5 + 0.15 / 0.5, 1e-9);
+  // Unusable values are ignored by the ROS layer; NaN here is too.
+  world.in.board = board(std::nan(""), 30.0, 0.5);
+  out = step();
+  EXPECT_EQ(out.derived.blind_height, p.touch_height);
+}
+
+TEST_F(StateMachineTest, TagLostBelowTheFitHeightIsExpectedAndDescendsOnThePrediction) {
+  world.in.board = board(1.0, 30.0, 0.75);
+  toDescending();
+  world.height = 1.1;  // below the blind height 1.0 + 0.15 / 0.75 = 1.2 m
+  step();
+  lose_tag(&world);
+  Output out = stepUntil(State::kTouchdown, 60);
+  EXPECT_EQ(out.state, State::kTouchdown);
+  EXPECT_EQ(out.reason, "tag_lost_below_fit_height");
+  EXPECT_EQ(out.retries, 0u);
+  EXPECT_LT(out.velocity_enu.z(), 0.0);
+  // The touchdown from 1.1 m takes (1.1 - 0.4) / rate longer than the configured timeout
+  // (the vehicle is still descending: not landed).
+  world.in.velocity.velocity.z() = -0.3;
+  const Params& p = machine.params();
+  const int ticks = static_cast<int>((p.touchdown_timeout_s + 0.6 / p.touchdown_rate) / kDt);
+  EXPECT_EQ(step(ticks).state, State::kTouchdown);
+}
+
+TEST_F(StateMachineTest, TagLostAboveTheFitHeightRetries) {
+  world.in.board = board(1.0, 30.0, 0.75);
+  toDescending();
+  world.height = 1.5;
+  step();
+  lose_tag(&world);
+  const Output out = stepUntil(State::kUwbGuidance, 60);
+  EXPECT_EQ(out.state, State::kUwbGuidance);
+  EXPECT_EQ(out.reason, "tag_lost_high");
+}
+
+TEST_F(StateMachineTest, TrackingThatNeverAlignsEndsInARetry) {
+  toTracking();
+  // The estimate stays 0.3 m off (a lag the law cannot close): align_timeout.
+  world.relative = {0.3, 0.0};
+  const Params& p = machine.params();
+  // Bound: dwell + 2 x 0.3 m / (2.5 m/s) + 20 x the prior lead 0.3 s = 6.5 s.
+  const double bound = p.track_dwell_s + 2.0 * 0.3 / p.max_horizontal_speed +
+                       p.align_settle_responses * p.accel_feedforward_s;
+  Output out = step(static_cast<int>(bound / kDt) - 3);
+  EXPECT_EQ(out.state, State::kTracking);
+  out = stepUntil(State::kUwbGuidance, 10);
+  EXPECT_EQ(out.state, State::kUwbGuidance);
+  EXPECT_EQ(out.reason, "align_timeout");
+  EXPECT_EQ(out.retries, 1u);
+}
+
+TEST_F(StateMachineTest, NoDetectionOverThePadRetries) {
+  Params p = testParams();
+  p.acquire_timeout_s = 2.0;
+  machine.setParams(p);
+  toUwbGuidance();
+  world.relative = {0.3, 0.0};  // inside the 1 m search radius, tag never seen
+  Output out = step(static_cast<int>(1.9 / kDt));
+  EXPECT_EQ(out.state, State::kUwbGuidance);
+  out = stepUntil(State::kHold, 10);  // the fallback re-enters UWB_GUIDANCE
+  EXPECT_EQ(out.reason, "tag_not_found");
+  EXPECT_EQ(out.retries, 1u);
+}
+
+TEST_F(StateMachineTest, AlignToleranceIsNeverTighterThanTheEstimate) {
+  toTracking();
+  world.in.target.position_std = 0.01;
+  EXPECT_EQ(step().derived.align_tolerance, machine.params().track_tolerance);
+  world.in.target.position_std = 0.06;
+  EXPECT_NEAR(step().derived.align_tolerance, 0.18, 1e-9);
+  world.in.target.position_std = 1.0;  // capped at the touchdown's retry threshold
+  EXPECT_NEAR(step().derived.align_tolerance, machine.params().touchdown_max_error, 1e-9);
 }
 
 TEST_F(StateMachineTest, DisarmsOnlyWhenSafeAndFinishesWhenDisarmed) {
@@ -644,6 +815,9 @@ TEST_F(StateMachineTest, TrackingLeadsACurvingPadByItsAcceleration) {
     world.in.target.velocity = {1.0, 0.5 * k * kDt};
     out = step();
   }
+  // Not identified yet (no vehicle response in this world): the configured lead.
+  EXPECT_FALSE(out.derived.response_identified);
+  EXPECT_EQ(out.derived.lead_s, machine.params().accel_feedforward_s);
   const double vy = 0.5 * 44 * kDt + 0.5 * machine.params().accel_feedforward_s;
   EXPECT_NEAR(out.velocity_enu.y(), vy, 0.02);
   EXPECT_NEAR(out.velocity_enu.x(), 1.0, 0.02);

@@ -3,7 +3,8 @@
 
 # --- landing board -------------------------------------------------------------------
 board_file: ""            # YAML board (see landing_board.yaml); empty = the single tag below
-tag_family: tag36h11      # tag36h11, tag25h9, tag16h5, tagCircle21h7, tagStandard41h12 (board_file overrides)
+tag_family: tag36h11      # tag36h11, tag25h9, tag16h5, tagCircle21h7 (+ tagStandard41h12 when ViSP has
+                          # VISP_HAVE_APRILTAG_BIG_FAMILY, Debian's does not); board_file overrides
 tag_id: 0                 # id of the single landing tag (when board_file is empty)
 tag_size: 0.38            # m, black-square edge of the single landing tag
 
@@ -28,6 +29,9 @@ max_residual_px: 3.0      # px, reject fused poses with a larger RMS corner repr
 pixel_noise_px: 0.5       # px, corner noise floor of the measurement covariance model
 level_pad: true           # hold the pad normal on the IMU's up when the corners agree (far tags' tilt is poor)
 
+# --- board visibility (tag_servo/board_visibility, latched; landing_fsm's heights) -------
+min_tag_px: 16.0          # px in [4, 200], smallest black-square edge decoded at ~decimate 2: 2 px
+                          # per bit of tag36h11's 8-bit square; sets BoardVisibility.detect_height
 # --- Kalman filter (paper eq. 11-19) -------------------------------------------------
 accel_noise: 0.1          # m/s^2/sqrt(Hz), white-acceleration density of the pad's relative motion
 pad_accel_std: 0.0        # m/s^2, std of the pad's own acceleration (Singer model); 0 = the

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "../src/tools/rendered_scene.h"
+#include "tag_servo/board_visibility.h"
 #include "tag_servo/frames.h"
 #include "tag_servo/pad_tracker.h"
 
@@ -256,6 +257,39 @@ TEST(RenderedDetection, RoiTrackingFollowsAMovingPadAndFallsBack) {
   const TrackResult c = roi.process(1.5, far.image, scene.camera(), &far.up);
   EXPECT_TRUE(c.pad_found);
   EXPECT_FALSE(c.roi_hit);
+}
+
+// BoardVisibility's heights bound where the detector really finds the tag: found at
+// the decode limit (min_tag_px 16 px; the detector reaches 10-12 px on these images)
+// and at the fit height in the worst yaw (45 deg), lost at twice the decode limit and
+// at 45 % of the fit height (the printed outline cannot fit there in any yaw).
+TEST(RenderedDetection, BoardVisibilityHeightsBoundWhereTheTagIsFound) {
+  for (const char* family : {"tag36h11", "tag25h9", "tag16h5"}) {
+    for (double hfov : {60.0, 120.0}) {
+      landing_sim::Board b;
+      b.family = family;
+      b.tags = {landing_sim::BoardTag{0, 0.3, 0.0, 0.0}};
+      b.pad_size = 0.6;
+      landing_sim::CameraConfig cc;
+      cc.hfov_deg = hfov;
+      RenderedScene scene(b, cc);
+      TrackerConfig config;  // decimate 2, as config/tag_servo.yaml
+      config.use_roi = false;
+      config.detector.family = family;
+      PadTracker tracker(scene.board(), config);
+      const BoardVisibility v = boardVisibility(scene.board(), scene.camera(), 16.0);
+      const auto found = [&](double h, double yaw) {
+        const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0, 0, h, 0, 0, yaw), 3);
+        return tracker.process(0.0, f.image, scene.camera(), &f.up).pad_found;
+      };
+      const std::string where = std::string(family) + " hfov " + std::to_string(hfov);
+      EXPECT_TRUE(found(v.detect_height, 0.0)) << where << " at " << v.detect_height;
+      EXPECT_FALSE(found(2.0 * v.detect_height, 0.0)) << where;
+      EXPECT_TRUE(found(v.fit_height, M_PI / 4)) << where << " at " << v.fit_height;
+      EXPECT_FALSE(found(0.45 * v.fit_height, 0.0)) << where;
+      EXPECT_GT(v.footprint_half_per_m, 0.0);
+    }
+  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tag_servo/attitude_history.h"
+#include "tag_servo/board_visibility.h"
 #include "tag_servo/camera_model.h"
 #include "tag_servo/frames.h"
 #include "tag_servo/image_convert.h"
@@ -48,6 +49,34 @@ vpHomogeneousMatrix flatTag(double x, double y, double height, double tilt) {
   T.translation() = Eigen::Vector3d(x, y, height);
   const Eigen::Isometry3d tilt_cam(Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()));
   return toVisp(tilt_cam * T);
+}
+
+// The board's heights from its printed outlines and the camera: the smallest tag's fit
+// height, the largest tag's decode height, per family's white border.
+TEST(BoardVisibility, HeightsFollowFromTheOutlinesAndTheFocalLength) {
+  CameraModel cam;
+  cam.width = 640;
+  cam.height = 480;
+  cam.fx = cam.fy = 320.0;  // 90 deg horizontal
+  cam.cx = 319.5;
+  cam.cy = 239.5;
+  PadBoard board;
+  board.family = "tag36h11";
+  board.tags = {{0, 0.4, 0.0, 0.0}, {1, 0.08, 0.3, 0.0}};
+  const BoardVisibility v = boardVisibility(board, cam, 16.0);
+  // Tag 0: printed half 0.25 m, corner radius 0.25 * sqrt(2); inscribed circle 240 px.
+  const double fit0 = 0.25 * std::sqrt(2.0) * 320.0 / 240.0;
+  // Tag 1: printed half 0.05 m at x = 0.3 m: farthest corner (0.35, 0.05).
+  const double fit1 = std::hypot(0.35, 0.05) * 320.0 / 240.0;
+  EXPECT_NEAR(v.fit_height, std::min(fit0, fit1), 1e-9);
+  EXPECT_NEAR(v.detect_height, 320.0 * 0.4 / 16.0, 1e-9);  // the large tag, 16 px
+  EXPECT_NEAR(v.footprint_half_per_m, 240.0 / 320.0, 1e-9);
+  // tag16h5's border is wider (8 of 6 bits): a higher fit height for the same size.
+  board.family = "tag16h5";
+  EXPECT_GT(boardVisibility(board, cam, 16.0).fit_height, v.fit_height);
+  EXPECT_DOUBLE_EQ(printedScale("tag16h5"), 8.0 / 6.0);
+  EXPECT_DOUBLE_EQ(printedScale("tag36h11"), 1.25);
+  EXPECT_EQ(printedScale("no_such_family"), 0.0);
 }
 
 TEST(Frames, Equation10MatchesThePaperMatrix) {

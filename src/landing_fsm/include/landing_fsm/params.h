@@ -25,6 +25,13 @@ struct PidGains {
 
 enum class ControllerType { kPid, kVispPbvs };
 
+// What the machine does once the retries are spent (~retries_spent_action).
+enum class RetriesSpentAction {
+  kFollow,  // FOLLOW: follow the pad on UWB at the search height (the operator decides)
+  kHold,    // HOLD: hover in place
+  kLand,    // HOLD and request the autopilot's own landing in place (~land_mode)
+};
+
 struct Params {
   // Handshake with the autopilot.
   bool arm_on_start = false;               // request arming after start
@@ -69,14 +76,20 @@ struct Params {
   double pbvs_gain_inf = 0.8;     // 1/s, vpAdaptiveGain at large error
   double pbvs_gain_slope = 8.0;   // gain slope at zero error
   double feedforward_gain = 1.0;  // fraction of the pad's estimated velocity fed forward
+  // Identify the vehicle's velocity response (first-order lag + dead time) online and
+  // lead the pad by tau + dead time; accel_feedforward_s is the lead until identified.
+  bool identify_response = true;
   // s, lead of the velocity feed-forward: the pad's acceleration (fitted over 2 s of
   // its velocity estimate) times this is added, so a pad on a curve is followed with
   // the velocity it will have once the vehicle's velocity loop responds (0 = off)
   double accel_feedforward_s = 0.3;
-  double hover_height = 2.0;              // m, h of eq. 20
-  double track_tolerance = 0.15;          // m, |e_xy| to start descending
-  double track_height_tolerance = 0.3;    // m, |height - hover| to start descending
-  double track_dwell_s = 1.0;             // s |e_xy| must stay inside the tolerance
+  double hover_height = 2.0;            // m, h of eq. 20
+  double track_tolerance = 0.15;        // m, |e_xy| to start descending
+  double track_height_tolerance = 0.3;  // m, |height - hover| to start descending
+  double track_dwell_s = 1.0;           // s |e_xy| must stay inside the tolerance
+  // TRACKING that has not aligned after track_dwell_s + (its approach) + this many
+  // response times (tau + dead time) gives up and retries (align_timeout).
+  double align_settle_responses = 20.0;
   double descent_rate_min = 0.2;          // m/s, at height 0
   double descent_rate_per_m = 0.25;       // (m/s)/m, rate = min + per_m * height
   double descent_rate_max = 0.6;          // m/s
@@ -98,7 +111,13 @@ struct Params {
   double landed_speed = 0.05;         // m/s, |vz| below this while descending = on the pad
   double landed_time_s = 0.3;         // s the vehicle must stay still to count as landed
   double disarm_timeout_s = 3.0;      // s after the first disarm request before HOLD
-  int max_retries = 3;                // fallbacks to UWB_GUIDANCE before HOLD
+  int max_retries = 3;                // fallbacks to UWB_GUIDANCE before the action below
+  RetriesSpentAction retries_spent_action = RetriesSpentAction::kFollow;
+  std::string land_mode = "AUTO.LAND";  // custom_mode of the autopilot's landing in place
+  double follow_timeout_s = 300.0;      // s FOLLOW lasts before HOLD (the operator decides)
+  // s in UWB_GUIDANCE over the pad (inside the camera's footprint at the search height)
+  // without a detection before a retry (tag_not_found)
+  double acquire_timeout_s = 20.0;
 
   // HOLD.
   double hold_climb_rate = 0.0;  // m/s climb in HOLD (0 = height hold)
@@ -144,6 +163,8 @@ std::vector<std::string> changedParams(const Params& a, const Params& b);
 std::string validate(const Params& params);
 
 ControllerType parseControllerType(const std::string& name, bool* ok);
+RetriesSpentAction parseRetriesSpentAction(const std::string& name, bool* ok);
+const char* retriesSpentActionName(RetriesSpentAction action);
 
 // When dynamic_reconfigure may change the parameters in force (~reconfigure_lock):
 // kNone always; kDescent not in DESCENDING / TOUCHDOWN (the last metres, where a

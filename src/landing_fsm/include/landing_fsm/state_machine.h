@@ -5,13 +5,20 @@
 //   DESCENDING -error_grew-> TRACKING
 //   DESCENDING -below_touch_height / tag_lost_low-> TOUCHDOWN -(disarm)-> DONE
 //   TRACKING/DESCENDING/TOUCHDOWN -tag_lost / unsafe-> UWB_GUIDANCE (bounded retries)
-//   any active -stale input / abort / OFFBOARD lost / retries spent-> HOLD
+//   retries spent -> FOLLOW (the pad on UWB), HOLD, or HOLD + autopilot landing
+//   (~retries_spent_action); FOLLOW -follow_timeout-> HOLD, -start-> UWB_GUIDANCE
+//   any active -stale input / abort / OFFBOARD lost-> HOLD
+//
+// Heights and tolerances are derived each tick (derive()) from the board's visibility
+// (tag_servo/board_visibility), the estimate's uncertainty and the identified vehicle
+// response; the parameters are the preferred values within what the geometry allows.
 //
 // It owns the tracking law and the command limiter, so every command it returns is
 // saturated and slew-limited. Time comes only from Inputs::now.
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -19,6 +26,7 @@
 #include "landing_fsm/params.h"
 #include "landing_fsm/tracking_law.h"
 #include "landing_fsm/types.h"
+#include "landing_fsm/velocity_response.h"
 #include "landing_fsm/window_velocity.h"
 
 namespace landing_fsm {
@@ -38,6 +46,13 @@ class LandingStateMachine {
   Output update(const Inputs& in);
 
   State state() const { return state_; }
+  const Derived& derived() const { return derived_; }
+  // True once after the derived heights changed (the ROS layer logs them).
+  bool takeHeightsChanged() {
+    const bool changed = heights_changed_;
+    heights_changed_ = false;
+    return changed;
+  }
   unsigned retries() const { return retries_; }
 
  private:
@@ -60,6 +75,7 @@ class LandingStateMachine {
   };
 
   void transition(State next, const std::string& reason, double now);
+  void derive(const Inputs& in);
   void fallBack(const std::string& reason, double now);
   Freshness freshness(const Inputs& in) const;
   void updatePadTrack(const Inputs& in, const Freshness& fresh);
@@ -111,6 +127,16 @@ class LandingStateMachine {
   double track_height_ = 0.0;    // m, height TRACKING holds
   bool uwb_hovering_ = false;    // UWB_GUIDANCE hovering through a stale fix (grace)
   bool stale_hovering_ = false;  // hovering through stale pose / velocity (grace)
+
+  Derived derived_;
+  bool heights_changed_ = false;
+  VelocityResponse response_;
+  double align_deadline_ = -1.0;  // s, TRACKING gives up after it (< 0: not yet set)
+  double acquire_since_ = -1.0;   // < 0: not over the pad in UWB_GUIDANCE
+  double last_height_ = std::numeric_limits<double>::quiet_NaN();
+  double touchdown_entry_height_ = std::numeric_limits<double>::quiet_NaN();
+  bool land_requested_ = false;  // retries_spent_action land: HOLD asks for land_mode
+  double last_land_request_ = -1e9;
 
   PadTrack pad_track_;
   // Height anchor for dead reckoning with the autopilot's local z.

@@ -8,7 +8,16 @@
 
 namespace landing_fsm {
 
-enum class State { kIdle, kUwbGuidance, kTracking, kDescending, kTouchdown, kDone, kHold };
+enum class State {
+  kIdle,
+  kUwbGuidance,
+  kTracking,
+  kDescending,
+  kTouchdown,
+  kDone,
+  kHold,
+  kFollow,  // retries spent: following the pad on UWB at the search height
+};
 
 // Upper-case names as published in landing_msgs/LandingStatus.state.
 const char* stateName(State state);
@@ -24,6 +33,15 @@ struct TargetInput {
   double detection_age = 0.0;  // s since the last fused detection, at `stamp`
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, pad relative to vehicle (z < 0)
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad relative to vehicle
+  double position_std = 0.0;  // m, 1-sigma of the horizontal position (larger axis)
+};
+
+// tag_servo/board_visibility: from which heights the camera sees the board.
+struct BoardInput {
+  bool received = false;
+  double fit_height = 0.0;            // m: below it no tag is sure to fit the image
+  double detect_height = 0.0;         // m: above it no tag is decodable
+  double footprint_half_per_m = 0.0;  // half the narrower image side on the ground per m
 };
 
 // A position fix in the uwb frame (ENU), from uwb_localizer or a static parameter.
@@ -74,6 +92,20 @@ struct Inputs {
   VelocityInput velocity;
   RangeInput rangefinder;
   AutopilotInput autopilot;
+  BoardInput board;
+};
+
+// The thresholds in force, derived from the board's visibility and the identified
+// vehicle response (LandingStateMachine::derived()).
+struct Derived {
+  double search_height = 0.0;    // m, UWB_GUIDANCE / FOLLOW height above the pad
+  double hover_height = 0.0;     // m, TRACKING height (h of eq. 20)
+  double blind_height = 0.0;     // m, below it a lost tag is expected (descent on prediction)
+  double align_tolerance = 0.0;  // m, |e_xy| to start descending
+  double lead_s = 0.0;           // s, the pad's acceleration x this is fed forward
+  bool response_identified = false;
+  double vehicle_tau = 0.0;        // s, identified velocity lag (0 until identified)
+  double vehicle_dead_time = 0.0;  // s
 };
 
 struct Output {
@@ -85,7 +117,8 @@ struct Output {
   bool request_offboard = false;                           // call mavros/set_mode now
   bool request_arm = false;                                // call mavros/cmd/arming(true) now
   bool request_disarm = false;                             // call mavros/cmd/arming(false) now
-  double error_x = 0.0;  // m, horizontal error in base_stabilized (NaN when unknown)
+  bool request_land = false;  // call mavros/set_mode(land_mode) now (retries_spent_action land)
+  double error_x = 0.0;       // m, horizontal error in base_stabilized (NaN when unknown)
   double error_y = 0.0;
   double height = 0.0;  // m above the pad (NaN when unknown)
   unsigned retries = 0;
@@ -94,6 +127,7 @@ struct Output {
   // (a spoofed target, a wrong tag, a reflection): it was not used.
   bool target_rejected = false;
   double vision_uwb_distance = 0.0;  // m, horizontal, NaN when not both known
+  Derived derived;
 };
 
 }  // namespace landing_fsm

@@ -95,6 +95,8 @@ const std::vector<ParamRange> kRanges = {
     {"track_tolerance", 0.01, 2.0, "m", "1 cm is the estimate's noise; 2 m is off a pad"},
     {"track_height_tolerance", 0.01, 5.0, "m", "1 cm is the rangefinder's noise"},
     {"track_dwell_s", 0.0, 10.0, "s", "a few camera frames; > 10 s never descends on a moving pad"},
+    {"align_settle_responses", 3.0, 200.0, "",
+     "a well-damped loop settles in ~4 response times; 200 is minutes of a fast vehicle"},
     {"descent_rate_min", 0.01, 3.0, "m/s",
      "vertical descent above ~2-3 m/s enters the vortex ring state (PX4 MPC_Z_VEL_MAX_DN "
      "1.5)"},
@@ -118,6 +120,9 @@ const std::vector<ParamRange> kRanges = {
     {"landed_time_s", 0.05, 5.0, "s", "a few velocity samples"},
     {"disarm_timeout_s", 0.5, 30.0, "s", "a disarm takes < 1 s"},
     {"max_retries", 0.0, 10.0, "", "each retry flies the whole approach again"},
+    {"follow_timeout_s", 0.0, 3600.0, "s", "FOLLOW waits for the operator; an hour is a battery"},
+    {"acquire_timeout_s", 1.0, 300.0, "s",
+     "a few camera frames find a decodable tag in the footprint; 5 min is a lost mission"},
     // HOLD.
     {"hold_climb_rate", 0.0, 5.0, "m/s", "multirotor climb rates are a few m/s; <= max_up_speed"},
     {"hold_climb_s", 0.0, 30.0, "s", "a climb of at most climb_rate x 30 s"},
@@ -188,6 +193,7 @@ const std::vector<Field>& fields() {
       LANDING_FSM_FIELD("track_tolerance", track_tolerance),
       LANDING_FSM_FIELD("track_height_tolerance", track_height_tolerance),
       LANDING_FSM_FIELD("track_dwell_s", track_dwell_s),
+      LANDING_FSM_FIELD("align_settle_responses", align_settle_responses),
       LANDING_FSM_FIELD("descent_rate_min", descent_rate_min),
       LANDING_FSM_FIELD("descent_rate_per_m", descent_rate_per_m),
       LANDING_FSM_FIELD("descent_rate_max", descent_rate_max),
@@ -214,6 +220,8 @@ const std::vector<Field>& fields() {
                                                 : (v > 0 ? std::numeric_limits<int>::max()
                                                          : std::numeric_limits<int>::min());
             }},
+      LANDING_FSM_FIELD("follow_timeout_s", follow_timeout_s),
+      LANDING_FSM_FIELD("acquire_timeout_s", acquire_timeout_s),
       LANDING_FSM_FIELD("hold_climb_rate", hold_climb_rate),
       LANDING_FSM_FIELD("hold_climb_s", hold_climb_s),
       LANDING_FSM_FIELD("max_horizontal_speed", max_horizontal_speed),
@@ -312,6 +320,7 @@ std::vector<std::string> changedParams(const Params& a, const Params& b) {
 std::string validate(const Params& p) {
   Checker c;
   c.require(!p.offboard_mode.empty(), "offboard_mode must not be empty");
+  c.require(!p.land_mode.empty(), "land_mode must not be empty");
   // Every field against its range: the one place the ranges are enforced.
   for (const Field& f : fields()) c.range(f.key, f.get(p));
   // Relations between keys.
@@ -342,6 +351,27 @@ ControllerType parseControllerType(const std::string& name, bool* ok) {
   if (name == "visp_pbvs") return ControllerType::kVispPbvs;
   *ok = false;
   return ControllerType::kPid;
+}
+
+RetriesSpentAction parseRetriesSpentAction(const std::string& name, bool* ok) {
+  *ok = true;
+  if (name == "follow") return RetriesSpentAction::kFollow;
+  if (name == "hold") return RetriesSpentAction::kHold;
+  if (name == "land") return RetriesSpentAction::kLand;
+  *ok = false;
+  return RetriesSpentAction::kFollow;
+}
+
+const char* retriesSpentActionName(RetriesSpentAction action) {
+  switch (action) {
+    case RetriesSpentAction::kFollow:
+      return "follow";
+    case RetriesSpentAction::kHold:
+      return "hold";
+    case RetriesSpentAction::kLand:
+      return "land";
+  }
+  return "unknown";
 }
 
 ReconfigureLock parseReconfigureLock(const std::string& name, bool* ok) {

@@ -25,6 +25,21 @@ constexpr double kPadVelocityWindowS = 2.0;
 constexpr double kPadAccelerationWindowS = 2.0;
 constexpr double kMaxPadAcceleration = 3.0;
 
+// Derived thresholds (docs/architecture.md, "Derived thresholds"). Detections thin out
+// well before the decode limit (blur, noise, tilt shrink the tag): search at 80 % of it.
+constexpr double kDetectMargin = 0.8;
+// The search height keeps the tag's outline 1.5x inside the image and the pad within
+// the footprint for a UWB relative error up to this (two fixes of ~0.3 m each, NLOS).
+constexpr double kSearchFitMargin = 1.5;
+constexpr double kSearchUwbErrorM = 1.0;
+// Tracking height: the outline 1.3x inside the image with the vehicle off by the
+// track tolerance, so that tracking never loses the tag by its own offset.
+constexpr double kHoverFitMargin = 1.3;
+// The alignment tolerance is never tighter than this many sigmas of the estimate.
+constexpr double kAlignSigmas = 3.0;
+// The closing speed assumed in the align timeout is never below this.
+constexpr double kMinClosingSpeed = 0.2;
+
 bool fresh(bool received, double stamp, double now, double timeout) {
   return received && now - stamp <= timeout;
 }
@@ -60,13 +75,15 @@ const char* stateName(State state) {
       return "DONE";
     case State::kHold:
       return "HOLD";
+    case State::kFollow:
+      return "FOLLOW";
   }
   return "UNKNOWN";
 }
 
 bool isActive(State state) {
   return state == State::kUwbGuidance || state == State::kTracking || state == State::kDescending ||
-         state == State::kTouchdown;
+         state == State::kTouchdown || state == State::kFollow;
 }
 
 LandingStateMachine::LandingStateMachine(const Params& params)
@@ -88,7 +105,9 @@ void LandingStateMachine::setParams(const Params& params) {
 bool LandingStateMachine::start(double now, std::string* why) {
   // A second start while landing changes nothing (no reset of the retries or of the
   // handshake): refused, the landing in progress goes on.
-  if (isActive(state_)) {
+  // FOLLOW (retries spent, following the pad) accepts a new attempt: the operator
+  // decides when to try again.
+  if (isActive(state_) && state_ != State::kFollow) {
     if (why) *why = std::string("already landing (") + stateName(state_) + ")";
     return false;
   }
@@ -102,7 +121,8 @@ bool LandingStateMachine::start(double now, std::string* why) {
   retries_ = 0;
   confirmed_ = false;
   disarm_requested_ = false;
-  last_offboard_request_ = last_arm_request_ = last_disarm_request_ = -1e9;
+  land_requested_ = false;
+  last_offboard_request_ = last_arm_request_ = last_disarm_request_ = last_land_request_ = -1e9;
   transition(State::kUwbGuidance, "start", now);
   if (why) *why = "landing started";
   return true;
@@ -122,13 +142,16 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
   if (next == State::kTracking && state_ != State::kDescending) {
     law_->reset();
     pad_acceleration_.reset();
-    track_height_ = params_.hover_height;
+    track_height_ = derived_.hover_height;
   }
+  if (next == State::kTracking) align_deadline_ = -1.0;  // set on the first TRACKING tick
   if (next == State::kTouchdown) {
     landed_since_ = -1.0;
     disarm_requested_ = false;
+    touchdown_entry_height_ = last_height_;
   }
   dwell_since_ = -1.0;
+  acquire_since_ = -1.0;
   exit_since_ = -1.0;
   uwb_hovering_ = false;
   stale_hovering_ = false;
@@ -141,7 +164,19 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
 void LandingStateMachine::fallBack(const std::string& reason, double now) {
   ++retries_;
   if (static_cast<long>(retries_) > params_.max_retries) {
-    transition(State::kHold, "retries_spent after " + reason, now);
+    const std::string spent = "retries_spent after " + reason;
+    switch (params_.retries_spent_action) {
+      case RetriesSpentAction::kFollow:
+        transition(State::kFollow, spent + ": following the pad on UWB", now);
+        break;
+      case RetriesSpentAction::kHold:
+        transition(State::kHold, spent, now);
+        break;
+      case RetriesSpentAction::kLand:
+        transition(State::kHold, spent + ": landing in place (" + params_.land_mode + ")", now);
+        land_requested_ = true;
+        break;
+    }
   } else {
     transition(State::kUwbGuidance, reason, now);
   }
@@ -330,7 +365,55 @@ bool LandingStateMachine::beyondGrace(bool received, double stamp, double timeou
 double LandingStateMachine::descentTolerance(double height) const {
   const double h = std::isfinite(height) ? std::max(height, 0.0) : 0.0;
   return std::min(params_.descent_tolerance_min + params_.descent_tolerance_per_m * h,
-                  params_.track_tolerance);
+                  derived_.align_tolerance);
+}
+
+void LandingStateMachine::derive(const Inputs& in) {
+  Derived d;
+  // The lead: the vehicle answers a velocity setpoint after its dead time and with its
+  // lag tau, so the velocity fed forward is the pad's tau + dead_time ahead.
+  const VelocityResponseEstimate& r = response_.estimate();
+  d.response_identified = params_.identify_response && r.valid;
+  d.vehicle_tau = r.valid ? r.tau : 0.0;
+  d.vehicle_dead_time = r.valid ? r.dead_time : 0.0;
+  d.lead_s =
+      d.response_identified ? std::min(r.tau + r.dead_time, 2.0) : params_.accel_feedforward_s;
+
+  // Alignment: never demand more than the estimate can tell (kAlignSigmas sigmas), and
+  // never accept more than a touchdown would (touchdown_max_error retries).
+  const double sigma = in.target.position_std;
+  d.align_tolerance = params_.track_tolerance;
+  if (std::isfinite(sigma) && sigma > 0.0) {
+    d.align_tolerance = std::clamp(kAlignSigmas * sigma, params_.track_tolerance,
+                                   std::max(params_.track_tolerance, params_.touchdown_max_error));
+  }
+
+  d.search_height = params_.cruise_height;
+  d.hover_height = params_.hover_height;
+  d.blind_height = params_.touch_height;
+  const BoardInput& b = in.board;
+  const bool board = b.received && std::isfinite(b.fit_height) && b.fit_height > 0.0 &&
+                     std::isfinite(b.detect_height) && b.detect_height > 0.0 &&
+                     std::isfinite(b.footprint_half_per_m) && b.footprint_half_per_m > 0.0;
+  if (board) {
+    // A horizontal offset e needs e / footprint_half_per_m more height to keep the
+    // outline in the image.
+    const double offset_height = params_.track_tolerance / b.footprint_half_per_m;
+    const double highest = kDetectMargin * b.detect_height;
+    const double search_lowest =
+        std::max(kSearchFitMargin * b.fit_height, kSearchUwbErrorM / b.footprint_half_per_m);
+    // Decodability wins over the margins when the two conflict.
+    d.search_height = std::min(std::max(params_.cruise_height, search_lowest), highest);
+    const double hover_lowest = kHoverFitMargin * b.fit_height + offset_height;
+    d.hover_height =
+        std::min(std::max(params_.hover_height, hover_lowest), std::min(highest, d.search_height));
+    d.blind_height = std::max(params_.touch_height, b.fit_height + offset_height);
+  }
+  if (!(d.search_height == derived_.search_height && d.hover_height == derived_.hover_height &&
+        d.blind_height == derived_.blind_height)) {
+    heights_changed_ = true;
+  }
+  derived_ = d;
 }
 
 double LandingStateMachine::descentRate(double height) const {
@@ -354,7 +437,7 @@ Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshnes
   }
   Eigen::Vector3d feedforward = Eigen::Vector3d::Zero();
   feedforward.head<2>() =
-      params_.feedforward_gain * (pad_track_.velocity + params_.accel_feedforward_s * acceleration);
+      params_.feedforward_gain * (pad_track_.velocity + derived_.lead_s * acceleration);
   return law_->update(setpoint, measurement, feedforward, dt);
 }
 
@@ -380,7 +463,8 @@ Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshne
     }
     if (!stale) stale = "pad_uwb_stale";
   }
-  if (f.target) {
+  const bool acquire = state_ == State::kUwbGuidance;
+  if (acquire && f.target) {
     transition(State::kTracking, "tag_acquired", in.now);
     return limiter_.last();
   }
@@ -388,8 +472,12 @@ Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshne
     uwb_hovering_ = true;
     reason_ = std::string(stale) + ", hovering";
     Eigen::Vector3d command = Eigen::Vector3d::Zero();
-    if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (params_.cruise_height - height);
+    if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (derived_.search_height - height);
     return command;
+  }
+  if (state_ == State::kFollow && in.now - state_since_ > params_.follow_timeout_s) {
+    transition(State::kHold, "follow_timeout", in.now);
+    return hold(in.now);
   }
   if (uwb_hovering_) {
     uwb_hovering_ = false;
@@ -398,6 +486,16 @@ Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshne
   // uwb and map share ENU axes (docs/integration.md), so this is a map-frame error.
   const Eigen::Vector2d error = (in.pad_uwb.position - in.vehicle_uwb.position).head<2>();
   const double distance = error.norm();
+  // Over the pad (inside the camera's footprint at the search height) and still no
+  // detection: the tag is not where UWB says, or not decodable; retry, bounded.
+  const double footprint = in.board.received && in.board.footprint_half_per_m > 0.0
+                               ? in.board.footprint_half_per_m * derived_.search_height
+                               : kSearchUwbErrorM;
+  if (acquire &&
+      heldFor(distance <= footprint, in.now, params_.acquire_timeout_s, &acquire_since_)) {
+    fallBack("tag_not_found", in.now);
+    return hold(in.now);
+  }
   Eigen::Vector3d command = Eigen::Vector3d::Zero();
   if (distance > 1e-6) {
     const double speed = params_.uwb_max_speed *
@@ -409,7 +507,7 @@ Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshne
   }
   const double h =
       std::isfinite(height) ? height : in.vehicle_uwb.position.z() - in.pad_uwb.position.z();
-  command.z() = params_.uwb_kp_z * (params_.cruise_height - h);
+  command.z() = params_.uwb_kp_z * (derived_.search_height - h);
   return command;
 }
 
@@ -422,7 +520,19 @@ Eigen::Vector3d LandingStateMachine::track(const Inputs& in, const Freshness& f,
   const Eigen::Vector3d command = lawCommand(in, f, track_height_, height, dt);
   Eigen::Vector2d relative;
   padRelative(in, f, &relative);
-  const bool aligned = relative.norm() <= params_.track_tolerance && std::isfinite(height) &&
+  if (align_deadline_ < 0.0) {
+    // The time to align: close the initial error at the speed the vehicle has beyond
+    // the pad's, then settle within align_settle_responses response times.
+    const double closing =
+        std::max(params_.max_horizontal_speed - pad_track_.velocity.norm(), kMinClosingSpeed);
+    align_deadline_ = in.now + params_.track_dwell_s + 2.0 * relative.norm() / closing +
+                      params_.align_settle_responses * std::max(derived_.lead_s, 0.05);
+  }
+  if (in.now > align_deadline_) {
+    fallBack("align_timeout", in.now);
+    return hold(in.now);
+  }
+  const bool aligned = relative.norm() <= derived_.align_tolerance && std::isfinite(height) &&
                        std::abs(height - track_height_) <= params_.track_height_tolerance;
   if (!aligned) {
     dwell_since_ = -1.0;
@@ -439,6 +549,10 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
   if (!f.target) {
     if (std::isfinite(height) && height < params_.touch_height) {
       transition(State::kTouchdown, "tag_lost_low", in.now);
+    } else if (std::isfinite(height) && height < derived_.blind_height && pad_track_.valid) {
+      // Below the height at which the board still fits the image the loss is expected:
+      // the rest of the descent is flown on the estimate's prediction.
+      transition(State::kTouchdown, "tag_lost_below_fit_height", in.now);
     } else {
       fallBack("tag_lost_high", in.now);
       return hold(in.now);
@@ -455,7 +569,7 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
   if (state_ == State::kDescending) {
     if (heldFor(error > exit, in.now, params_.descent_exit_s, &exit_since_)) {
       transition(State::kTracking, "error_grew", in.now);
-      track_height_ = std::clamp(height, params_.touch_height, params_.hover_height);
+      track_height_ = std::clamp(height, derived_.blind_height, derived_.hover_height);
       command.z() = 0.0;
       return command;
     }
@@ -517,7 +631,12 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
     fallBack("touchdown_error", now);
     return hold(now);
   }
-  if (now - state_since_ > params_.touchdown_timeout_s) {
+  // From a blind height the descent itself takes (height - touch_height) / rate longer.
+  const double blind_descent =
+      std::isfinite(touchdown_entry_height_)
+          ? std::max(0.0, touchdown_entry_height_ - params_.touch_height) / params_.touchdown_rate
+          : 0.0;
+  if (now - state_since_ > params_.touchdown_timeout_s + blind_descent) {
     fallBack("touchdown_timeout", now);
     return hold(now);
   }
@@ -544,15 +663,19 @@ Output LandingStateMachine::update(const Inputs& in) {
   last_tick_ = now;
   transitioned_ = false;
 
+  derive(in);
   const Freshness f = freshness(in);
   updatePadTrack(in, f);
   updatePadUwbVelocity(in);
   const double height = estimateHeight(in, f);
+  last_height_ = height;
 
   Eigen::Vector3d desired = Eigen::Vector3d::Zero();
-  if (isActive(state_) && checkAutopilot(in, f, height, &out)) {
+  const bool flying = isActive(state_) && checkAutopilot(in, f, height, &out);
+  if (flying) {
     switch (state_) {
       case State::kUwbGuidance:
+      case State::kFollow:
         desired = uwbGuidance(in, f, height);
         break;
       case State::kTracking:
@@ -570,8 +693,20 @@ Output LandingStateMachine::update(const Inputs& in) {
   }
   if (state_ == State::kHold) desired = hold(now);
   if (state_ == State::kDone || state_ == State::kIdle) desired.setZero();
+  // retries_spent_action land: ask for the autopilot's landing while it still flies
+  // our OFFBOARD setpoints; a pilot who switched to another mode is never overridden.
+  if (state_ == State::kHold && land_requested_ && in.autopilot.armed &&
+      in.autopilot.mode == params_.offboard_mode) {
+    out.request_land = requestDue(&last_land_request_, now);
+  }
 
   out.velocity_enu = limiter_.limit(desired, dt);
+  // The response is identified only from ticks on which the autopilot flew our setpoints.
+  if (flying && isActive(state_) && f.velocity) {
+    response_.add(now, out.velocity_enu.head<2>(), in.velocity.velocity.head<2>());
+  } else {
+    response_.clearSamples();
+  }
   out.yaw_rate = 0.0;  // heading is not controlled: LandingTarget carries no pad yaw
   out.state = state_;
   out.reason = reason_;
@@ -581,6 +716,7 @@ Output LandingStateMachine::update(const Inputs& in) {
   out.height = height;
   out.target_rejected = f.target_rejected;
   out.vision_uwb_distance = f.vision_uwb_distance;
+  out.derived = derived_;
 
   // The error shown is the one the current state acts on.
   Eigen::Vector2d relative;

@@ -98,6 +98,8 @@ void LandingFsmNodelet::onInit() {
                                &LandingFsmNodelet::onVelocity, this, hints);
   range_sub_ = nh.subscribe("mavros/distance_sensor/rangefinder", 5, &LandingFsmNodelet::onRange,
                             this, hints);
+  board_sub_ = nh.subscribe("tag_servo/board_visibility", 1, &LandingFsmNodelet::onBoardVisibility,
+                            this, hints);
   start_srv_ = nh.advertiseService("landing_fsm/start", &LandingFsmNodelet::onStart, this);
   abort_srv_ = nh.advertiseService("landing_fsm/abort", &LandingFsmNodelet::onAbort, this);
 
@@ -188,6 +190,9 @@ void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& ms
   t.detection_age = msg->age;
   t.position = Eigen::Vector3d(msg->position.x, msg->position.y, msg->position.z);
   t.velocity = Eigen::Vector2d(msg->velocity.x, msg->velocity.y);
+  // The larger horizontal variance; NaN / negative (unknown) leaves the tolerance alone.
+  const double variance = std::max(msg->covariance[0], msg->covariance[7]);
+  t.position_std = std::isfinite(variance) && variance > 0.0 ? std::sqrt(variance) : 0.0;
   // A new target acts at once instead of waiting up to a timer period.
   if (options_.control_on_target) tick(ros::Time::now());
 }
@@ -296,6 +301,22 @@ void LandingFsmNodelet::onRange(const sensor_msgs::Range::ConstPtr& msg) {
   r.range = r.in_range ? msg->range : 0.0;
 }
 
+void LandingFsmNodelet::onBoardVisibility(const landing_msgs::BoardVisibility::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool usable = std::isfinite(msg->fit_height) && msg->fit_height > 0.0 &&
+                      std::isfinite(msg->detect_height) && msg->detect_height > 0.0 &&
+                      std::isfinite(msg->footprint_half_per_m) && msg->footprint_half_per_m > 0.0;
+  if (!usable) {
+    // The configured heights stay in force.
+    return reject("tag_servo/board_visibility", "unusable", "non-finite or non-positive heights");
+  }
+  BoardInput& b = inputs_.board;
+  b.received = true;
+  b.fit_height = msg->fit_height;
+  b.detect_height = msg->detect_height;
+  b.footprint_half_per_m = msg->footprint_half_per_m;
+}
+
 void LandingFsmNodelet::onTimer(const ros::TimerEvent& /*event*/) {
   std::lock_guard<std::mutex> lock(mutex_);
   tick(ros::Time::now());
@@ -335,7 +356,35 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
   status.target_age = age(inputs_.target.received, inputs_.target.stamp, inputs_.now);
   status.uwb_age = age(inputs_.vehicle_uwb.received, inputs_.vehicle_uwb.stamp, inputs_.now);
   status.command = cmd.twist.linear;
+  status.search_height = out.derived.search_height;
+  status.hover_height = out.derived.hover_height;
+  status.blind_height = out.derived.blind_height;
+  status.align_tolerance = out.derived.align_tolerance;
+  status.lead = out.derived.lead_s;
+  status.response_identified = out.derived.response_identified;
+  status.vehicle_tau = out.derived.vehicle_tau;
+  status.vehicle_dead_time = out.derived.vehicle_dead_time;
   status_pub_.publish(status);
+
+  if (machine_.takeHeightsChanged()) {
+    char text[256];
+    std::snprintf(
+        text, sizeof(text),
+        "landing_fsm: derived heights: search %.2f m, tracking %.2f m, blind below %.2f m "
+        "(board fits above %.2f m, decodable below %.2f m%s)",
+        out.derived.search_height, out.derived.hover_height, out.derived.blind_height,
+        inputs_.board.fit_height, inputs_.board.detect_height,
+        inputs_.board.received ? "" : ": no tag_servo/board_visibility yet, configured");
+    NODELET_INFO("%s", text);
+  }
+  if (out.derived.response_identified != last_output_.derived.response_identified ||
+      std::abs(out.derived.lead_s - logged_lead_) > 0.1) {
+    logged_lead_ = out.derived.lead_s;
+    NODELET_INFO(
+        "landing_fsm: lead %.2f s (%s: tau %.2f s, dead time %.2f s)", out.derived.lead_s,
+        out.derived.response_identified ? "identified" : "accel_feedforward_s, not yet identified",
+        out.derived.vehicle_tau, out.derived.vehicle_dead_time);
+  }
 
   if (out.transitioned) {
     // One kind per transition and reason: a chattering pair (DESCENDING <-> TRACKING on
@@ -354,14 +403,14 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
                   out.vision_uwb_distance, params_.vision_uwb_gate);
     logLimited(ros::console::levels::Warn, "target inconsistent with UWB", text);
   }
-  if (out.request_offboard) requestOffboard();
+  if (out.request_offboard) requestMode(params_.offboard_mode);
+  if (out.request_land) requestMode(params_.land_mode);
   if (out.request_arm) requestArming(true);
   if (out.request_disarm) requestArming(false);
   last_output_ = out;
 }
 
-void LandingFsmNodelet::requestOffboard() {
-  const std::string mode = params_.offboard_mode;
+void LandingFsmNodelet::requestMode(const std::string& mode) {
   worker_->post("set_mode", [this, mode] {
     mavros_msgs::SetMode srv;
     srv.request.base_mode = 0;

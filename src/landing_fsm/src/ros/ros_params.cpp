@@ -39,6 +39,13 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
     *error = "~reconfigure_lock must be none, descent or flight, not '" + lock + "'";
   }
 
+  std::string action = retriesSpentActionName(p->retries_spent_action);
+  ok &= read(pnh, "retries_spent_action", &action, error);
+  p->retries_spent_action = parseRetriesSpentAction(action, &known);
+  if (!known && error->empty()) {
+    *error = "~retries_spent_action must be follow, hold or land, not '" + action + "'";
+  }
+
   ok &= read(pnh, "arm_on_start", &p->arm_on_start, error);
   ok &= read(pnh, "offboard_mode", &p->offboard_mode, error);
   ok &= read(pnh, "stream_before_request_s", &p->stream_before_request_s, error);
@@ -60,6 +67,11 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
   ok &= read(pnh, "touchdown_timeout_s", &p->touchdown_timeout_s, error);
   ok &= read(pnh, "disarm_timeout_s", &p->disarm_timeout_s, error);
   ok &= read(pnh, "hold_climb_s", &p->hold_climb_s, error);
+  ok &= read(pnh, "identify_response", &p->identify_response, error);
+  ok &= read(pnh, "land_mode", &p->land_mode, error);
+  ok &= read(pnh, "follow_timeout_s", &p->follow_timeout_s, error);
+  ok &= read(pnh, "acquire_timeout_s", &p->acquire_timeout_s, error);
+  ok &= read(pnh, "align_settle_responses", &p->align_settle_responses, error);
 
   // Everything dynamic_reconfigure can tune (gains, heights, tolerances, limits) is
   // read through its config mapping, so the two can never disagree on a name.

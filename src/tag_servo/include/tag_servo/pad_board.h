@@ -21,6 +21,11 @@ struct PadTag {
   double y = 0.0;
 };
 
+// Printed edge (white border included) over the black-square edge for a family:
+// total_width / width_at_border of the AprilTag library (tag36h11: 10 / 8 bits);
+// 0 for an unknown family.
+double printedScale(const std::string& family);
+
 struct PadBoard {
   std::string family = "tag36h11";
   std::vector<PadTag> tags;
@@ -35,6 +40,8 @@ struct PadBoard {
   // Corners (pad frame, z = 0) of every printed tag, white border included: what
   // the detector has to see.
   std::vector<Eigen::Vector3d> outline() const;
+  // The four printed corners of one tag (pad frame, z = 0).
+  std::vector<Eigen::Vector3d> outline(const PadTag& tag) const;
 };
 
 // Parses a board from YAML text:

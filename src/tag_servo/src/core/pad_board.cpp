@@ -52,13 +52,31 @@ vpHomogeneousMatrix PadBoard::tagToPad(const PadTag& tag) const {
   return m;
 }
 
+double printedScale(const std::string& family) {
+  if (family == "tag36h11") return 10.0 / 8.0;
+  if (family == "tag25h9") return 9.0 / 7.0;
+  if (family == "tag16h5") return 8.0 / 6.0;
+  if (family == "tagCircle21h7") return 9.0 / 5.0;
+  if (family == "tagStandard41h12") return 9.0 / 5.0;
+  return 0.0;
+}
+
+std::vector<Eigen::Vector3d> PadBoard::outline(const PadTag& t) const {
+  // An unknown family (refused by the detector anyway) is taken as tag36h11.
+  const double scale = printedScale(family) > 0.0 ? printedScale(family) : 1.25;
+  const double half = t.size * scale / 2.0;
+  std::vector<Eigen::Vector3d> corners;
+  for (double sx : {-1.0, 1.0}) {
+    for (double sy : {-1.0, 1.0}) corners.emplace_back(t.x + sx * half, t.y + sy * half, 0.0);
+  }
+  return corners;
+}
+
 std::vector<Eigen::Vector3d> PadBoard::outline() const {
   std::vector<Eigen::Vector3d> corners;
   for (const auto& t : tags) {
-    const double half = t.size * 1.25 / 2.0;  // black square is 8 of the 10 printed bits
-    for (double sx : {-1.0, 1.0}) {
-      for (double sy : {-1.0, 1.0}) corners.emplace_back(t.x + sx * half, t.y + sy * half, 0.0);
-    }
+    const std::vector<Eigen::Vector3d> c = outline(t);
+    corners.insert(corners.end(), c.begin(), c.end());
   }
   return corners;
 }

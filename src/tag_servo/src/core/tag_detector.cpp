@@ -28,16 +28,22 @@ std::string DetectorConfig::invalidReason() const {
 
 vpDetectorAprilTag::vpAprilTagFamily familyFromName(const std::string& name) {
   static const std::map<std::string, vpDetectorAprilTag::vpAprilTagFamily> kFamilies = {
-      {"tag36h11", vpDetectorAprilTag::TAG_36h11},
-      {"tag25h9", vpDetectorAprilTag::TAG_25h9},
-      {"tag16h5", vpDetectorAprilTag::TAG_16h5},
-      {"tagCircle21h7", vpDetectorAprilTag::TAG_CIRCLE21h7},
-      {"tagStandard41h12", vpDetectorAprilTag::TAG_STANDARD41h12},
+    {"tag36h11", vpDetectorAprilTag::TAG_36h11},
+    {"tag25h9", vpDetectorAprilTag::TAG_25h9},
+    {"tag16h5", vpDetectorAprilTag::TAG_16h5},
+    {"tagCircle21h7", vpDetectorAprilTag::TAG_CIRCLE21h7},
+  // ViSP built without its "big" families (Debian's 3.5 is) accepts TAG_STANDARD41h12
+  // and then finds nothing in any image, printing a line per image: refuse it here.
+#if defined(VISP_HAVE_APRILTAG_BIG_FAMILY)
+    {"tagStandard41h12", vpDetectorAprilTag::TAG_STANDARD41h12},
+#endif
   };
   const auto it = kFamilies.find(name);
   if (it == kFamilies.end()) {
-    throw std::invalid_argument("unknown tag family '" + name +
-                                "' (tag36h11, tag25h9, tag16h5, tagCircle21h7, tagStandard41h12)");
+    std::string known;
+    for (const auto& family : kFamilies) known += (known.empty() ? "" : ", ") + family.first;
+    throw std::invalid_argument("unknown tag family '" + name + "' (this ViSP detects " + known +
+                                ")");
   }
   return it->second;
 }

@@ -5,6 +5,7 @@
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <image_transport/image_transport.h>
+#include <landing_msgs/BoardVisibility.h>
 #include <landing_msgs/LandingTarget.h>
 #include <landing_msgs/TagDetectionArray.h>
 #include <nodelet/nodelet.h>
@@ -28,6 +29,7 @@
 #include <pluginlib/class_list_macros.hpp>
 
 #include "tag_servo/attitude_history.h"
+#include "tag_servo/board_visibility.h"
 #include "tag_servo/frames.h"
 #include "tag_servo/image_convert.h"
 #include "tag_servo/pad_tracker.h"
@@ -98,6 +100,9 @@ class TagServoNodelet : public nodelet::Nodelet {
 
     detections_pub_ = nh.advertise<landing_msgs::TagDetectionArray>("tag_servo/detections", 10);
     target_pub_ = nh.advertise<landing_msgs::LandingTarget>("tag_servo/target", 10);
+    // Latched: landing_fsm needs the board's heights before the first detection.
+    visibility_pub_ =
+        nh.advertise<landing_msgs::BoardVisibility>("tag_servo/board_visibility", 1, true);
     image_transport::ImageTransport it(nh);
     debug_pub_ = it.advertise("tag_servo/debug_image", 1);
 
@@ -141,6 +146,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     input_wait_s_ = p.input_wait_s;
     max_future_stamp_s_ = p.max_future_stamp_s;
     input_max_gap_s_ = p.input_max_gap_s;
+    min_tag_px_ = p.min_tag_px;
     attitude_ = AttitudeHistory(history_s_ + 1.0, input_max_gap_s_);
   }
 
@@ -246,10 +252,36 @@ class TagServoNodelet : public nodelet::Nodelet {
       return;
     }
     cam.distortion = msg->D;
-    std::lock_guard<std::mutex> lock(mutex_);
-    camera_ = cam;
-    camera_problem_ = cam.invalidReason();
-    camera_valid_ = camera_problem_.empty();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      camera_ = cam;
+      camera_problem_ = cam.invalidReason();
+      camera_valid_ = camera_problem_.empty();
+      if (!camera_valid_) return;
+    }
+    publishVisibility(cam, msg->header);
+  }
+
+  // The board's heights for this camera, published (latched) and logged when they change.
+  void publishVisibility(const CameraModel& cam, const std_msgs::Header& header) {
+    const BoardVisibility v = boardVisibility(board_, cam, min_tag_px_);
+    if (visibility_published_ && std::abs(v.fit_height - visibility_.fit_height) < 1e-6 &&
+        std::abs(v.detect_height - visibility_.detect_height) < 1e-6) {
+      return;
+    }
+    visibility_ = v;
+    visibility_published_ = true;
+    landing_msgs::BoardVisibility out;
+    out.header = header;
+    out.fit_height = v.fit_height;
+    out.detect_height = v.detect_height;
+    out.footprint_half_per_m = v.footprint_half_per_m;
+    out.min_tag_px = min_tag_px_;
+    visibility_pub_.publish(out);
+    NODELET_INFO(
+        "tag_servo: with this %dx%d camera (fx %.1f px) the board fits the image above %.2f m and "
+        "is decodable (>= %.0f px) below %.2f m above the pad",
+        cam.width, cam.height, cam.fx, v.fit_height, min_tag_px_, v.detect_height);
   }
 
   // --- images on their own queue ---------------------------------------------------
@@ -520,6 +552,10 @@ class TagServoNodelet : public nodelet::Nodelet {
 
   // Parameters and core objects.
   PadBoard board_;
+  double min_tag_px_ = 16.0;
+  ros::Publisher visibility_pub_;
+  BoardVisibility visibility_;  // last published (camera_info callback only)
+  bool visibility_published_ = false;
   std::unique_ptr<PadTracker> tracker_;  // used by the image thread only
   std::unique_ptr<TargetFilter> filter_;
   AttitudeHistory attitude_{2.5};

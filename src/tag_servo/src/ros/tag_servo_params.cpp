@@ -111,6 +111,7 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
   read(pnh, "max_residual_px", &tc.pose.max_residual_px, kPositive, "must be > 0 (px)");
   read(pnh, "pixel_noise_px", &tc.pose.pixel_noise_px, kPositive, "must be > 0 (px)");
   read(pnh, "level_pad", &tc.pose.level_pad, kAnyBool, "bool");
+  read(pnh, "min_tag_px", &p.min_tag_px, inRange(4.0, 200.0), "must be in [4, 200] (px)");
   try {
     PadTracker probe(p.board, tc);  // the board and the options together (family, sizes)
   } catch (const std::exception& e) {

@@ -8,6 +8,7 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TwistStamped.h>
+#include <landing_msgs/BoardVisibility.h>
 #include <landing_msgs/LandingTarget.h>
 #include <mavros_msgs/State.h>
 #include <nodelet/nodelet.h>
@@ -43,6 +44,7 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void onVelocity(const geometry_msgs::TwistStamped::ConstPtr& msg);
   void onRange(const sensor_msgs::Range::ConstPtr& msg);
+  void onBoardVisibility(const landing_msgs::BoardVisibility::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& event);
   bool onStart(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   bool onAbort(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
@@ -51,7 +53,7 @@ class LandingFsmNodelet : public nodelet::Nodelet {
 
   // Runs the state machine once and publishes; callers hold mutex_.
   void tick(const ros::Time& now);
-  void requestOffboard();
+  void requestMode(const std::string& mode);  // mavros/set_mode, on the service worker
   void requestArming(bool arm);
   // Message stamp as seconds: zero -> receive time; older than the previous one
   // of the same input -> rejected (false). Counts and warns (throttled) on rejection.
@@ -77,6 +79,7 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   LandingStateMachine machine_;
   Inputs inputs_;
   Output last_output_;
+  double logged_lead_ = -1.0;  // s, the lead last logged
   bool auto_start_pending_ = false;
   ros::Time last_target_receipt_, last_uwb_receipt_;
   std::map<std::string, unsigned> rejected_;
@@ -87,7 +90,7 @@ class LandingFsmNodelet : public nodelet::Nodelet {
 
   ros::Publisher cmd_pub_, status_pub_;
   ros::Subscriber target_sub_, uwb_sub_, pad_uwb_sub_, state_sub_, pose_sub_, velocity_sub_,
-      range_sub_;
+      range_sub_, board_sub_;
   ros::ServiceServer start_srv_, abort_srv_;
   ros::ServiceClient set_mode_client_, arming_client_;
   ros::Timer timer_;
