@@ -58,6 +58,8 @@ def run_trial(args, index, seed, out_dir):
            "ns:=%s" % args.ns, "rviz:=false", "bag:=%s" % bag,
            "record_images:=%s" % ("true" if args.record else "false"),
            "real_time_factor:=%g" % args.real_time_factor]
+    if getattr(args, "config_dir", ""):
+        cmd.append("config_dir:=%s" % os.path.abspath(args.config_dir))
     wall_limit = args.wall_limit if args.wall_limit > 0 else args.duration_s * 2.0 + 60.0
     start = time.time()
     with open(log, "w") as logf:
@@ -99,6 +101,9 @@ def main():
     p.add_argument("--console", action="store_true",
                    help="show the stack's console output instead of logging it to OUT")
     p.add_argument("--real-time-factor", type=float, default=0.0)
+    p.add_argument("--config-dir", default="",
+                   help="a folder of parameter overrides instead of launch/config/sitl "
+                        "(landing_fsm.yaml, tag_servo.yaml, uwb_localizer.yaml)")
     p.add_argument("--wall-limit", type=float, default=0.0,
                    help="wall seconds per trial before it is stopped (default 2 x duration + 60)")
     args = p.parse_args()

@@ -43,7 +43,7 @@ def describe(s):
         c["hfov_deg"], c["rate_hz"], c["latency_s"], s["vehicle"]["tau_s"])
 
 
-def generate(n, seed, out):
+def generate(n, seed, out, stack_max_speed):
     """n feasible scenarios (and the rejected ones met on the way), written to out."""
     rng = random.Random(seed)
     accepted, rejected = [], []
@@ -52,7 +52,7 @@ def generate(n, seed, out):
     index = 0
     while len(accepted) < n:
         scenario = random_scenarios.draw(rng, index)
-        reason = random_scenarios.feasibility(scenario)
+        reason = random_scenarios.feasibility(scenario, stack_max_speed)
         folder = "rejected" if reason else "scenarios"
         path = os.path.join(out, folder, "random_%03d.yaml" % index)
         fit, detect = random_scenarios.heights(scenario)
@@ -73,27 +73,35 @@ def main():
     p.add_argument("--n", type=int, default=100, help="feasible scenarios to fly")
     p.add_argument("--seed", type=int, default=1, help="seed of the scenario generator")
     p.add_argument("--out", default=os.path.join(ROOT, "out", "eval_random"))
+    p.add_argument("--config-dir", default="",
+                   help="parameter overrides instead of launch/config/sitl (see eval.py)")
+    p.add_argument("--only", default="",
+                   help="comma-separated scenario numbers (random_NNN) to fly (all by default)")
     p.add_argument("--generate-only", action="store_true",
                    help="write the scenarios, fly none")
     p.add_argument("--wall-limit", type=float, default=0.0,
                    help="wall seconds per trial before it is stopped (default 2 x duration + 60)")
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    accepted, rejected = generate(args.n, args.seed, args.out)
+    limits = faults.fsm_limits()
+    accepted, rejected = generate(args.n, args.seed, args.out, limits["max_horizontal_speed"])
     for path, _, reason in rejected:
         print("rejected %s: %s" % (os.path.basename(path), reason))
     if args.generate_only:
         print("%d scenarios in %s, %d rejected" % (len(accepted), args.out, len(rejected)))
         return 0
-    limits = faults.fsm_limits()
     rows = []
     t0 = time.time()
     trial_dir = os.path.join(args.out, "trials")
     os.makedirs(trial_dir, exist_ok=True)
+    only = {int(x) for x in args.only.split(",") if x}
     for i, (path, scenario, _) in enumerate(accepted):
+        if only and int(os.path.basename(path)[len("random_"):-len(".yaml")]) not in only:
+            continue
         targs = types.SimpleNamespace(
             scenario=path, console=False, ns="uav", record=False, real_time_factor=0.0,
-            wall_limit=args.wall_limit, duration_s=float(scenario["duration_s"]))
+            wall_limit=args.wall_limit, duration_s=float(scenario["duration_s"]),
+            config_dir=args.config_dir)
         trial = evaluation.run_trial(targs, i, int(scenario["seed"]), trial_dir)
         log = os.path.join(trial_dir, "trial_%03d.log" % i)
         category, reasons = faults.grade(trial, limits, scenario, log)

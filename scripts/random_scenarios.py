@@ -100,13 +100,18 @@ def pad_speed_accel(platform):
     return math.hypot(v, a * w), a * w * w
 
 
-def feasibility(scenario):
-    """None when a stack could land it, else the physical reason it cannot."""
+def feasibility(scenario, stack_max_speed=float("inf")):
+    """None when a stack could land it, else the physical reason it cannot.
+    stack_max_speed: the landing stack's own horizontal limit (landing_fsm's
+    max_horizontal_speed), which caps the vehicle's speed like its airframe does."""
     vehicle = scenario["vehicle"]
     speed, accel = pad_speed_accel(scenario["platform"])
-    if speed > MAX_PAD_SPEED_SHARE * vehicle["max_speed"]:
-        return ("pad faster than the vehicle: %.2f m/s > %.0f %% of max_speed %.2f m/s" %
-                (speed, 100 * MAX_PAD_SPEED_SHARE, vehicle["max_speed"]))
+    max_speed = min(vehicle["max_speed"], stack_max_speed)
+    if speed > MAX_PAD_SPEED_SHARE * max_speed:
+        return ("pad faster than the vehicle: %.2f m/s > %.0f %% of its %.2f m/s "
+                "(vehicle.max_speed %.2f, landing_fsm max_horizontal_speed %.2f)" %
+                (speed, 100 * MAX_PAD_SPEED_SHARE, max_speed, vehicle["max_speed"],
+                 stack_max_speed))
     if accel > MAX_PAD_ACCEL_SHARE * vehicle["max_accel"]:
         return ("pad accelerates faster than the vehicle: %.2f m/s^2 > %.0f %% of max_accel "
                 "%.2f m/s^2" % (accel, 100 * MAX_PAD_ACCEL_SHARE, vehicle["max_accel"]))

@@ -13,7 +13,7 @@ endif()
 find_package(catkin REQUIRED COMPONENTS ${test_components})
 catkin_package()
 
-catkin_install_python(PROGRAMS scripts/bag_align_clock scripts/check_eval scripts/check_faults scripts/check_landing scripts/check_playback
+catkin_install_python(PROGRAMS scripts/bag_align_clock scripts/check_eval scripts/check_faults scripts/check_landing scripts/check_playback scripts/check_random
                       scripts/check_two_vehicles scripts/scenario_params scripts/tf_relay_filter
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -24,6 +24,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/playback.test)
   add_rostest(test/eval.test)
   add_rostest(test/faults.test)
+  add_rostest(test/random_scenarios.test)
   add_rostest(test/two_vehicles.test)
   add_rostest(test/two_sitl_vehicles.test)
 
