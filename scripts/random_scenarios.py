@@ -47,6 +47,11 @@ MAX_PAD_ACCEL_SHARE = 0.5
 # descent longer than the estimator's prediction can carry (the vehicle tilts, the pad
 # turns); none of the distribution's single tags needs more than ~2 m.
 MAX_BLIND_HEIGHT_M = 3.0
+# The search finds the pad only if the camera's footprint at a height where the tag is
+# still decodable (80 % of the decode limit, landing_fsm's kDetectMargin) covers the UWB
+# relative error (landing_fsm's kSearchUwbErrorM).
+DETECT_MARGIN = 0.8
+SEARCH_UWB_ERROR_M = 1.0
 
 
 def printed_size(family, size):
@@ -56,6 +61,10 @@ def printed_size(family, size):
 
 def focal_px(camera):
     return camera["width"] / 2.0 / math.tan(math.radians(camera["hfov_deg"]) / 2.0)
+
+
+def footprint_half_per_m(camera):
+    return min(camera["width"], camera["height"]) / 2.0 / focal_px(camera)
 
 
 def fit_height(camera, half_extent):
@@ -121,6 +130,12 @@ def feasibility(scenario, stack_max_speed=float("inf")):
                 "%.2f m) wherever it fits the image (above %.2f m)" % (MIN_TAG_PX, detect, fit))
     if fit > MAX_BLIND_HEIGHT_M:
         return "blind descent: no tag fits the image below %.2f m" % fit
+    search = DETECT_MARGIN * detect
+    if footprint_half_per_m(scenario["camera"]) * search < SEARCH_UWB_ERROR_M:
+        return ("tag too small to be found: decodable below %.2f m, where the camera sees "
+                "+-%.2f m, less than the UWB error (%.1f m)" % (
+                    search, footprint_half_per_m(scenario["camera"]) * search,
+                    SEARCH_UWB_ERROR_M))
     return None
 
 
