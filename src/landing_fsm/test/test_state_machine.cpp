@@ -511,6 +511,36 @@ TEST_F(StateMachineTest, TrackingThatNeverAlignsEndsInARetry) {
   EXPECT_EQ(out.retries, 1u);
 }
 
+// Aligned, then the tighter descent tolerance lost, again and again (a lagging vehicle
+// on a fast pad): the cycles share one budget and end in a retry.
+TEST_F(StateMachineTest, TrackingDescendingChatterEndsInARetry) {
+  toTracking();
+  Output out;
+  int cycles = 0;
+  for (int k = 0; k < 3000 && out.retries == 0; ++k) {
+    // Inside the track tolerance while tracking, outside the descent's exit threshold
+    // (1.5 x 0.15 m at 2 m) once descending.
+    world.relative = {machine.state() == State::kDescending ? 0.3 : 0.05, 0.0};
+    out = step();
+    if (out.transitioned && out.state == State::kTracking) ++cycles;
+  }
+  EXPECT_GE(cycles, 2);
+  EXPECT_EQ(out.retries, 1u);
+  EXPECT_EQ(out.reason, "align_timeout");
+}
+
+TEST_F(StateMachineTest, DescentThatDoesNotProgressEndsInARetry) {
+  toDescending();
+  // Between the tolerance and the exit threshold: the descent fades to a standstill.
+  world.relative = {0.14, 0.0};
+  const Params& p = machine.params();
+  const double budget = 2.0 * p.hover_height / p.descent_rate_min + p.descent_exit_s;
+  Output out = step(static_cast<int>((budget - 0.5) / kDt));
+  EXPECT_EQ(out.state, State::kDescending);
+  out = stepUntil(State::kUwbGuidance, 30);
+  EXPECT_EQ(out.reason, "descent_timeout");
+}
+
 TEST_F(StateMachineTest, NoDetectionOverThePadRetries) {
   Params p = testParams();
   p.acquire_timeout_s = 2.0;

@@ -131,8 +131,10 @@ class LandingStateMachine {
   Derived derived_;
   bool heights_changed_ = false;
   VelocityResponse response_;
-  double align_deadline_ = -1.0;  // s, TRACKING gives up after it (< 0: not yet set)
-  double acquire_since_ = -1.0;   // < 0: not over the pad in UWB_GUIDANCE
+  // s, this attempt's TRACKING time budget (< 0: not yet set) and the time spent in
+  // TRACKING and DESCENDING so far (every cycle between them counts).
+  double align_budget_ = -1.0, align_spent_ = 0.0, descent_spent_ = 0.0;
+  double acquire_since_ = -1.0;  // < 0: not over the pad in UWB_GUIDANCE
   double last_height_ = std::numeric_limits<double>::quiet_NaN();
   double touchdown_entry_height_ = std::numeric_limits<double>::quiet_NaN();
   bool land_requested_ = false;  // retries_spent_action land: HOLD asks for land_mode

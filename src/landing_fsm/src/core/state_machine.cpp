@@ -144,7 +144,13 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
     pad_acceleration_.reset();
     track_height_ = derived_.hover_height;
   }
-  if (next == State::kTracking) align_deadline_ = -1.0;  // set on the first TRACKING tick
+  // One attempt (TRACKING entered from guidance) has one alignment budget and one
+  // descent budget, spent over every TRACKING <-> DESCENDING cycle: a chattering pair
+  // (aligned, then the tighter descent tolerance lost) must end too.
+  if (next == State::kTracking && state_ != State::kDescending) {
+    align_budget_ = -1.0;  // set on the first TRACKING tick
+    align_spent_ = descent_spent_ = 0.0;
+  }
   if (next == State::kTouchdown) {
     landed_since_ = -1.0;
     disarm_requested_ = false;
@@ -520,15 +526,16 @@ Eigen::Vector3d LandingStateMachine::track(const Inputs& in, const Freshness& f,
   const Eigen::Vector3d command = lawCommand(in, f, track_height_, height, dt);
   Eigen::Vector2d relative;
   padRelative(in, f, &relative);
-  if (align_deadline_ < 0.0) {
+  if (align_budget_ < 0.0) {
     // The time to align: close the initial error at the speed the vehicle has beyond
     // the pad's, then settle within align_settle_responses response times.
     const double closing =
         std::max(params_.max_horizontal_speed - pad_track_.velocity.norm(), kMinClosingSpeed);
-    align_deadline_ = in.now + params_.track_dwell_s + 2.0 * relative.norm() / closing +
-                      params_.align_settle_responses * std::max(derived_.lead_s, 0.05);
+    align_budget_ = params_.track_dwell_s + 2.0 * relative.norm() / closing +
+                    params_.align_settle_responses * std::max(derived_.lead_s, 0.05);
   }
-  if (in.now > align_deadline_) {
+  align_spent_ += dt;
+  if (align_spent_ > align_budget_) {
     fallBack("align_timeout", in.now);
     return hold(in.now);
   }
@@ -557,6 +564,16 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
       fallBack("tag_lost_high", in.now);
       return hold(in.now);
     }
+  }
+  // The descent from the tracking height at the slowest scheduled rate, twice over (the
+  // rate fades while the error grows): longer is a descent that does not progress.
+  descent_spent_ += dt;
+  const double descent_budget =
+      2.0 * std::max(derived_.hover_height, params_.touch_height) / params_.descent_rate_min +
+      params_.descent_exit_s;
+  if (descent_spent_ > descent_budget) {
+    fallBack("descent_timeout", in.now);
+    return hold(in.now);
   }
   // The z setpoint equals the measurement: the vertical loop is replaced by the
   // scheduled rate but keeps its derivative state continuous for a return to TRACKING.
