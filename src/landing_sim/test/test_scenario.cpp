@@ -24,7 +24,8 @@ std::string errorOf(const std::string& yaml) {
 }
 
 TEST(Scenario, ShippedFilesLoad) {
-  for (const char* name : {"paper.yaml", "static.yaml", "fast.yaml", "gusty.yaml"}) {
+  for (const char* name : {"paper.yaml", "static.yaml", "fast.yaml", "gusty.yaml",
+                           "fast_slow_autopilot.yaml", "narrow_camera_sway.yaml"}) {
     SCOPED_TRACE(name);
     EXPECT_NO_THROW(loadScenario(kDir + "/" + name));
   }

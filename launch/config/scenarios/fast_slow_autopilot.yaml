@@ -1,0 +1,21 @@
+# fast.yaml flown by a vehicle whose velocity loop answers like PX4 through mavros (63 % of a
+# velocity step in 0.9-1.0 s, issue 11): tau_s 0.9 instead of 0.3. A lead tuned for 0.3 s
+# (accel_feedforward_s 0.35) never aligned; the lead identified online does.
+seed: 1
+duration_s: 120
+vehicle: {start: [-8.0, 6.0, 4.0], max_speed: 3.0, tau_s: 0.9, max_accel: 4.0}
+platform:
+  motion: circle
+  speed: 1.5
+  heading_deg: 0
+  radius: 10.0
+  height: 0.0
+  start: [0.0, -8.0]
+tag: {family: tag36h11, id: 0, size: 0.38}
+camera: {width: 640, height: 480, hfov_deg: 94, rate_hz: 8, latency_s: 0.37, noise_std: 2.0, mount_rpy_deg: [0, 0, 0]}
+uwb:
+  anchors: [[-10, -10, 0.2], [10, -10, 2.5], [10, 10, 0.2], [-10, 10, 2.5], [0, -12, 1.5], [0, 12, 1.0]]
+  rate_hz: 10
+  range_std: 0.10
+wind: {mean: [0, 0], gust_std: 0.0}
+faults: []
