@@ -83,6 +83,10 @@ def run_trial(args, index, seed, out_dir):
         trial = eval_bag.Trial()
         trial.reason = ("wall-clock limit of %.0f s reached" % wall_limit if timed_out
                         else "no bag recorded (see %s)" % log)
+    elif timed_out and not trial.success and trial.result_stamp is None:
+        # Stopped from outside before the simulator gave its result: say so, it is not
+        # the stack's outcome (a machine too loaded for the trial's images).
+        trial.reason = "wall-clock limit of %.0f s reached before the landing result" % wall_limit
     trial.index, trial.seed, trial.wall_time_s = index, seed, wall
     return trial
 

@@ -80,8 +80,12 @@ def main():
     p.add_argument("--generate-only", action="store_true",
                    help="write the scenarios, fly none")
     p.add_argument("--wall-limit", type=float, default=0.0,
-                   help="wall seconds per trial before it is stopped (default 2 x duration + 60)")
+                   help="wall seconds per trial before it is stopped (default 6 x duration: "
+                        "a 1920x1080 camera at 30 Hz runs the lockstep simulator at ~0.1 x "
+                        "real time on a loaded 2-core machine)")
     args = p.parse_args()
+    if args.wall_limit <= 0:
+        args.wall_limit = 6.0 * random_scenarios.DURATION_S
     os.makedirs(args.out, exist_ok=True)
     limits = faults.fsm_limits()
     accepted, rejected = generate(args.n, args.seed, args.out, limits["max_horizontal_speed"])

@@ -375,9 +375,10 @@ class TagServoNodelet : public nodelet::Nodelet {
     const TrackResult r = tracker_->process(stamp.toSec(), mono_, cam, &up);
     if (r.roi_hit) ++roi_hits_;
 
+    std::string unconfigured;  // ids of this image's tags that are not on the board
     for (const auto& obs : r.observations) {
       if (board_.find(obs.id) == nullptr) {
-        problem("tag " + std::to_string(obs.id) + " seen but not configured; ignored");
+        unconfigured += (unconfigured.empty() ? "" : ", ") + std::to_string(obs.id);
         continue;
       }
       landing_msgs::TagDetection d;
@@ -398,6 +399,10 @@ class TagServoNodelet : public nodelet::Nodelet {
       }
       out->detections.push_back(d);
     }
+    // One throttled line for all of them: a family with few bits (tag16h5) decodes noise
+    // as a different id in many frames, and one line per id flooded the log.
+    if (!unconfigured.empty())
+      problem("tags seen but not configured; ignored", "ids " + unconfigured);
     if (!r.pad_found) {
       if (!out->detections.empty()) problem("board tags seen but no pose", r.why);
       publishDebug(msg, r);
