@@ -50,8 +50,9 @@ class ScriptedPilot {
   geometry_msgs::Point first_pose, pose;
   landing_msgs::LandingResult result;
   std::atomic<bool> descend{false};
-  ros::Time first_setpoint;  // when streaming started
-  ros::Time offboard_since;  // stamp (the simulator's clock) of the first OFFBOARD state
+  std::atomic<bool> streaming{false};  // setpoints are published only once this is set
+  ros::Time first_setpoint;            // when streaming started
+  ros::Time offboard_since;            // stamp (the simulator's clock) of the first OFFBOARD state
   std::vector<double> image_lags, image_stamps;  // s: receive time - stamp; stamp
   sensor_msgs::Image last_image;
   sensor_msgs::CameraInfo last_info;
@@ -94,6 +95,7 @@ class ScriptedPilot {
     last_uwb = m;
   }
   void onTimer(const ros::TimerEvent&) {
+    if (!streaming) return;
     geometry_msgs::TwistStamped cmd;
     cmd.header.stamp = ros::Time::now();
     cmd.header.frame_id = "map";
@@ -152,14 +154,11 @@ TEST(ScriptedLanding, FliesOntoThePadAndReportsTheError) {
   mavros_msgs::SetMode offboard;
   offboard.request.custom_mode = "OFFBOARD";
 
-  // Right after streaming starts OFFBOARD is refused (mavros still reports it sent);
-  // a stack retries, and it is accepted once setpoints have streamed for 1 s.
-  ASSERT_TRUE(waitWall(
-      [&] {
-        std::lock_guard<std::mutex> l(pilot.mutex);
-        return !pilot.first_setpoint.isZero();
-      },
-      10.0));
+  // Before any setpoint OFFBOARD is refused (mavros still reports it sent); a stack
+  // streams, retries, and it is accepted once setpoints have streamed for 1 s (checked
+  // on the simulator's stamps below). The refusal is asked for before streaming starts:
+  // "right after the first setpoint" raced the test thread against the simulator's
+  // clock and lost under load (the call came > 1 s of simulated time later, accepted).
   ASSERT_TRUE(set_mode.call(offboard));
   EXPECT_TRUE(offboard.response.mode_sent);
   const ros::Time first_call = ros::Time::now();
@@ -173,6 +172,13 @@ TEST(ScriptedLanding, FliesOntoThePadAndReportsTheError) {
     std::lock_guard<std::mutex> l(pilot.mutex);
     EXPECT_EQ(pilot.state.mode, "POSCTL");
   }
+  pilot.streaming = true;
+  ASSERT_TRUE(waitWall(
+      [&] {
+        std::lock_guard<std::mutex> l(pilot.mutex);
+        return !pilot.first_setpoint.isZero();
+      },
+      10.0));
   ASSERT_TRUE(waitWall(
       [&] {
         {
