@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <vector>
 
 namespace landing_fsm {
 
@@ -62,8 +63,9 @@ class VelocityResponse {
     Eigen::Vector2d u, v;
   };
   void fit(double now);
-  // Sum of squared (offset-free) errors of the simulated response for (tau, dead).
-  double outputError(double tau, double dead, double* variance) const;
+  // Sum of squared (offset-free) errors of the simulated response with dead time
+  // `dead` and the lag's per-tick decay exp(-dt_k / tau) in decay[k].
+  double outputError(const std::vector<double>& decay, double dead) const;
 
   VelocityResponseConfig config_;
   std::deque<Sample> samples_;

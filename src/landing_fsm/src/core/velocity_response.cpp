@@ -17,29 +17,25 @@ void VelocityResponse::add(double now, const Eigen::Vector2d& command,
   }
 }
 
-double VelocityResponse::outputError(double tau, double dead, double* variance) const {
+double VelocityResponse::outputError(const std::vector<double>& decay, double dead) const {
   // Simulate each axis from the measured initial velocity, the setpoint applied with
   // the dead time (the setpoint in force at t - dead: a zero-order hold), and the exact
-  // discretisation of the lag over each tick's own interval.
+  // discretisation of the lag over each tick's own interval (decay[k]).
   const std::size_t n = samples_.size();
   Eigen::Vector2d sim = samples_.front().v;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero(), sum_sq = Eigen::Vector2d::Zero();
-  Eigen::Vector2d v_sum = Eigen::Vector2d::Zero(), v_sq = Eigen::Vector2d::Zero();
   std::size_t held = 0;  // index of the setpoint in force at t - dead
   for (std::size_t k = 1; k < n; ++k) {
     const double t0 = samples_[k - 1].t;
     while (held + 1 < n && samples_[held + 1].t <= t0 - dead) ++held;
     const Eigen::Vector2d u = samples_[held].t <= t0 - dead ? samples_[held].u : samples_.front().u;
-    const double a = std::exp(-(samples_[k].t - t0) / tau);
+    const double a = decay[k];
     sim = a * sim + (1.0 - a) * u;
     const Eigen::Vector2d e = samples_[k].v - sim;
     sum += e;
     sum_sq += e.cwiseProduct(e);
-    v_sum += samples_[k].v;
-    v_sq += samples_[k].v.cwiseProduct(samples_[k].v);
   }
   const double m = static_cast<double>(n - 1);
-  *variance = (v_sq - v_sum.cwiseProduct(v_sum) / m).sum();
   return (sum_sq - sum.cwiseProduct(sum) / m).sum();
 }
 
@@ -55,12 +51,27 @@ void VelocityResponse::fit(double now) {
   const double command_var = (sq / n - mean.cwiseProduct(mean) / (n * n)).sum();
   if (!(command_var >= config_.min_command_std * config_.min_command_std)) return;
 
+  // The measured velocity's variance (over samples 1..n-1, as the errors) does not
+  // depend on the model; the decay per tick depends on tau only.
+  const std::size_t count = samples_.size();
+  Eigen::Vector2d v_sum = Eigen::Vector2d::Zero(), v_sq = Eigen::Vector2d::Zero();
+  for (std::size_t k = 1; k < count; ++k) {
+    v_sum += samples_[k].v;
+    v_sq += samples_[k].v.cwiseProduct(samples_[k].v);
+  }
+  const double variance = (v_sq - v_sum.cwiseProduct(v_sum) / static_cast<double>(count - 1)).sum();
+
   double best = std::numeric_limits<double>::infinity(), best_tau = 0.0, best_dead = 0.0;
-  double variance = 0.0;
-  for (double dead = 0.0; dead <= config_.dead_time_max + 1e-9; dead += config_.dead_time_step) {
-    for (double tau = config_.tau_min; tau <= config_.tau_max + 1e-9; tau += config_.tau_step) {
-      const double error = outputError(tau, dead, &variance);
-      if (error < best) {
+  std::vector<double> decay(count, 0.0);
+  for (double tau = config_.tau_min; tau <= config_.tau_max + 1e-9; tau += config_.tau_step) {
+    for (std::size_t k = 1; k < count; ++k) {
+      decay[k] = std::exp(-(samples_[k].t - samples_[k - 1].t) / tau);
+    }
+    for (double dead = 0.0; dead <= config_.dead_time_max + 1e-9; dead += config_.dead_time_step) {
+      const double error = outputError(decay, dead);
+      // Ties keep the smaller dead time, then the smaller tau, as before.
+      if (error < best ||
+          (error == best && (dead < best_dead || (dead == best_dead && tau < best_tau)))) {
         best = error;
         best_tau = tau;
         best_dead = dead;
