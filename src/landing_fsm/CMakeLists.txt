@@ -32,6 +32,7 @@ add_library(${PROJECT_NAME}_core
   src/core/state_machine.cpp
   src/core/tracking_law.cpp
   src/core/visp_pbvs_law.cpp
+  src/core/velocity_disturbance.cpp
   src/core/velocity_response.cpp
   src/core/window_velocity.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${VISP_LIBRARIES})
@@ -76,6 +77,9 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_landing_fsm_velocity_response test/test_velocity_response.cpp)
   target_link_libraries(test_landing_fsm_velocity_response ${PROJECT_NAME}_core)
+
+  catkin_add_gtest(test_landing_fsm_velocity_disturbance test/test_velocity_disturbance.cpp)
+  target_link_libraries(test_landing_fsm_velocity_disturbance ${PROJECT_NAME}_core)
 
   catkin_add_gtest(test_landing_fsm_log_limiter test/test_log_limiter.cpp)
   target_link_libraries(test_landing_fsm_log_limiter ${PROJECT_NAME}_core)

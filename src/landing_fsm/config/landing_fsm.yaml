@@ -109,6 +109,12 @@ accel_feedforward_s: 0.3       # [0, 2] s, lead: the pad's acceleration (2 s fit
 identify_response: true        # identify the vehicle's velocity response online (first-order lag tau + dead
                                #   time, from the setpoints and mavros' velocity) and lead by tau + dead time
                                #   instead of accel_feedforward_s (which stays the lead until identified)
+disturbance_observer_tau_s: 0.2 # [0, 5] s, low-pass of the velocity-disturbance observer: what the vehicle does on
+                               #   top of its identified response (a gust its autopilot has not rejected yet) is
+                               #   taken off the tracking command (0 = off; runs once the response is identified)
+                               #   why: 0 is off; gusts correlate over ~2 s, an observer slower than 5 s rejects none of them
+disturbance_limit: 0.5         # [0, 2] m/s, bound of the disturbance taken off
+                               #   why: the autopilot rejects steady wind itself: a residue above 2 m/s is a wrong model
 pbvs_gain_zero: 2.0            # [0.01, 4.2] 1/s, visp_pbvs vpAdaptiveGain at zero error [dyn]
                                #   why: PBVS is a P loop v = -lambda e: unstable above pi/(2 tau) = 4.2 with tau = 0.37 s
 pbvs_gain_inf: 0.8             # [0.01, 4.2] 1/s, visp_pbvs gain for large errors [dyn]

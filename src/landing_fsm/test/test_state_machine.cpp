@@ -619,6 +619,26 @@ TEST_F(StateMachineTest, TouchdownDeadReckonsThePadAfterTheTagIsLost) {
   EXPECT_GT(out.velocity_enu.x(), 0.3);  // chasing with the fed-forward pad velocity
 }
 
+TEST_F(StateMachineTest, TouchdownDeadReckonsAPadOnACurveWithItsAcceleration) {
+  toTouchdown();
+  world.relative = {0.0, 0.0};
+  // The pad's velocity (the vehicle holding still, so the relative velocity is the
+  // pad's) turns north at 0.4 m/s^2 for 2 s (a circle of 6 m at 1.5 m/s) ...
+  Output out;
+  for (int k = 0; k < 60; ++k) {
+    world.in.target.velocity = {0.0, 0.4 * k * kDt};
+    step();
+  }
+  // ... then the tag is lost for 1 s, the vehicle still in place: the dead-reckoned
+  // pad keeps accelerating (0.8 m/s + 0.4 m/s^2 for 1 s: 1.0 m north), where a constant
+  // velocity would put it 0.2 m short.
+  lose_tag(&world);
+  out = step(30);
+  EXPECT_EQ(out.state, State::kTouchdown);
+  const double v0 = 0.4 * 59 * kDt, t = 30 * kDt;
+  EXPECT_NEAR(out.error_y, v0 * t + 0.5 * 0.4 * t * t, 0.03);
+}
+
 TEST_F(StateMachineTest, HandshakeStreamsFirstThenRequestsRateLimited) {
   Params p = testParams();
   p.arm_on_start = true;
@@ -851,6 +871,39 @@ TEST_F(StateMachineTest, TrackingLeadsACurvingPadByItsAcceleration) {
   const double vy = 0.5 * 44 * kDt + 0.5 * machine.params().accel_feedforward_s;
   EXPECT_NEAR(out.velocity_enu.y(), vy, 0.02);
   EXPECT_NEAR(out.velocity_enu.x(), 1.0, 0.02);
+}
+
+TEST_F(StateMachineTest, TrackingTakesTheVehiclesVelocityDisturbanceOffTheCommand) {
+  Params p = machine.params();
+  p.track_tolerance = 0.01;          // never aligned: TRACKING throughout ...
+  p.align_settle_responses = 200.0;  // ... within its budget
+  machine.setParams(p);
+  toTracking();
+  // A vehicle answering as tau dv/dt + v = u + d (tau 0.5 s) over a pad swaying +-0.6 m
+  // (the excitation that identifies the response); from 15 s a gust its autopilot does
+  // not reject adds d = 0.2 m/s east.
+  const double tau = 0.5;
+  Eigen::Vector2d vehicle = Eigen::Vector2d(-0.5, 0.0), v = Eigen::Vector2d::Zero();
+  Output out;
+  for (int k = 0; k < 25 * 30; ++k) {
+    const double t = k * kDt, w = 2.0 * M_PI / 4.0;
+    const Eigen::Vector2d pad(0.6 * std::sin(w * t), 0.0),
+        pad_velocity(0.6 * w * std::cos(w * t), 0.0);
+    world.relative = pad - vehicle;
+    world.in.target.velocity = pad_velocity - v;
+    world.in.velocity.velocity.head<2>() = v;
+    out = step();
+    ASSERT_EQ(out.state, State::kTracking) << "at " << t << " s: " << out.reason;
+    const Eigen::Vector2d d = t >= 15.0 ? Eigen::Vector2d(0.2, 0.0) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d u = out.velocity_enu.head<2>() + d;
+    const Eigen::Vector2d v_next = u + std::exp(-kDt / tau) * (v - u);
+    vehicle += 0.5 * (v + v_next) * kDt;
+    v = v_next;
+  }
+  ASSERT_TRUE(out.derived.response_identified);
+  EXPECT_NEAR(out.derived.vehicle_tau, tau, 0.06);
+  EXPECT_NEAR(out.velocity_disturbance.x(), 0.2, 0.02);
+  EXPECT_NEAR(out.velocity_disturbance.y(), 0.0, 0.02);
 }
 
 TEST_F(StateMachineTest, TrackingPredictsTheTargetToNow) {

@@ -83,6 +83,10 @@ struct Params {
   // its velocity estimate) times this is added, so a pad on a curve is followed with
   // the velocity it will have once the vehicle's velocity loop responds (0 = off)
   double accel_feedforward_s = 0.3;
+  // s, low-pass T of the velocity-disturbance observer on the identified response: the
+  // gust the autopilot has not rejected is taken off the command (0 = off)
+  double disturbance_observer_tau_s = 0.2;
+  double disturbance_limit = 0.5;       // m/s, bound of the disturbance taken off
   double hover_height = 2.0;            // m, h of eq. 20
   double track_tolerance = 0.15;        // m, |e_xy| to start descending
   double track_height_tolerance = 0.3;  // m, |height - hover| to start descending

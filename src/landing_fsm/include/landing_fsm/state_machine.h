@@ -26,6 +26,7 @@
 #include "landing_fsm/params.h"
 #include "landing_fsm/tracking_law.h"
 #include "landing_fsm/types.h"
+#include "landing_fsm/velocity_disturbance.h"
 #include "landing_fsm/velocity_response.h"
 #include "landing_fsm/window_velocity.h"
 
@@ -61,8 +62,10 @@ class LandingStateMachine {
     bool valid = false;
     double stamp = 0.0;                                  // s, last vision update
     Eigen::Vector2d relative = Eigen::Vector2d::Zero();  // m, pad - vehicle, ENU, at stamp
-    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad velocity, ENU
-    Eigen::Vector2d vehicle = Eigen::Vector2d::Zero();   // m, vehicle map position at stamp
+    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad velocity, ENU, at stamp
+    // m/s^2, pad acceleration, ENU (the 2 s fit of its velocity, bounded), at stamp
+    Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();
+    Eigen::Vector2d vehicle = Eigen::Vector2d::Zero();  // m, vehicle map position at stamp
   };
   // Freshness of every input at this tick. `target`: the tag counts as seen;
   // `target_current`: its state is recent enough to be predicted to now (older but
@@ -79,6 +82,8 @@ class LandingStateMachine {
   void fallBack(const std::string& reason, double now);
   Freshness freshness(const Inputs& in) const;
   void updatePadTrack(const Inputs& in, const Freshness& fresh);
+  // The pad's velocity dead-reckoned to `now` (exact on a tick with a fresh target).
+  Eigen::Vector2d padVelocity(double now) const;
   void updatePadUwbVelocity(const Inputs& in);
   double estimateHeight(const Inputs& in, const Freshness& fresh);
   // Relative pad position (ENU) now; false when unknown.
@@ -131,6 +136,7 @@ class LandingStateMachine {
   Derived derived_;
   bool heights_changed_ = false;
   VelocityResponse response_;
+  VelocityDisturbance disturbance_;  // runs on response_'s model, once identified
   // s, this attempt's TRACKING time budget (< 0: not yet set) and the time spent in
   // TRACKING and DESCENDING so far (every cycle between them counts).
   double align_budget_ = -1.0, align_spent_ = 0.0, descent_spent_ = 0.0;

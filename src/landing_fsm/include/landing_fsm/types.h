@@ -113,12 +113,15 @@ struct Output {
   std::string reason = "init";                             // why the last transition happened
   bool transitioned = false;                               // this tick changed the state
   Eigen::Vector3d velocity_enu = Eigen::Vector3d::Zero();  // m/s, map frame setpoint
-  double yaw_rate = 0.0;                                   // rad/s
-  bool request_offboard = false;                           // call mavros/set_mode now
-  bool request_arm = false;                                // call mavros/cmd/arming(true) now
-  bool request_disarm = false;                             // call mavros/cmd/arming(false) now
-  bool request_land = false;  // call mavros/set_mode(land_mode) now (retries_spent_action land)
-  double error_x = 0.0;       // m, horizontal error in base_stabilized (NaN when unknown)
+  // m/s ENU, velocity disturbance taken off the law's command (velocity_disturbance.h;
+  // zero outside TRACKING / DESCENDING / TOUCHDOWN)
+  Eigen::Vector2d velocity_disturbance = Eigen::Vector2d::Zero();
+  double yaw_rate = 0.0;          // rad/s
+  bool request_offboard = false;  // call mavros/set_mode now
+  bool request_arm = false;       // call mavros/cmd/arming(true) now
+  bool request_disarm = false;    // call mavros/cmd/arming(false) now
+  bool request_land = false;      // call mavros/set_mode(land_mode) now (retries_spent_action land)
+  double error_x = 0.0;           // m, horizontal error in base_stabilized (NaN when unknown)
   double error_y = 0.0;
   double height = 0.0;  // m above the pad (NaN when unknown)
   unsigned retries = 0;

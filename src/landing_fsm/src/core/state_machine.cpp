@@ -100,6 +100,7 @@ void LandingStateMachine::setParams(const Params& params) {
     law_->setParams(params_);
   }
   limiter_.setParams(params_);
+  disturbance_.setConfig({params_.disturbance_observer_tau_s, params_.disturbance_limit});
 }
 
 bool LandingStateMachine::start(double now, std::string* why) {
@@ -142,6 +143,7 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
   if (next == State::kTracking && state_ != State::kDescending) {
     law_->reset();
     pad_acceleration_.reset();
+    pad_track_.acceleration.setZero();
     track_height_ = derived_.hover_height;
   }
   // One attempt (TRACKING entered from guidance) has one alignment budget and one
@@ -250,6 +252,15 @@ void LandingStateMachine::updatePadTrack(const Inputs& in, const Freshness& f) {
   pad_track_.velocity = vehicle_velocity + R * t.velocity;
   pad_track_.vehicle = in.pose.position.head<2>();
   pad_acceleration_.add(in.now, pad_track_.velocity);
+  Eigen::Vector2d acceleration = pad_acceleration_.velocity();
+  if (acceleration.norm() > kMaxPadAcceleration) {
+    acceleration *= kMaxPadAcceleration / acceleration.norm();
+  }
+  pad_track_.acceleration = acceleration;
+}
+
+Eigen::Vector2d LandingStateMachine::padVelocity(double now) const {
+  return pad_track_.velocity + pad_track_.acceleration * std::max(now - pad_track_.stamp, 0.0);
 }
 
 void LandingStateMachine::updatePadUwbVelocity(const Inputs& in) {
@@ -283,10 +294,12 @@ double LandingStateMachine::estimateHeight(const Inputs& in, const Freshness& f)
 bool LandingStateMachine::padRelative(const Inputs& in, const Freshness& f,
                                       Eigen::Vector2d* relative) const {
   if (!pad_track_.valid || !f.pose) return false;
-  // Dead reckoning: the pad keeps its velocity, the vehicle moved as its local
-  // position says. Exact (zero horizon) on a tick with a fresh target.
-  const double since = in.now - pad_track_.stamp;
-  *relative = pad_track_.relative + pad_track_.velocity * since -
+  // Dead reckoning: the pad keeps its acceleration (a pad on a curve: at 0.4 m/s^2 a
+  // constant velocity is 20 cm off after a 1 s blind descent), the vehicle moved as
+  // its local position says. Exact (zero horizon) on a tick with a fresh target.
+  const double since = std::max(in.now - pad_track_.stamp, 0.0);
+  *relative = pad_track_.relative + pad_track_.velocity * since +
+              0.5 * pad_track_.acceleration * since * since -
               (in.pose.position.head<2>() - pad_track_.vehicle);
   return true;
 }
@@ -437,13 +450,9 @@ Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshnes
   const double z = std::isfinite(height) ? height : setpoint_z;
   const Eigen::Vector3d measurement(-relative.x(), -relative.y(), z);
   const Eigen::Vector3d setpoint(0.0, 0.0, setpoint_z);
-  Eigen::Vector2d acceleration = pad_acceleration_.velocity();
-  if (acceleration.norm() > kMaxPadAcceleration) {
-    acceleration *= kMaxPadAcceleration / acceleration.norm();
-  }
   Eigen::Vector3d feedforward = Eigen::Vector3d::Zero();
   feedforward.head<2>() =
-      params_.feedforward_gain * (pad_track_.velocity + derived_.lead_s * acceleration);
+      params_.feedforward_gain * (padVelocity(in.now) + derived_.lead_s * pad_track_.acceleration);
   return law_->update(setpoint, measurement, feedforward, dt);
 }
 
@@ -626,7 +635,7 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   }
 
   const double error = relative.norm();
-  const double relative_speed = (pad_track_.velocity - in.velocity.velocity.head<2>()).norm();
+  const double relative_speed = (padVelocity(now) - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
   const bool landed = heldFor(still && now - state_since_ >= params_.landed_time_s, now,
                               params_.landed_time_s, &landed_since_);
@@ -717,12 +726,30 @@ Output LandingStateMachine::update(const Inputs& in) {
     out.request_land = requestDue(&last_land_request_, now);
   }
 
+  // While the law tracks the pad, what the vehicle does on top of its identified
+  // response (a gust its autopilot has not rejected yet) is taken off the command
+  // before it becomes a position error (velocity_disturbance.h).
+  const bool law_active =
+      state_ == State::kTracking || state_ == State::kDescending || state_ == State::kTouchdown;
+  if (flying && law_active) {
+    out.velocity_disturbance = disturbance_.estimate();
+    desired.head<2>() -= out.velocity_disturbance;
+  }
   out.velocity_enu = limiter_.limit(desired, dt);
   // The response is identified only from ticks on which the autopilot flew our setpoints.
   if (flying && isActive(state_) && f.velocity) {
-    response_.add(now, out.velocity_enu.head<2>(), in.velocity.velocity.head<2>());
+    const Eigen::Vector2d sent = out.velocity_enu.head<2>();
+    const Eigen::Vector2d measured = in.velocity.velocity.head<2>();
+    response_.add(now, sent, measured);
+    const VelocityResponseEstimate& r = response_.estimate();
+    if (derived_.response_identified) {
+      disturbance_.add(now, sent, measured, r.tau, r.dead_time);
+    } else {
+      disturbance_.reset();
+    }
   } else {
     response_.clearSamples();
+    disturbance_.reset();
   }
   out.yaw_rate = 0.0;  // heading is not controlled: LandingTarget carries no pad yaw
   out.state = state_;

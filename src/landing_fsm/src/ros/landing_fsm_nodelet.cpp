@@ -364,6 +364,8 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
   status.response_identified = out.derived.response_identified;
   status.vehicle_tau = out.derived.vehicle_tau;
   status.vehicle_dead_time = out.derived.vehicle_dead_time;
+  status.velocity_disturbance.x = out.velocity_disturbance.x();
+  status.velocity_disturbance.y = out.velocity_disturbance.y();
   status_pub_.publish(status);
 
   if (machine_.takeHeightsChanged()) {

@@ -1,0 +1,68 @@
+#include "landing_fsm/velocity_disturbance.h"
+
+#include <cmath>
+
+namespace landing_fsm {
+
+namespace {
+// The command history kept beyond the dead time (s): a tick late under load must still
+// find the setpoint that was in force.
+constexpr double kHistoryMarginS = 1.0;
+constexpr double kStampToleranceS = 1e-6;
+}  // namespace
+
+void VelocityDisturbance::reset() {
+  commands_.clear();
+  model_.setZero();
+  residual_filtered_.setZero();
+  estimate_.setZero();
+  started_ = false;
+}
+
+Eigen::Vector2d VelocityDisturbance::commandAt(double t) const {
+  Eigen::Vector2d u = commands_.front().second;
+  for (const auto& c : commands_) {
+    // The tolerance keeps a dead time of a whole number of ticks on its tick.
+    if (c.first > t + kStampToleranceS) break;
+    u = c.second;
+  }
+  return u;
+}
+
+void VelocityDisturbance::add(double now, const Eigen::Vector2d& command,
+                              const Eigen::Vector2d& measured, double tau, double dead_time) {
+  if (!(config_.filter_tau_s > 0.0) || !std::isfinite(now) || !command.allFinite() ||
+      !measured.allFinite() || !(tau > 0.0) || !std::isfinite(tau) || !(dead_time >= 0.0) ||
+      !std::isfinite(dead_time)) {
+    return;
+  }
+  if (!started_) {
+    // Start the model where the vehicle is: the residual (and d_hat) starts at zero.
+    model_ = measured;
+    residual_filtered_.setZero();
+    estimate_.setZero();
+    started_ = true;
+  } else {
+    if (!(now > last_)) return;
+    const double dt = now - last_;
+    // Exact discretisation of tau dv/dt = u(t - L) - v over the tick, with the setpoint
+    // in force L before the tick's start held over it.
+    const Eigen::Vector2d u = commandAt(last_ - dead_time);
+    model_ = u + std::exp(-dt / tau) * (model_ - u);
+    // The residual is the lag's response to the disturbance, tau dr/dt + r = d: the
+    // disturbance is Q(s) (tau s + 1) r = r_f + tau dr_f/dt, dr_f/dt = (r - r_f) / T.
+    const Eigen::Vector2d residual = measured - model_;
+    residual_filtered_ +=
+        (1.0 - std::exp(-dt / config_.filter_tau_s)) * (residual - residual_filtered_);
+    estimate_ = residual_filtered_ + (tau / config_.filter_tau_s) * (residual - residual_filtered_);
+    const double norm = estimate_.norm();
+    if (norm > config_.limit) estimate_ *= config_.limit / norm;
+  }
+  last_ = now;
+  commands_.emplace_back(now, command);
+  // Keep the newest setpoint at or before now - dead_time - margin, drop older ones.
+  const double horizon = now - dead_time - kHistoryMarginS;
+  while (commands_.size() > 1 && commands_[1].first <= horizon) commands_.pop_front();
+}
+
+}  // namespace landing_fsm
