@@ -109,9 +109,11 @@ accel_feedforward_s: 0.3       # [0, 2] s, lead: the pad's acceleration (2 s fit
 identify_response: true        # identify the vehicle's velocity response online (first-order lag tau + dead
                                #   time, from the setpoints and mavros' velocity) and lead by tau + dead time
                                #   instead of accel_feedforward_s (which stays the lead until identified)
-disturbance_observer_tau_s: 0.2 # [0, 5] s, low-pass of the velocity-disturbance observer: what the vehicle does on
+disturbance_observer_tau_s: 1.0 # [0, 5] s, low-pass of the velocity-disturbance observer: what the vehicle does on
                                #   top of its identified response (a gust its autopilot has not rejected yet) is
-                               #   taken off the tracking command (0 = off; runs once the response is identified)
+                               #   taken off the tracking command (0 = off; runs once the response is identified);
+                               #   faster rejects more of a gust but feeds back what the first-order model misses
+                               #   (at 0.2 s paper.yaml's landing error doubled, docs/results.md)
                                #   why: 0 is off; gusts correlate over ~2 s, an observer slower than 5 s rejects none of them
 disturbance_limit: 0.5         # [0, 2] m/s, bound of the disturbance taken off
                                #   why: the autopilot rejects steady wind itself: a residue above 2 m/s is a wrong model

@@ -73,6 +73,9 @@ double rmsPositionError(bool observe, double tau, double dead, double model_erro
   LaggedVehicle vehicle{tau, dead, {}};
   VelocityDisturbanceConfig config;
   config.limit = 5.0;  // the bound is tested apart
+  // Faster than the default: this vehicle is exactly the model, so only the velocity
+  // noise limits the observer's bandwidth.
+  config.filter_tau_s = 0.2;
   VelocityDisturbance observer(config);
   std::mt19937 rng(11);
   std::normal_distribution<double> n(0.0, 1.0);

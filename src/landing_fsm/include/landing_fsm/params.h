@@ -84,8 +84,10 @@ struct Params {
   // the velocity it will have once the vehicle's velocity loop responds (0 = off)
   double accel_feedforward_s = 0.3;
   // s, low-pass T of the velocity-disturbance observer on the identified response: the
-  // gust the autopilot has not rejected is taken off the command (0 = off)
-  double disturbance_observer_tau_s = 0.2;
+  // gust the autopilot has not rejected is taken off the command (0 = off). Faster
+  // rejects more of a gust but feeds back what the first-order model misses (at 0.2 s,
+  // an unmodelled tilt lag doubled paper.yaml's landing error; docs/results.md)
+  double disturbance_observer_tau_s = 1.0;
   double disturbance_limit = 0.5;       // m/s, bound of the disturbance taken off
   double hover_height = 2.0;            // m, h of eq. 20
   double track_tolerance = 0.15;        // m, |e_xy| to start descending
