@@ -906,6 +906,24 @@ TEST_F(StateMachineTest, TrackingTakesTheVehiclesVelocityDisturbanceOffTheComman
   EXPECT_NEAR(out.velocity_disturbance.y(), 0.0, 0.02);
 }
 
+TEST_F(StateMachineTest, TrackingLeadsWithTheFiltersAccelerationWhenItHasOne) {
+  toTracking();
+  world.relative = {0.0, 0.0};
+  // tag_servo's filter carries the pad's acceleration (north 0.5 m/s^2, base_stabilized
+  // = ENU at yaw 0): it is led by at once, not after a fit of the velocity fills in.
+  world.in.target.velocity = {1.0, 0.0};
+  world.in.target.acceleration_estimated = true;
+  world.in.target.acceleration = {0.0, 0.5};
+  const Output out = step(30);  // the command's acceleration limit, not a fit
+  EXPECT_NEAR(out.velocity_enu.y(), 0.5 * machine.params().accel_feedforward_s, 0.02);
+  // Rotated with the heading like the velocity: at yaw 90 deg base_stabilized x is north.
+  world.in.pose.yaw = M_PI / 2;
+  world.in.target.velocity = {0.0, -1.0};
+  world.in.target.acceleration = {0.5, 0.0};
+  const Output turned = step(30);
+  EXPECT_NEAR(turned.velocity_enu.y(), 0.5 * machine.params().accel_feedforward_s, 0.02);
+}
+
 TEST_F(StateMachineTest, TrackingPredictsTheTargetToNow) {
   toTracking();
   world.relative = {0.0, 0.0};

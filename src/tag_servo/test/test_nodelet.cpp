@@ -224,6 +224,10 @@ TEST_F(NodeletTest, AcknowledgesEveryImageAndTracksThePad) {
       yawRotation(kYaw).transpose().topLeftCorner<2, 2>() * Eigen::Vector2d(kPadSpeed, 0.0);
   EXPECT_NEAR(last.velocity.x, v_truth.x(), 0.15);
   EXPECT_NEAR(last.velocity.y, v_truth.y(), 0.15);
+  // The package default is the paper's constant-velocity filter: no acceleration state.
+  EXPECT_FALSE(last.acceleration_estimated);
+  EXPECT_EQ(last.acceleration.x, 0.0);
+  EXPECT_EQ(last.acceleration.y, 0.0);
   EXPECT_GT(last.covariance[0], 0.0);
 
   // Other encodings are converted; unsupported ones are refused, still acknowledged.

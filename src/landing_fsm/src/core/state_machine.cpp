@@ -251,8 +251,11 @@ void LandingStateMachine::updatePadTrack(const Inputs& in, const Freshness& f) {
   // Pad velocity = vehicle velocity + relative velocity from the filter.
   pad_track_.velocity = vehicle_velocity + R * t.velocity;
   pad_track_.vehicle = in.pose.position.head<2>();
+  // The filter's own acceleration state when it has one (it follows the pad without the
+  // ~1 s lag of a 2 s fit of the velocity, the fit centred 1 s back), else that fit.
   pad_acceleration_.add(in.now, pad_track_.velocity);
-  Eigen::Vector2d acceleration = pad_acceleration_.velocity();
+  Eigen::Vector2d acceleration =
+      t.acceleration_estimated ? Eigen::Vector2d(R * t.acceleration) : pad_acceleration_.velocity();
   if (acceleration.norm() > kMaxPadAcceleration) {
     acceleration *= kMaxPadAcceleration / acceleration.norm();
   }

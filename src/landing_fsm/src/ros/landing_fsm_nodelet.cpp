@@ -172,9 +172,10 @@ bool LandingFsmNodelet::acceptStamp(const std::string& input, const ros::Time& s
 void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   TargetInput& t = inputs_.target;
-  if (!finite(msg->position) || !finite(msg->velocity) || !std::isfinite(msg->age) ||
-      msg->age < 0.0) {
-    reject("tag_servo/target", "non-finite", "non-finite position/velocity or bad age");
+  if (!finite(msg->position) || !finite(msg->velocity) || !finite(msg->acceleration) ||
+      !std::isfinite(msg->age) || msg->age < 0.0) {
+    reject("tag_servo/target", "non-finite",
+           "non-finite position/velocity/acceleration or bad age");
     return;
   }
   if (!msg->header.frame_id.empty() && msg->header.frame_id != "base_stabilized") {
@@ -190,6 +191,10 @@ void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& ms
   t.detection_age = msg->age;
   t.position = Eigen::Vector3d(msg->position.x, msg->position.y, msg->position.z);
   t.velocity = Eigen::Vector2d(msg->velocity.x, msg->velocity.y);
+  t.acceleration_estimated = msg->acceleration_estimated;
+  t.acceleration = t.acceleration_estimated
+                       ? Eigen::Vector2d(msg->acceleration.x, msg->acceleration.y)
+                       : Eigen::Vector2d(Eigen::Vector2d::Zero());
   // The larger horizontal variance; NaN / negative (unknown) leaves the tolerance alone.
   const double variance = std::max(msg->covariance[0], msg->covariance[7]);
   t.position_std = std::isfinite(variance) && variance > 0.0 ? std::sqrt(variance) : 0.0;

@@ -75,6 +75,8 @@ class TargetFilter {
   void reset();
 
   bool initialised() const { return !history_.empty(); }
+  // The pad's acceleration is a state (pad_accel_std > 0), not held at zero.
+  bool estimatesAcceleration() const { return config_.pad_accel_std > 0.0; }
   double lastFusedStamp() const;
 
  private:

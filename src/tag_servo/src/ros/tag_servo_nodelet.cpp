@@ -494,6 +494,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     if (now.isZero()) return;  // simulated clock not started
     FilterState s;
     double yaw = 0.0, last = 0.0;
+    bool acceleration_estimated = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (filter_->expire(now.toSec())) {
@@ -501,6 +502,7 @@ class TagServoNodelet : public nodelet::Nodelet {
       }
       if (!filter_->predict(now.toSec(), &s) || !attitude_.latestYaw(&yaw)) return;
       last = filter_->lastFusedStamp();
+      acceleration_estimated = filter_->estimatesAcceleration();
     }
     // Level frame -> base_stabilized (the heading now).
     const Eigen::Matrix3d R = yawRotation(yaw).transpose();
@@ -520,6 +522,11 @@ class TagServoNodelet : public nodelet::Nodelet {
     t.velocity.x = x(3);
     t.velocity.y = x(4);
     t.velocity.z = x(5);
+    const Eigen::Vector3d acceleration = R * s.x.segment<3>(6);
+    t.acceleration.x = acceleration.x();
+    t.acceleration.y = acceleration.y();
+    t.acceleration.z = acceleration.z();
+    t.acceleration_estimated = acceleration_estimated;
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) t.covariance[6 * i + j] = P(i, j);
     }
