@@ -103,7 +103,7 @@ integral_zone_z: 0.3           # [0.001, 20] m [dyn]
                                #   why: no height error exceeds the 20 m cruise height bound
 feedforward_gain: 1.0          # [0, 1.5], fraction of the pad velocity (vehicle + relative) fed forward [dyn]
                                #   why: 1 feeds the pad's own velocity; above 1.5 the feed-forward alone overshoots by half
-accel_feedforward_s: 0.3       # [0, 2] s, lead: the pad's acceleration (2 s fit of its velocity) x this is fed
+accel_feedforward_s: 0.3       # [0, 2] s, lead: the pad's acceleration (the filter's, else a 2 s fit) x this is fed
                                #   forward too, for pads on curves (0 = off) [dyn]
                                #   why: the lead covers the velocity loop and filter lag (<= ~1.1 s measured); longer feeds the fit's noise
 identify_response: true        # identify the vehicle's velocity response online (first-order lag tau + dead

@@ -79,9 +79,10 @@ struct Params {
   // Identify the vehicle's velocity response (first-order lag + dead time) online and
   // lead the pad by tau + dead time; accel_feedforward_s is the lead until identified.
   bool identify_response = true;
-  // s, lead of the velocity feed-forward: the pad's acceleration (fitted over 2 s of
-  // its velocity estimate) times this is added, so a pad on a curve is followed with
-  // the velocity it will have once the vehicle's velocity loop responds (0 = off)
+  // s, lead of the velocity feed-forward: the pad's acceleration (tag_servo's filter
+  // state, else fitted over 2 s of its velocity estimate) times this is added, so a
+  // pad on a curve is followed with the velocity it will have once the vehicle's
+  // velocity loop responds (0 = off)
   double accel_feedforward_s = 0.3;
   // s, low-pass T of the velocity-disturbance observer on the identified response: the
   // gust the autopilot has not rejected is taken off the command (0 = off). Faster

@@ -63,7 +63,8 @@ class LandingStateMachine {
     double stamp = 0.0;                                  // s, last vision update
     Eigen::Vector2d relative = Eigen::Vector2d::Zero();  // m, pad - vehicle, ENU, at stamp
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad velocity, ENU, at stamp
-    // m/s^2, pad acceleration, ENU (the 2 s fit of its velocity, bounded), at stamp
+    // m/s^2, pad acceleration, ENU (the filter's, else the 2 s fit of its velocity;
+    // bounded), at stamp
     Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();
     Eigen::Vector2d vehicle = Eigen::Vector2d::Zero();  // m, vehicle map position at stamp
   };
