@@ -21,7 +21,7 @@ reason no stack could land it. The distribution (docs/evaluation.md restates it)
 - UWB: U{4..8} anchors on the boundary of the area the pad and vehicle cover (its
   bounding box over the trial plus 3 m), heights U(0.2, 3) m, one layout in four nearly
   coplanar (heights U(0, 0.3) m), rejected unless 3 of them (the localizer's
-  minimum) are within 100 m (its max_range) of both starts; range noise U(0.05, 0.15) m, NLOS probability
+  minimum) are within 100 m (its max_range) of the vehicle's start; range noise U(0.05, 0.15) m, NLOS probability
   U(0, 0.05) with bias U(0.2, 1.0) m, dropouts U(0, 0.1).
 - wind: mean U(0, 3) m/s in a random direction, gusts U(0, 1) m/s.
 """
@@ -53,7 +53,7 @@ MAX_BLIND_HEIGHT_M = 3.0
 # relative error (landing_fsm's kSearchUwbErrorM).
 DETECT_MARGIN = 0.8
 SEARCH_UWB_ERROR_M = 1.0
-# UWB guidance needs a fix of the vehicle and of the pad from the start: 3 anchors (the
+# UWB guidance needs a fix of the vehicle from its start: 3 anchors (the
 # localizer's minimum; the mirror side from its half-space) within its max_range
 # (uwb_localizer.yaml, 100 m: beyond it ranges are dropped as implausible). A fast line
 # pad's 120 s path spans ~200 m, and anchors around that whole area can leave the start
@@ -132,15 +132,13 @@ def feasibility(scenario, stack_max_speed=float("inf")):
     if accel > MAX_PAD_ACCEL_SHARE * vehicle["max_accel"]:
         return ("pad accelerates faster than the vehicle: %.2f m/s^2 > %.0f %% of max_accel "
                 "%.2f m/s^2" % (accel, 100 * MAX_PAD_ACCEL_SHARE, vehicle["max_accel"]))
+    # Only the vehicle's start: without its own fix it hovers, then holds (uwb_stale);
+    # a moving pad that starts out of reach drives into it (seed 2, random_015, landed).
     anchors = scenario["uwb"]["anchors"]
-    pad = scenario["platform"]
-    for name, position in (("vehicle", vehicle["start"]),
-                           ("pad", pad["start"] + [pad.get("height", 0.0)])):
-        reach = sum(1 for a in anchors if math.dist(a, position) <= UWB_MAX_RANGE_M)
-        if reach < MIN_ANCHORS:
-            return ("UWB out of range: %d of %d anchors within %.0f m of the %s's start "
-                    "(a fix needs %d)" % (reach, len(anchors), UWB_MAX_RANGE_M, name,
-                                          MIN_ANCHORS))
+    reach = sum(1 for a in anchors if math.dist(a, vehicle["start"]) <= UWB_MAX_RANGE_M)
+    if reach < MIN_ANCHORS:
+        return ("UWB out of range: %d of %d anchors within %.0f m of the vehicle's start "
+                "(a fix needs %d)" % (reach, len(anchors), UWB_MAX_RANGE_M, MIN_ANCHORS))
     fit, detect = heights(scenario)
     if detect < 1.2 * fit:
         return ("tag never detectable: every tag is smaller than %.0f px (detect below "
