@@ -37,7 +37,7 @@ DETECTED_FAMILIES = ["tag16h5", "tag25h9", "tag36h11"]
 RESOLUTIONS = [(640, 480), (800, 600), (1280, 720), (1280, 960), (1920, 1080)]
 DURATION_S = 120.0
 
-# Physics of feasibility (derivations in docs/evaluation.md):
+# Physics of feasibility (each rule derived in its comment):
 # The detector decodes a tag whose black square spans at least this many pixels: 2 px per
 # bit of the 8-bit square of tag36h11 after tag_servo's default quad decimation of 2.
 MIN_TAG_PX = 16.0
