@@ -4,7 +4,7 @@ that rejects the impossible ones.
 
 draw(rng, index) returns a scenario dict in the schema of ARCHITECTURE.md (plus the
 optional keys of landing_sim/README.md); feasibility(scenario) returns None or the
-reason no stack could land it. The distribution (docs/evaluation.md restates it):
+reason no stack could land it. The distribution:
 
 - camera: hfov U(60, 120) deg; resolution one of 640x480, 800x600, 1280x720, 1280x960,
   1920x1080; rate U(5, 30) Hz; latency U(0.05, 0.5) s; noise U(0, 4) grey levels.
