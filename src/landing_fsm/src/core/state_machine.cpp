@@ -81,6 +81,13 @@ const char* stateName(State state) {
   return "UNKNOWN";
 }
 
+namespace {
+// The states the tracking law flies, on the pad's vision estimate.
+bool tracksPad(State state) {
+  return state == State::kTracking || state == State::kDescending || state == State::kTouchdown;
+}
+}  // namespace
+
 bool isActive(State state) {
   return state == State::kUwbGuidance || state == State::kTracking || state == State::kDescending ||
          state == State::kTouchdown || state == State::kFollow;
@@ -732,9 +739,7 @@ Output LandingStateMachine::update(const Inputs& in) {
   // While the law tracks the pad, what the vehicle does on top of its identified
   // response (a gust its autopilot has not rejected yet) is taken off the command
   // before it becomes a position error (velocity_disturbance.h).
-  const bool law_active =
-      state_ == State::kTracking || state_ == State::kDescending || state_ == State::kTouchdown;
-  if (flying && law_active) {
+  if (flying && tracksPad(state_)) {
     out.velocity_disturbance = disturbance_.estimate();
     desired.head<2>() -= out.velocity_disturbance;
   }
@@ -767,8 +772,7 @@ Output LandingStateMachine::update(const Inputs& in) {
 
   // The error shown is the one the current state acts on.
   Eigen::Vector2d relative;
-  const bool vision = f.target || state_ == State::kTracking || state_ == State::kDescending ||
-                      state_ == State::kTouchdown;
+  const bool vision = f.target || tracksPad(state_);
   bool known = vision && padRelative(in, f, &relative);
   if (!known && f.vehicle_uwb && f.pad) {
     relative = (in.pad_uwb.position - in.vehicle_uwb.position).head<2>();
