@@ -41,7 +41,7 @@ pad_accel_std: 0.0        # m/s^2, std of the pad's own acceleration (Singer mod
 pad_accel_tau: 2.0        # s, correlation time of the pad's acceleration
 initial_velocity_std: 1.0 # m/s, relative velocity uncertainty when the filter (re)starts
 gate_chi2: 16.27          # Mahalanobis gate on the 3-D innovation (chi-square, 3 dof, 99.9 %)
-max_rejections: 4         # consecutive gated detections that restart the filter on the newest
+max_rejections: 4         # consecutive gated detections, consistent with one another, that restart the filter on them
 history: 1.5              # s, detections captured longer ago than the newest minus this are stale
 reset_timeout: 2.0        # s without a fused detection: the estimate is dropped (publishing stops)
 

@@ -161,7 +161,33 @@ TEST(TargetFilter, GatesOutliersAndRestartsWhenTheyPersist) {
   EXPECT_EQ(filter.addMeasurement(measure(2.5, padAt(2.5) + jump)),
             TargetFilter::Result::kRestarted);
   ASSERT_TRUE(filter.predict(2.5, &after));
-  EXPECT_NEAR(after.x(0), padAt(2.5).x() + 3.0, 1e-9);
+  EXPECT_NEAR(after.x(0), padAt(2.5).x() + 3.0, 0.005);  // the three jumped ones, fused
+}
+
+// False detections (a decoded ground texture, a board tag taken for another) put the pad
+// anywhere: however many of them come in a row, they must not replace the estimate.
+TEST(TargetFilter, ScatteredOutliersInARowDoNotRestartIt) {
+  FilterConfig config;
+  config.max_rejections = 3;
+  TargetFilter filter{config};
+  for (int k = 0; k < 16; ++k) filter.addMeasurement(measure(k * 0.125, padAt(k * 0.125)));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> anywhere(-2.0, 2.0);
+  int k = 16;
+  for (int n = 0; n < 12; ++n, ++k) {  // 1.5 s of nothing but outliers, each >= 0.5 m off
+    const double t = k * 0.125;
+    Eigen::Vector3d off(anywhere(rng), anywhere(rng), 0.5 * anywhere(rng));
+    if (off.norm() < 0.5) off *= 0.5 / off.norm();
+    // Successive ones at least 0.5 m apart too: what a consistent jump would not do.
+    EXPECT_EQ(filter.addMeasurement(measure(t, padAt(t) + off + Eigen::Vector3d(0, 0, n % 2))),
+              TargetFilter::Result::kGated)
+        << "outlier " << n;
+  }
+  const double t = k * 0.125;
+  EXPECT_EQ(filter.addMeasurement(measure(t, padAt(t))), TargetFilter::Result::kFused);
+  FilterState s;
+  ASSERT_TRUE(filter.predict(t, &s));
+  EXPECT_LT((s.x.head<3>() - padAt(t)).norm(), 0.05);
 }
 
 TEST(TargetFilter, OutOfOrderMeasurementsGiveTheInOrderResult) {

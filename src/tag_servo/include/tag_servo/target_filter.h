@@ -24,7 +24,8 @@ struct FilterConfig {
   double pad_accel_tau_s = 2.0;       // s, correlation time of the pad's acceleration
   double initial_velocity_std = 1.0;  // m/s, relative velocity uncertainty at (re)start
   double gate_chi2 = 16.27;           // Mahalanobis gate on the 3-D innovation (99.9 %)
-  int max_rejections = 4;             // consecutive gated measurements that force a restart
+  int max_rejections = 4;             // consecutive gated measurements, consistent with one
+                                      // another, that restart the filter on them
   double history_s = 1.5;             // s: oldest capture time still fused (max latency)
   double reset_timeout_s = 2.0;       // s without a fused detection: forget the estimate
   std::string invalidReason() const;
@@ -91,12 +92,16 @@ class TargetFilter {
   bool update(const FilterState& prior, const PositionMeasurement& m, FilterState* out) const;
   Eigen::Vector3d velocityAt(double t) const;
   Eigen::Vector3d displacement(double t0, double t1) const;  // of the vehicle, integral of v
+  // Fuses a gated detection (the newest) into the restart hypothesis; true when
+  // max_rejections consecutive gated detections fit it.
+  bool trackCandidate(const PositionMeasurement& m);
   void prune();
 
   FilterConfig config_;
   std::deque<Entry> history_;  // sorted by capture time
   std::deque<std::pair<double, Eigen::Vector3d>> velocity_;
-  int rejections_ = 0;
+  FilterState candidate_;    // restart hypothesis built from the gated detections
+  int candidate_count_ = 0;  // consecutive gated detections that fit it (0: none)
 };
 
 }  // namespace tag_servo

@@ -102,7 +102,7 @@ TargetFilter::TargetFilter(const FilterConfig& config) : config_(config) {}
 
 void TargetFilter::reset() {
   history_.clear();
-  rejections_ = 0;
+  candidate_count_ = 0;
 }
 
 double TargetFilter::lastFusedStamp() const {
@@ -256,15 +256,15 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
 
   Entry entry{m, {}, false};
   entry.fused = update(propagate((pos - 1)->posterior, m.stamp), m, &entry.posterior);
-  if (!entry.fused) {
-    if (++rejections_ >= config_.max_rejections && pos == history_.end()) {
-      // The estimate, not the measurements, is wrong (e.g. the pad was swapped).
-      reset();
-      history_.push_back({m, start(m), true});
-      return Result::kRestarted;
-    }
-  } else {
-    rejections_ = 0;
+  if (entry.fused) {
+    candidate_count_ = 0;  // the track is confirmed: what was gated were outliers
+  } else if (pos == history_.end() && trackCandidate(m)) {
+    // The gated detections agree with one another, not with the estimate: the estimate,
+    // not the measurements, is wrong (the pad was swapped, the vehicle relocalised).
+    const FilterState restarted = candidate_;
+    reset();
+    history_.push_back({m, restarted, true});
+    return Result::kRestarted;
   }
   pos = history_.insert(pos, entry);
   // Replay every later measurement from the corrected state.
@@ -273,6 +273,25 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
   }
   prune();
   return entry.fused ? Result::kFused : Result::kGated;
+}
+
+bool TargetFilter::trackCandidate(const PositionMeasurement& m) {
+  // A false detection (a decoded texture, a mismatched board tag) gives a pose anywhere;
+  // a real jump gives poses that follow one motion. Track the gated detections as a
+  // second hypothesis started on the first of them, and restart on it only when
+  // max_rejections of them in a row fit it (its own gate): scattered outliers, however
+  // many, keep restarting the hypothesis instead of replacing the estimate.
+  FilterState next;
+  if (candidate_count_ > 0 && m.stamp > candidate_.stamp &&
+      m.stamp - candidate_.stamp <= config_.history_s &&
+      update(propagate(candidate_, m.stamp), m, &next)) {
+    candidate_ = next;
+    ++candidate_count_;
+  } else {
+    candidate_ = start(m);
+    candidate_count_ = 1;
+  }
+  return candidate_count_ >= config_.max_rejections;
 }
 
 void TargetFilter::prune() {
