@@ -75,7 +75,7 @@ uwb_kp_z: 0.8                  # [0, 4.2] (m/s)/m, height hold gain [dyn]
 # --- Tracking: position PID (eq. 21-22), per axis, ENU ----------------------------
 kp_xy: 1.2                     # [0, 4.2] (m/s)/m [dyn]
                                #   why: P loop with the 0.37 s vision latency tau is unstable above pi/(2 tau) = 4.2
-ki_xy: 0.1                     # [0, 1.5] (m/s)/(m s) [dyn]
+ki_xy: 0.3                     # [0, 1.5] (m/s)/(m s) [dyn]; trims the steady offset a curve leaves (fast.yaml 3.9 -> 2.9 cm descent RMS)
                                #   why: the PI zero ki/kp must stay 3x below the crossover kp: ki <= kp^2/3 = 1.5 at the well-damped kp = pi/(4 tau) = 2.1
 kd_xy: 0.05                    # [0, 0.5] s, derivative on the measurement [dyn]
                                #   why: feeds the measured velocity back through the delay: kd < 1 is stable for any vehicle response (small gain), 0.5 keeps a margin of 2
@@ -109,11 +109,12 @@ accel_feedforward_s: 0.3       # [0, 2] s, lead: the pad's acceleration (the fil
 identify_response: true        # identify the vehicle's velocity response online (first-order lag tau + dead
                                #   time, from the setpoints and mavros' velocity) and lead by tau + dead time
                                #   instead of accel_feedforward_s (which stays the lead until identified)
-disturbance_observer_tau_s: 1.0 # [0, 5] s, low-pass of the velocity-disturbance observer: what the vehicle does on
+disturbance_observer_tau_s: 0.3 # [0, 5] s, low-pass of the velocity-disturbance observer: what the vehicle does on
                                #   top of its identified response (a gust its autopilot has not rejected yet) is
                                #   taken off the tracking command (0 = off; runs once the response is identified);
-                               #   faster rejects more of a gust but feeds back what the first-order model misses
-                               #   (at 0.2 s paper.yaml's landing error doubled, docs/results.md)
+                               #   faster rejects more of a gust (residue T s / (T s + 1)) but amplifies the velocity
+                               #   noise by tau / T and feeds back what the first-order model misses: 0.3 s took
+                               #   gusty.yaml's descent RMS from 5.4 to 3.6 cm with paper.yaml unchanged (docs/results.md)
                                #   why: 0 is off; gusts correlate over ~2 s, an observer slower than 5 s rejects none of them
 disturbance_limit: 0.5         # [0, 2] m/s, bound of the disturbance taken off
                                #   why: the autopilot rejects steady wind itself: a residue above 2 m/s is a wrong model

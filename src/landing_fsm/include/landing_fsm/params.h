@@ -70,7 +70,7 @@ struct Params {
 
   // Tracking (paper eq. 20-22) and descent.
   ControllerType controller = ControllerType::kPid;
-  PidGains pid_xy{1.2, 0.1, 0.05, 0.3, 2.5, 0.1, 0.05};
+  PidGains pid_xy{1.2, 0.3, 0.05, 0.3, 2.5, 0.1, 0.05};
   PidGains pid_z{1.0, 0.0, 0.0, 0.0, 1.0, 0.1, 0.3};
   double pbvs_gain_zero = 2.0;    // 1/s, vpAdaptiveGain at zero error
   double pbvs_gain_inf = 0.8;     // 1/s, vpAdaptiveGain at large error
@@ -88,7 +88,7 @@ struct Params {
   // gust the autopilot has not rejected is taken off the command (0 = off). Faster
   // rejects more of a gust but feeds back what the first-order model misses (at 0.2 s,
   // an unmodelled tilt lag doubled paper.yaml's landing error; docs/results.md)
-  double disturbance_observer_tau_s = 1.0;
+  double disturbance_observer_tau_s = 0.3;
   double disturbance_limit = 0.5;       // m/s, bound of the disturbance taken off
   double hover_height = 2.0;            // m, h of eq. 20
   double track_tolerance = 0.15;        // m, |e_xy| to start descending

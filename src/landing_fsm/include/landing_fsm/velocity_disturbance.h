@@ -27,7 +27,7 @@
 namespace landing_fsm {
 
 struct VelocityDisturbanceConfig {
-  double filter_tau_s = 1.0;  // s, T of Q(s); 0 disables the observer
+  double filter_tau_s = 0.3;  // s, T of Q(s); 0 disables the observer
   double limit = 0.5;         // m/s, |d_hat| bound (the autopilot rejects steady wind itself)
 };
 
