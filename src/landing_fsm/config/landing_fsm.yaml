@@ -166,6 +166,10 @@ disarm_max_rel_speed: 0.3      # [0.01, 2] m/s ... and the relative horizontal s
                                #   why: landing gear slides/tips beyond ~1-2 m/s
 touchdown_max_error: 0.2       # [0.01, 2] m, larger (dead-reckoned) error in TOUCHDOWN -> retry [dyn]
                                #   why: beyond the pad's size the touchdown is unsafe
+pad_edge_drop: 0.15            # [0, 5] m, the rangefinder's range rising by more than the vehicle climbed, between
+                               #   two consecutive samples, in DESCENDING / TOUCHDOWN: the beam crossed the edge of a
+                               #   raised pad to the ground, the vehicle is off the pad -> retry (left_the_pad; 0 = off)
+                               #   why: 0 is off; 15x a 1 cm rangefinder's noise, below the height of a pad on a car or trailer
 touchdown_timeout_s: 4.0       # [0.5, 60] s in TOUCHDOWN without a safe disarm -> retry
                                #   why: TOUCHDOWN lasts touch_height/touchdown_rate, ~1-3 s
 landed_speed: 0.05             # [0.005, 0.5] m/s, |vz| below this in TOUCHDOWN counts as standing on the pad

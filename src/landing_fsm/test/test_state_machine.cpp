@@ -639,6 +639,57 @@ TEST_F(StateMachineTest, TouchdownDeadReckonsAPadOnACurveWithItsAcceleration) {
   EXPECT_NEAR(out.error_y, v0 * t + 0.5 * 0.4 * t * t, 0.03);
 }
 
+// A pad raised 0.4 m (a car roof): while the vehicle is over it the rangefinder reads the
+// height above the pad; past its edge it reads the ground, 0.4 m further, while the
+// vehicle's own z moves smoothly. Whatever the (blind, dead-reckoned) estimate says, the
+// vehicle is beside the pad: no descent may go on there.
+TEST_F(StateMachineTest, RangefinderOverThePadsEdgeEndsTheDescentInARetry) {
+  auto range = [this](double r) {
+    world.in.rangefinder = RangeInput{true, world.in.now + kDt, true, r};
+  };
+  toDescending();
+  // Its own climb is not a drop: the vehicle rises 0.3 m in one sample, the range too.
+  world.height += 0.3;
+  range(world.height);
+  ASSERT_EQ(step().state, State::kDescending);
+  world.height += 0.3;
+  range(world.height);
+  ASSERT_EQ(step().state, State::kDescending);
+  world.height = 0.3;
+  range(world.height);
+  ASSERT_EQ(step().state, State::kTouchdown);
+  for (int k = 0; k < 5; ++k) {  // descending over the pad, the range a little noisy
+    world.height -= 0.01;
+    range(world.height + (k % 2 ? 0.01 : -0.01));
+    ASSERT_EQ(step().state, State::kTouchdown) << k;
+  }
+  world.height -= 0.01;
+  range(world.height + 0.4);  // the beam passed the edge
+  const Output out = step();
+  EXPECT_EQ(out.state, State::kUwbGuidance);
+  EXPECT_EQ(out.reason, "left_the_pad");
+  EXPECT_GT(step(15).velocity_enu.z(), 0.0);  // climbing back (slewed at max_accel)
+}
+
+TEST_F(StateMachineTest, RangefinderDropBelowTheThresholdOrOffKeepsDescending) {
+  auto range = [this](double r) {
+    world.in.rangefinder = RangeInput{true, world.in.now + kDt, true, r};
+  };
+  toDescending();
+  world.height = 1.0;
+  range(world.height);
+  step();
+  range(world.height + 0.1);  // a step of a ground-level pad's rim: below pad_edge_drop
+  EXPECT_EQ(step().state, State::kDescending);
+  Params p = machine.params();
+  p.pad_edge_drop = 0.0;  // off
+  machine.setParams(p);
+  range(world.height);
+  step();
+  range(world.height + 0.4);
+  EXPECT_EQ(step().state, State::kDescending);
+}
+
 TEST_F(StateMachineTest, HandshakeStreamsFirstThenRequestsRateLimited) {
   Params p = testParams();
   p.arm_on_start = true;

@@ -114,11 +114,15 @@ struct Params {
   double disarm_max_error = 0.12;     // m ... with |e_xy| below this ...
   double disarm_max_rel_speed = 0.3;  // m/s ... and relative horizontal speed below this
   double touchdown_max_error = 0.2;   // m, larger dead-reckoned error -> retry
-  double touchdown_timeout_s = 4.0;   // s without a safe disarm -> retry
-  double landed_speed = 0.05;         // m/s, |vz| below this while descending = on the pad
-  double landed_time_s = 0.3;         // s the vehicle must stay still to count as landed
-  double disarm_timeout_s = 3.0;      // s after the first disarm request before HOLD
-  int max_retries = 3;                // fallbacks to UWB_GUIDANCE before the action below
+  // m, a rise of the rangefinder's range between two consecutive samples beyond the
+  // vehicle's own climb, while DESCENDING / TOUCHDOWN: the beam went over the pad's edge
+  // to the ground below a raised pad, the vehicle is no longer over it -> retry (0 = off)
+  double pad_edge_drop = 0.15;
+  double touchdown_timeout_s = 4.0;  // s without a safe disarm -> retry
+  double landed_speed = 0.05;        // m/s, |vz| below this while descending = on the pad
+  double landed_time_s = 0.3;        // s the vehicle must stay still to count as landed
+  double disarm_timeout_s = 3.0;     // s after the first disarm request before HOLD
+  int max_retries = 3;               // fallbacks to UWB_GUIDANCE before the action below
   RetriesSpentAction retries_spent_action = RetriesSpentAction::kFollow;
   std::string land_mode = "AUTO.LAND";  // custom_mode of the autopilot's landing in place
   double follow_timeout_s = 300.0;      // s FOLLOW lasts before HOLD (the operator decides)

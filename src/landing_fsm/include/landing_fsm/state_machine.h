@@ -87,6 +87,11 @@ class LandingStateMachine {
   Eigen::Vector2d padVelocity(double now) const;
   void updatePadUwbVelocity(const Inputs& in);
   double estimateHeight(const Inputs& in, const Freshness& fresh);
+  // How far the surface under the rangefinder dropped between its last two samples
+  // (the range's rise minus the vehicle's climb), held until the next sample.
+  void updateSurfaceDrop(const Inputs& in, const Freshness& fresh);
+  // The rangefinder saw the pad's edge: the vehicle is over the ground below a raised pad.
+  bool leftThePad() const;
   // Relative pad position (ENU) now; false when unknown.
   bool padRelative(const Inputs& in, const Freshness& fresh, Eigen::Vector2d* relative) const;
   // Returns false when the machine left the state (a failsafe fired).
@@ -151,6 +156,11 @@ class LandingStateMachine {
   // Height anchor for dead reckoning with the autopilot's local z.
   bool height_anchor_valid_ = false;
   double height_anchor_ = 0.0, height_anchor_z_ = 0.0, height_anchor_stamp_ = 0.0;
+  // The last rangefinder sample (range, the vehicle's local z then, its stamp) and the
+  // drop of the surface under it at the newest one.
+  double surface_range_ = 0.0, surface_z_ = 0.0;
+  double surface_stamp_ = -std::numeric_limits<double>::infinity();
+  double surface_drop_ = 0.0;
   // Pad velocity from its UWB fixes (feed-forward in UWB guidance).
   WindowVelocity pad_uwb_velocity_;
   // Pad acceleration: the slope of its vision velocity estimate.

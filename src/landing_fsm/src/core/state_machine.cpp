@@ -301,6 +301,32 @@ double LandingStateMachine::estimateHeight(const Inputs& in, const Freshness& f)
   return kNaN;
 }
 
+void LandingStateMachine::updateSurfaceDrop(const Inputs& in, const Freshness& f) {
+  if (!f.rangefinder || !f.pose) {
+    surface_drop_ = 0.0;
+    surface_stamp_ = -std::numeric_limits<double>::infinity();  // a gap: no pair to compare
+    return;
+  }
+  const double stamp = in.rangefinder.stamp;
+  // No new sample (or one out of order): the last pair's drop stands until the next one,
+  // so a transition on the sample's own tick does not hide it from the next state.
+  if (!(stamp > surface_stamp_)) return;
+  surface_drop_ = 0.0;
+  // Consecutive samples only: over a longer gap the vehicle may have moved anywhere.
+  if (stamp - surface_stamp_ <= params_.rangefinder_timeout_s) {
+    surface_drop_ = (in.rangefinder.range - surface_range_) - (in.pose.position.z() - surface_z_);
+  }
+  surface_range_ = in.rangefinder.range;
+  surface_z_ = in.pose.position.z();
+  surface_stamp_ = stamp;
+}
+
+bool LandingStateMachine::leftThePad() const {
+  // A descent cannot make the range rise; the local z takes the vehicle's own climb
+  // out, so what is left is the surface falling away: the edge of a raised pad.
+  return params_.pad_edge_drop > 0.0 && surface_drop_ > params_.pad_edge_drop;
+}
+
 bool LandingStateMachine::padRelative(const Inputs& in, const Freshness& f,
                                       Eigen::Vector2d* relative) const {
   if (!pad_track_.valid || !f.pose) return false;
@@ -584,6 +610,10 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
       return hold(in.now);
     }
   }
+  if (leftThePad()) {
+    fallBack("left_the_pad", in.now);
+    return hold(in.now);
+  }
   // The descent from the tracking height at the slowest scheduled rate, twice over (the
   // rate fades while the error grows): longer is a descent that does not progress.
   descent_spent_ += dt;
@@ -644,6 +674,11 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
     return command;
   }
 
+  if (leftThePad()) {
+    // Whatever the estimate says: the rangefinder is over the ground beside the pad.
+    fallBack("left_the_pad", now);
+    return hold(now);
+  }
   const double error = relative.norm();
   const double relative_speed = (padVelocity(now) - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
@@ -705,6 +740,7 @@ Output LandingStateMachine::update(const Inputs& in) {
   updatePadUwbVelocity(in);
   const double height = estimateHeight(in, f);
   last_height_ = height;
+  updateSurfaceDrop(in, f);
 
   Eigen::Vector3d desired = Eigen::Vector3d::Zero();
   const bool flying = isActive(state_) && checkAutopilot(in, f, height, &out);
