@@ -75,7 +75,7 @@ uwb_kp_z: 0.8                  # [0, 4.2] (m/s)/m, height hold gain [dyn]
 # --- Tracking: position PID (eq. 21-22), per axis, ENU ----------------------------
 kp_xy: 1.2                     # [0, 4.2] (m/s)/m [dyn]
                                #   why: P loop with the 0.37 s vision latency tau is unstable above pi/(2 tau) = 4.2
-ki_xy: 0.3                     # [0, 1.5] (m/s)/(m s) [dyn]; trims the steady offset a curve leaves (fast.yaml 3.9 -> 2.9 cm descent RMS)
+ki_xy: 0.3                     # [0, 1.5] (m/s)/(m s) [dyn]; trims the steady offset a curve leaves (fast.yaml, observer at 0.3 s: 4.0 -> 2.9 cm descent RMS)
                                #   why: the PI zero ki/kp must stay 3x below the crossover kp: ki <= kp^2/3 = 1.5 at the well-damped kp = pi/(4 tau) = 2.1
 kd_xy: 0.05                    # [0, 0.5] s, derivative on the measurement [dyn]
                                #   why: feeds the measured velocity back through the delay: kd < 1 is stable for any vehicle response (small gain), 0.5 keeps a margin of 2

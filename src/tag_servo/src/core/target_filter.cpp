@@ -261,9 +261,8 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
   } else if (pos == history_.end() && trackCandidate(m)) {
     // The gated detections agree with one another, not with the estimate: the estimate,
     // not the measurements, is wrong (the pad was swapped, the vehicle relocalised).
-    const FilterState restarted = candidate_;
-    reset();
-    history_.push_back({m, restarted, true});
+    reset();  // keeps candidate_ (only its count is cleared)
+    history_.push_back({m, candidate_, true});
     return Result::kRestarted;
   }
   pos = history_.insert(pos, entry);
