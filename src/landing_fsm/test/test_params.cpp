@@ -130,6 +130,9 @@ TEST(ParamRanges, RelationsBetweenKeysNameBothKeys) {
   p = Params();
   p.hold_climb_rate = 2.0;
   EXPECT_EQ(validate(p), "hold_climb_rate = 2 must not exceed max_up_speed = 1");
+  p = Params();
+  p.landed_speed = 0.2;  // a vehicle following the 0.3 m/s touchdown would count as still
+  EXPECT_EQ(validate(p), "touchdown_rate = 0.3 must be at least twice landed_speed = 0.2");
 }
 
 TEST(ParamRanges, ChangedParamsListsTheKeysThatDiffer) {

@@ -604,6 +604,39 @@ TEST_F(StateMachineTest, LandedDetectionDisarmsWithoutAHeight) {
   EXPECT_NE(out.reason.find("landed"), std::string::npos) << out.reason;
 }
 
+// The last 0.3 m take about a second, too little for a slow vehicle to remove an offset:
+// TOUCHDOWN descends only while aligned (DESCENDING's tolerance at that height) and hovers
+// while the law re-centres it. The hover is still, but in the air: never "landed".
+TEST_F(StateMachineTest, TouchdownHoversWhileOffTheToleranceAndThatHoverIsNotLanded) {
+  toTouchdown();  // 0.3 m, the vehicle's measured vertical speed 0 throughout
+  const double rate = machine.params().touchdown_rate;
+  EXPECT_NEAR(step(10).velocity_enu.z(), -rate, 1e-9);
+  // tol(0.3 m) = 0.05 + 0.05 * 0.3 = 0.065 m, exit 1.5 x = 0.0975 m: 0.1 m off hovers ...
+  world.relative = {0.1, 0.0};
+  Output out;
+  bool disarm = false;
+  for (int k = 0; k < 60; ++k) {  // 2 s, longer than landed_time_s twice over
+    out = step();
+    disarm = disarm || out.request_disarm;
+  }
+  EXPECT_EQ(out.state, State::kTouchdown);
+  EXPECT_FALSE(disarm) << out.reason;
+  EXPECT_NEAR(out.velocity_enu.z(), 0.0, 1e-9);
+  EXPECT_GT(out.velocity_enu.x(), 0.05);  // ... while the law closes the offset
+  // Half-way between the tolerance and the exit threshold, half the rate (5 ticks: less
+  // than landed_time_s, after which this world's vehicle, which never moves, would be
+  // standing on the pad).
+  world.relative = {(0.065 + 0.0975) / 2.0, 0.0};
+  EXPECT_NEAR(step(5).velocity_enu.z(), -rate / 2.0, 1e-3);
+  // Aligned again: the descent resumes, and a vehicle that then stops moving down while
+  // pushed is standing on the pad.
+  world.relative = {0.01, 0.0};
+  EXPECT_NEAR(step(5).velocity_enu.z(), -rate, 1e-3);
+  for (int k = 0; k < 30 && !out.request_disarm; ++k) out = step();
+  EXPECT_TRUE(out.request_disarm);
+  EXPECT_NE(out.reason.find("landed"), std::string::npos) << out.reason;
+}
+
 TEST_F(StateMachineTest, TouchdownDeadReckonsThePadAfterTheTagIsLost) {
   toTouchdown();
   world.relative = {0.0, 0.0};

@@ -135,6 +135,7 @@ class LandingStateMachine {
   double dwell_since_ = -1.0;    // < 0: error outside the tolerance
   double exit_since_ = -1.0;     // < 0: error inside the descent exit threshold
   double landed_since_ = -1.0;   // < 0: vehicle still moving vertically
+  double pushing_since_ = -1.0;  // < 0: TOUCHDOWN not commanding a clear descent (paused)
   double track_height_ = 0.0;    // m, height TRACKING holds
   bool uwb_hovering_ = false;    // UWB_GUIDANCE hovering through a stale fix (grace)
   bool stale_hovering_ = false;  // hovering through stale pose / velocity (grace)

@@ -351,6 +351,9 @@ std::string validate(const Params& p) {
              "not exceed", "max_up_speed", p.max_up_speed);
   c.relation(p.touchdown_rate <= p.max_down_speed, "touchdown_rate", p.touchdown_rate, "not exceed",
              "max_down_speed", p.max_down_speed);
+  // The landed test needs a commanded descent that a free vehicle visibly follows.
+  c.relation(p.touchdown_rate >= 2.0 * p.landed_speed, "touchdown_rate", p.touchdown_rate,
+             "be at least twice", "landed_speed", p.landed_speed);
   return c.error();
 }
 

@@ -162,6 +162,7 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
   }
   if (next == State::kTouchdown) {
     landed_since_ = -1.0;
+    pushing_since_ = -1.0;
     disarm_requested_ = false;
     touchdown_entry_height_ = last_height_;
   }
@@ -680,10 +681,28 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
     return hold(now);
   }
   const double error = relative.norm();
+  // The last 0.3 m take about a second, less than a slow vehicle (tau 0.75-1 s) needs to
+  // remove an offset it brought from DESCENDING or a gust gave it: so the descent goes on
+  // only while aligned, at this height's tolerance, fading to a hover at the exit
+  // threshold exactly as DESCENDING's does, and resumes once the law has re-centred it.
+  const double tolerance = descentTolerance(height);
+  const double exit = params_.descent_exit_factor * tolerance;
+  const double scale = std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0);
+  command.z() = -params_.touchdown_rate * scale;
+  // "Still" means stopped by the pad only while a descent is commanded that a free vehicle
+  // would visibly follow: twice the still band, for landed_time_s (its lag) before it
+  // counts. A hover paused for alignment is still too, in the air.
+  const bool pushing = -command.z() >= 2.0 * params_.landed_speed;
+  if (!pushing) {
+    pushing_since_ = -1.0;
+  } else if (pushing_since_ < 0.0) {
+    pushing_since_ = now;
+  }
   const double relative_speed = (padVelocity(now) - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
-  const bool landed = heldFor(still && now - state_since_ >= params_.landed_time_s, now,
-                              params_.landed_time_s, &landed_since_);
+  const bool landed =
+      heldFor(still && pushing_since_ >= 0.0 && now - pushing_since_ >= params_.landed_time_s,
+              now, params_.landed_time_s, &landed_since_);
   const bool low = landed || (std::isfinite(height) && height <= params_.disarm_height);
 
   if (low) {
@@ -693,6 +712,8 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
       last_disarm_request_ = now;
       out->request_disarm = true;
       reason_ = landed ? "landed, disarming" : "below_disarm_height, disarming";
+      // On the pad: keep pushing down until the autopilot disarms.
+      command.z() = -params_.touchdown_rate;
       return command;
     }
     fallBack("touchdown_unsafe", now);
