@@ -224,6 +224,9 @@ TEST_F(NodeletTest, AcknowledgesEveryImageAndTracksThePad) {
       yawRotation(kYaw).transpose().topLeftCorner<2, 2>() * Eigen::Vector2d(kPadSpeed, 0.0);
   EXPECT_NEAR(last.velocity.x, v_truth.x(), 0.15);
   EXPECT_NEAR(last.velocity.y, v_truth.y(), 0.15);
+  // Hovering: the pad's own velocity is the relative one.
+  EXPECT_NEAR(last.pad_velocity.x, v_truth.x(), 0.15);
+  EXPECT_NEAR(last.pad_velocity.y, v_truth.y(), 0.15);
   // The package default is the paper's constant-velocity filter: no acceleration state.
   EXPECT_FALSE(last.acceleration_estimated);
   EXPECT_EQ(last.acceleration.x, 0.0);

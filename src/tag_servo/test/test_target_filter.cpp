@@ -140,6 +140,38 @@ TEST(TargetFilter, VehicleVelocityChangeIsTheControlInput) {
   EXPECT_NEAR(s.x(3), -1.0, 0.02);
 }
 
+TEST(TargetFilter, PadVelocityCancelsTheVehicleVelocitysNoise) {
+  // The vehicle hovers at the origin but its velocity sensor (50 Hz) is noisy; the pad
+  // drives east at 0.5 m/s, seen at 15 Hz. The relative velocity follows every noisy
+  // sample (eq. 13); padVelocity() adds the same sample back, so the noise cancels, where
+  // the relative velocity plus the next sample (what a consumer with its own copy of
+  // the velocity stream gets) carries it twice.
+  TargetFilter filter{FilterConfig()};
+  std::mt19937 rng(7);
+  std::normal_distribution<double> sensor(0.0, 0.05), camera(0.0, 0.01);
+  double sq_own = 0.0, sq_other = 0.0;
+  int n = 0;
+  for (int k = 0; k <= 500; ++k) {  // 10 s
+    const double t = k * 0.02;
+    const Eigen::Vector3d noise(sensor(rng), sensor(rng), 0.0);
+    filter.addVehicleVelocity(t, noise);
+    if (k % 3 == 0) {
+      const Eigen::Vector3d pad(1.0 + 0.5 * t, 0.0, -2.0);
+      filter.addMeasurement(measure(t, pad + Eigen::Vector3d(camera(rng), camera(rng), 0.0), 0.01));
+    }
+    FilterState s;
+    if (t < 5.0 || !filter.predict(t, &s)) continue;
+    const Eigen::Vector3d next(sensor(rng), sensor(rng), 0.0);  // another sample, same noise
+    sq_own += (filter.padVelocity(s).head<2>() - Eigen::Vector2d(0.5, 0.0)).squaredNorm();
+    sq_other += (s.x.segment<2>(3) + next.head<2>() - Eigen::Vector2d(0.5, 0.0)).squaredNorm();
+    ++n;
+  }
+  ASSERT_GT(n, 200);
+  const double own = std::sqrt(sq_own / n), other = std::sqrt(sq_other / n);
+  EXPECT_LT(own, 0.5 * other) << own << " vs " << other;
+  EXPECT_LT(own, 0.05);  // below one sample's noise (0.07 m/s over two axes)
+}
+
 TEST(TargetFilter, GatesOutliersAndRestartsWhenTheyPersist) {
   FilterConfig config;
   config.max_rejections = 3;

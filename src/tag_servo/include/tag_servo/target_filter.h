@@ -69,6 +69,10 @@ class TargetFilter {
 
   // State predicted to time t (>= the last fused capture); false if no estimate.
   bool predict(double t, FilterState* out) const;
+  // The pad's own velocity in `s` (level frame): its relative velocity plus the vehicle
+  // velocity this filter used at s.stamp. The relative velocity follows every velocity
+  // sample (eq. 13), noise included; only the same sample takes that noise out again.
+  Eigen::Vector3d padVelocity(const FilterState& s) const;
 
   // Drops the estimate when the last fused detection is older than reset_timeout_s.
   // Returns true when it did.

@@ -312,6 +312,10 @@ bool TargetFilter::predict(double t, FilterState* out) const {
   return true;
 }
 
+Eigen::Vector3d TargetFilter::padVelocity(const FilterState& s) const {
+  return s.x.segment<3>(3) + velocityAt(s.stamp);
+}
+
 bool TargetFilter::expire(double now) {
   if (history_.empty() || now - lastFusedStamp() <= config_.reset_timeout_s) return false;
   reset();

@@ -493,6 +493,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     const ros::Time now = ros::Time::now();
     if (now.isZero()) return;  // simulated clock not started
     FilterState s;
+    Eigen::Vector3d pad_velocity;
     double yaw = 0.0, last = 0.0;
     bool acceleration_estimated = false;
     {
@@ -502,6 +503,7 @@ class TagServoNodelet : public nodelet::Nodelet {
       }
       if (!filter_->predict(now.toSec(), &s) || !attitude_.latestYaw(&yaw)) return;
       last = filter_->lastFusedStamp();
+      pad_velocity = filter_->padVelocity(s);
       acceleration_estimated = filter_->estimatesAcceleration();
     }
     // Level frame -> base_stabilized (the heading now).
@@ -522,6 +524,10 @@ class TagServoNodelet : public nodelet::Nodelet {
     t.velocity.x = x(3);
     t.velocity.y = x(4);
     t.velocity.z = x(5);
+    const Eigen::Vector3d pad_velocity_bs = R * pad_velocity;
+    t.pad_velocity.x = pad_velocity_bs.x();
+    t.pad_velocity.y = pad_velocity_bs.y();
+    t.pad_velocity.z = pad_velocity_bs.z();
     const Eigen::Vector3d acceleration = R * s.x.segment<3>(6);
     t.acceleration.x = acceleration.x();
     t.acceleration.y = acceleration.y();
