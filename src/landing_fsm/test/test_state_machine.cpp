@@ -622,7 +622,7 @@ TEST_F(StateMachineTest, TouchdownHoversWhileOffTheToleranceAndThatHoverIsNotLan
   world.relative = {0.1, 0.0};
   Output out;
   bool disarm = false;
-  for (int k = 0; k < 60; ++k) {  // 2 s, longer than landed_time_s twice over
+  for (int k = 0; k < 45; ++k) {  // 1.5 s, longer than landed_time_s twice over
     out = step();
     disarm = disarm || out.request_disarm;
   }
@@ -635,8 +635,16 @@ TEST_F(StateMachineTest, TouchdownHoversWhileOffTheToleranceAndThatHoverIsNotLan
   // standing on the pad).
   world.relative = {(0.065 + 0.0975) / 2.0, 0.0};
   EXPECT_NEAR(step(5).velocity_enu.z(), -rate / 2.0, 1e-3);
+  // Off the tolerance but blind: the dead-reckoned error only grows with waiting, so the
+  // descent goes on (the tag comes back at once here).
+  world.relative = {0.1, 0.0};
+  step();
+  lose_tag(&world);
+  EXPECT_NEAR(step(5).velocity_enu.z(), -rate, 1e-3);
+  EXPECT_EQ(step().state, State::kTouchdown);
+  world.target_visible = true;
   // Aligned again: the descent resumes, and a vehicle that then stops moving down while
-  // pushed is standing on the pad.
+  // pushed is standing on the pad (all within touchdown_timeout_s).
   world.relative = {0.01, 0.0};
   EXPECT_NEAR(step(5).velocity_enu.z(), -rate, 1e-3);
   for (int k = 0; k < 30 && !out.request_disarm; ++k) out = step();

@@ -685,9 +685,13 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   // remove an offset it brought from DESCENDING or a gust gave it: so the descent goes on
   // only while aligned, at this height's tolerance, fading to a hover at the exit
   // threshold exactly as DESCENDING's does, and resumes once the law has re-centred it.
+  // Only while the tag is seen: a blind estimate drifts with every second of dead
+  // reckoning, so waiting on it makes it worse (random_023 of seed 1, a 1.54 m/s circle:
+  // a blind pause ended in touchdown_unsafe at a contact the vehicle's lag made anyway).
   const double tolerance = descentTolerance(height);
   const double exit = params_.descent_exit_factor * tolerance;
-  const double scale = std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0);
+  const double scale =
+      f.target ? std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0) : 1.0;
   command.z() = -params_.touchdown_rate * scale;
   // "Still" means stopped by the pad only while a descent is commanded that a free vehicle
   // would visibly follow: twice the still band, for landed_time_s (its lag) before it
