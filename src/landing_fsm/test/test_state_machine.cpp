@@ -622,7 +622,7 @@ TEST_F(StateMachineTest, TouchdownHoversWhileOffTheToleranceAndThatHoverIsNotLan
   world.relative = {0.1, 0.0};
   Output out;
   bool disarm = false;
-  for (int k = 0; k < 45; ++k) {  // 1.5 s, longer than landed_time_s twice over
+  for (int k = 0; k < 18; ++k) {  // 0.6 s, landed_time_s twice over
     out = step();
     disarm = disarm || out.request_disarm;
   }
@@ -650,6 +650,17 @@ TEST_F(StateMachineTest, TouchdownHoversWhileOffTheToleranceAndThatHoverIsNotLan
   for (int k = 0; k < 30 && !out.request_disarm; ++k) out = step();
   EXPECT_TRUE(out.request_disarm);
   EXPECT_NE(out.reason.find("landed"), std::string::npos) << out.reason;
+}
+
+// A vehicle that cannot align (a pad curving faster than it follows) would wait until a
+// retry; after 3 response times (lead 0.3 s unidentified: 0.9 s) the contact decides.
+TEST_F(StateMachineTest, TouchdownWaitsForAlignmentThreeResponseTimesAtMost) {
+  toTouchdown();
+  const double rate = machine.params().touchdown_rate;
+  world.relative = {0.1, 0.0};  // outside the exit threshold (0.0975 m at 0.3 m)
+  EXPECT_NEAR(step(24).velocity_enu.z(), 0.0, 1e-9);    // 0.8 s: still waiting
+  EXPECT_NEAR(step(10).velocity_enu.z(), -rate, 1e-3);  // 1.13 s: descending again
+  EXPECT_EQ(step().state, State::kTouchdown);
 }
 
 TEST_F(StateMachineTest, TouchdownDeadReckonsThePadAfterTheTagIsLost) {

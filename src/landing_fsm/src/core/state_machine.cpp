@@ -39,6 +39,10 @@ constexpr double kHoverFitMargin = 1.3;
 constexpr double kAlignSigmas = 3.0;
 // The closing speed assumed in the align timeout is never below this.
 constexpr double kMinClosingSpeed = 0.2;
+// TOUCHDOWN waits for alignment at most this many response times (lead = tau + dead
+// time): a first-order vehicle removes 95 % of an offset in 3 tau; one that has not by
+// then cannot (a pad curving faster than it follows), and the contact decides instead.
+constexpr double kTouchdownWaitResponses = 3.0;
 
 bool fresh(bool received, double stamp, double now, double timeout) {
   return received && now - stamp <= timeout;
@@ -163,6 +167,7 @@ void LandingStateMachine::transition(State next, const std::string& reason, doub
   if (next == State::kTouchdown) {
     landed_since_ = -1.0;
     pushing_since_ = -1.0;
+    touchdown_waited_ = 0.0;
     disarm_requested_ = false;
     touchdown_entry_height_ = last_height_;
   }
@@ -688,10 +693,16 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   // Only while the tag is seen: a blind estimate drifts with every second of dead
   // reckoning, so waiting on it makes it worse (random_023 of seed 1, a 1.54 m/s circle:
   // a blind pause ended in touchdown_unsafe at a contact the vehicle's lag made anyway).
+  // And only for kTouchdownWaitResponses response times: a vehicle that cannot align
+  // (random_031 of seed 1: 15 cm inside a 1.45 m/s circle, tau 0.87 s) otherwise waits
+  // until touchdown_error or the timeout retries, where descending lands it on the pad
+  // (disarm_max_error decides at the contact).
   const double tolerance = descentTolerance(height);
   const double exit = params_.descent_exit_factor * tolerance;
+  const bool may_wait = f.target && touchdown_waited_ < kTouchdownWaitResponses * std::max(derived_.lead_s, 0.05);
   const double scale =
-      f.target ? std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0) : 1.0;
+      may_wait ? std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0) : 1.0;
+  if (scale < 1.0) touchdown_waited_ += dt;
   command.z() = -params_.touchdown_rate * scale;
   // "Still" means stopped by the pad only while a descent is commanded that a free vehicle
   // would visibly follow: twice the still band, for landed_time_s (its lag) before it
