@@ -687,8 +687,8 @@ TEST_F(StateMachineTest, TouchdownDeadReckonsWithTheFiltersPadVelocityNotAnother
   world.relative = {0.0, 0.0};
   world.consistent_pad_velocity = false;
   world.in.target.pad_velocity = {0.25, 0.0};
-  world.in.target.velocity = {0.15, 0.0};          // the filter's sample: 0.1 m/s
-  world.in.velocity.velocity = {0.3, 0.0, 0.0};    // the machine's: 0.3 m/s
+  world.in.target.velocity = {0.15, 0.0};        // the filter's sample: 0.1 m/s
+  world.in.velocity.velocity = {0.3, 0.0, 0.0};  // the machine's: 0.3 m/s
   step();
   lose_tag(&world);
   world.in.velocity.velocity = {0.0, 0.0, 0.0};

@@ -132,14 +132,14 @@ class LandingStateMachine {
   bool disarm_requested_ = false;
   double first_disarm_request_ = 0.0;
 
-  double dwell_since_ = -1.0;    // < 0: error outside the tolerance
-  double exit_since_ = -1.0;     // < 0: error inside the descent exit threshold
-  double landed_since_ = -1.0;   // < 0: vehicle still moving vertically
-  double pushing_since_ = -1.0;  // < 0: TOUCHDOWN not commanding a clear descent (paused)
+  double dwell_since_ = -1.0;      // < 0: error outside the tolerance
+  double exit_since_ = -1.0;       // < 0: error inside the descent exit threshold
+  double landed_since_ = -1.0;     // < 0: vehicle still moving vertically
+  double pushing_since_ = -1.0;    // < 0: TOUCHDOWN not commanding a clear descent (paused)
   double touchdown_waited_ = 0.0;  // s TOUCHDOWN's descent was held back for alignment
-  double track_height_ = 0.0;    // m, height TRACKING holds
-  bool uwb_hovering_ = false;    // UWB_GUIDANCE hovering through a stale fix (grace)
-  bool stale_hovering_ = false;  // hovering through stale pose / velocity (grace)
+  double track_height_ = 0.0;      // m, height TRACKING holds
+  bool uwb_hovering_ = false;      // UWB_GUIDANCE hovering through a stale fix (grace)
+  bool stale_hovering_ = false;    // hovering through stale pose / velocity (grace)
 
   Derived derived_;
   bool heights_changed_ = false;

@@ -699,7 +699,8 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   // (disarm_max_error decides at the contact).
   const double tolerance = descentTolerance(height);
   const double exit = params_.descent_exit_factor * tolerance;
-  const bool may_wait = f.target && touchdown_waited_ < kTouchdownWaitResponses * std::max(derived_.lead_s, 0.05);
+  const bool may_wait =
+      f.target && touchdown_waited_ < kTouchdownWaitResponses * std::max(derived_.lead_s, 0.05);
   const double scale =
       may_wait ? std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0) : 1.0;
   if (scale < 1.0) touchdown_waited_ += dt;
@@ -716,8 +717,8 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   const double relative_speed = (padVelocity(now) - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
   const bool landed =
-      heldFor(still && pushing_since_ >= 0.0 && now - pushing_since_ >= params_.landed_time_s,
-              now, params_.landed_time_s, &landed_since_);
+      heldFor(still && pushing_since_ >= 0.0 && now - pushing_since_ >= params_.landed_time_s, now,
+              params_.landed_time_s, &landed_since_);
   const bool low = landed || (std::isfinite(height) && height <= params_.disarm_height);
 
   if (low) {
