@@ -256,13 +256,16 @@ void LandingStateMachine::updatePadTrack(const Inputs& in, const Freshness& f) {
   const double horizon = std::max(in.now - t.stamp, 0.0);
   const Eigen::Vector2d relative_bs = t.position.head<2>() + t.velocity * horizon;
   const Eigen::Matrix2d R = yawRotation(in.pose.yaw);  // base_stabilized -> map
+  const Eigen::Vector2d vehicle_velocity =
+      f.velocity ? Eigen::Vector2d(in.velocity.velocity.head<2>()) : Eigen::Vector2d::Zero();
   pad_track_.valid = true;
   pad_track_.stamp = in.now;
   pad_track_.relative = R * relative_bs;
-  // The filter's own pad velocity: its relative velocity plus mavros' velocity sampled
-  // here would add that sample's noise (0.02 m/s per axis in SITL) to the feed-forward
-  // and, for the whole blind descent, to the dead-reckoned pad.
-  pad_track_.velocity = R * t.pad_velocity;
+  // Pad velocity = vehicle velocity + relative velocity from the filter. Not
+  // LandingTarget.pad_velocity (the same sum with the filter's own velocity sample, which
+  // carries less of mavros' noise): fed forward on fast.yaml it raised the descent RMS,
+  // 3.82 against 3.46 cm over 45 / 35 trials, for a reason not found (docs/results.md).
+  pad_track_.velocity = vehicle_velocity + R * t.velocity;
   pad_track_.vehicle = in.pose.position.head<2>();
   // The filter's own acceleration state when it has one (it follows the pad without the
   // ~1 s lag of a 2 s fit of the velocity, the fit centred 1 s back), else that fit.
