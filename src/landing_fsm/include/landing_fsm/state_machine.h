@@ -105,6 +105,9 @@ class LandingStateMachine {
   Eigen::Vector3d lawCommand(const Inputs& in, const Freshness& fresh, double setpoint_z,
                              double height, double dt);
   double descentTolerance(double height) const;
+  // Fraction of the scheduled descent rate at this error and height: 1 inside
+  // descentTolerance, fading to 0 at descent_exit_factor times it (DESCENDING, TOUCHDOWN).
+  double descentScale(double error, double height) const;
   double descentRate(double height) const;
   bool requestDue(double* last_request, double now) const;
   // True when an input last stamped at `stamp` is older than timeout +

@@ -480,6 +480,12 @@ void LandingStateMachine::derive(const Inputs& in) {
   derived_ = d;
 }
 
+double LandingStateMachine::descentScale(double error, double height) const {
+  const double tolerance = descentTolerance(height);
+  const double exit = params_.descent_exit_factor * tolerance;
+  return std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0);
+}
+
 double LandingStateMachine::descentRate(double height) const {
   const double h = std::isfinite(height) ? std::max(height, 0.0) : 0.0;
   return std::min(params_.descent_rate_min + params_.descent_rate_per_m * h,
@@ -639,8 +645,7 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
   Eigen::Vector2d relative;
   padRelative(in, f, &relative);
   const double error = relative.norm();
-  const double tolerance = descentTolerance(height);
-  const double exit = params_.descent_exit_factor * tolerance;
+  const double exit = params_.descent_exit_factor * descentTolerance(height);
   if (state_ == State::kDescending) {
     if (heldFor(error > exit, in.now, params_.descent_exit_s, &exit_since_)) {
       transition(State::kTracking, "error_grew", in.now);
@@ -657,8 +662,7 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
   }
   // Full rate inside the tolerance, fading to zero at the exit threshold, so a
   // growing error first stops the descent before it aborts it.
-  const double scale = std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0);
-  command.z() = -descentRate(height) * scale;
+  command.z() = -descentRate(height) * descentScale(error, height);
   return command;
 }
 
@@ -700,28 +704,19 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   // (random_031 of seed 1: 15 cm inside a 1.45 m/s circle, tau 0.87 s) otherwise waits
   // until touchdown_error or the timeout retries, where descending lands it on the pad
   // (disarm_max_error decides at the contact).
-  const double tolerance = descentTolerance(height);
-  const double exit = params_.descent_exit_factor * tolerance;
   const bool may_wait =
       f.target && touchdown_waited_ < kTouchdownWaitResponses * std::max(derived_.lead_s, 0.05);
-  const double scale =
-      may_wait ? std::clamp((exit - error) / std::max(exit - tolerance, 1e-6), 0.0, 1.0) : 1.0;
+  const double scale = may_wait ? descentScale(error, height) : 1.0;
   if (scale < 1.0) touchdown_waited_ += dt;
   command.z() = -params_.touchdown_rate * scale;
   // "Still" means stopped by the pad only while a descent is commanded that a free vehicle
   // would visibly follow: twice the still band, for landed_time_s (its lag) before it
   // counts. A hover paused for alignment is still too, in the air.
-  const bool pushing = -command.z() >= 2.0 * params_.landed_speed;
-  if (!pushing) {
-    pushing_since_ = -1.0;
-  } else if (pushing_since_ < 0.0) {
-    pushing_since_ = now;
-  }
+  const bool pushed = heldFor(-command.z() >= 2.0 * params_.landed_speed, now,
+                              params_.landed_time_s, &pushing_since_);
   const double relative_speed = (padVelocity(now) - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
-  const bool landed =
-      heldFor(still && pushing_since_ >= 0.0 && now - pushing_since_ >= params_.landed_time_s, now,
-              params_.landed_time_s, &landed_since_);
+  const bool landed = heldFor(still && pushed, now, params_.landed_time_s, &landed_since_);
   const bool low = landed || (std::isfinite(height) && height <= params_.disarm_height);
 
   if (low) {
