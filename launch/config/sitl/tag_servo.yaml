@@ -7,3 +7,12 @@ target_rate: 50.0
 pad_accel_std: 0.2
 pad_accel_tau: 5.0
 accel_noise: 0.05
+# The pad rides on a vehicle whose velocity turns with its heading: estimate the heading
+# from the tag and its rate, so a turn's acceleration is known as soon as the turn is.
+# 0.3 rad/s is a car at 1.5 m/s on a 5 m radius, a brisk turn for a vehicle carrying a pad;
+# a turn is held for tens of seconds (20 s), and its rate may then change by
+# sqrt(2 std^2 / tau) = 0.09 rad/s in a second (steering into or out of a turn). Shorter
+# taus make the rate follow the heading noise (gtest
+# MeasuredHeadingGivesTheTurnsAccelerationWithoutTheSingerLag: 0.01 rad headings).
+pad_yaw_rate_std: 0.3
+pad_yaw_rate_tau: 20.0

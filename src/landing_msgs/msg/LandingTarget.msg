@@ -8,6 +8,10 @@ geometry_msgs/Vector3 pad_velocity  # m/s, the pad's own velocity, base_stabiliz
                                   # vehicle velocity the filter used at the stamp (the relative velocity carries
                                   # that sample's noise, which cancels only against the same sample). For tuning
                                   # and issue 12; landing_fsm does not use it yet (docs/results.md, 2026-12-18)
-geometry_msgs/Vector3 acceleration  # m/s^2, the pad's own acceleration, base_stabilized (the filter's Singer state)
-bool acceleration_estimated       # false: the filter carries no acceleration (pad_accel_std 0); acceleration = 0
+geometry_msgs/Vector3 acceleration  # m/s^2, the pad's own acceleration, base_stabilized: the filter's Singer
+                                  # state plus the turn, pad_yaw_rate x pad_velocity
+bool acceleration_estimated       # false: the filter carries neither (pad_accel_std and pad_yaw_rate_std 0); acceleration = 0
+bool heading_estimated            # the filter estimates the pad's heading (pad_yaw_rate_std > 0) and has measured it
+float64 pad_yaw                   # rad, the pad's x axis from base_stabilized's x, counter-clockwise; 0 unless heading_estimated
+float64 pad_yaw_rate              # rad/s, the pad's turn rate (counter-clockwise); 0 unless heading_estimated
 float64[36] covariance            # of (x y z vx vy vz), row-major, m^2 and (m/s)^2

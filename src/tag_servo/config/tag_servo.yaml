@@ -39,6 +39,12 @@ pad_accel_std: 0.0        # m/s^2, std of the pad's own acceleration (Singer mod
                           # predicting a 0.37 s old detection with constant velocity misses
                           # 1/2 a L^2 (3 cm at 1.5 m/s on a 10 m circle)
 pad_accel_tau: 2.0        # s, correlation time of the pad's acceleration
+pad_yaw_rate_std: 0.0     # rad/s in [0, 10], std of the pad's yaw rate; 0 = its heading is not estimated.
+                          # > 0: the heading (measured from the tag) and its rate are states, and the
+                          # pad's velocity turns with it (a pad on a vehicle: constant velocity in its
+                          # own frame), so a turn's acceleration, yaw_rate x v, is known as soon as
+                          # the turn is, where the Singer state trails it round a circle
+pad_yaw_rate_tau: 5.0     # s, correlation time of the pad's yaw rate (how long a turn is held)
 initial_velocity_std: 1.0 # m/s, relative velocity uncertainty when the filter (re)starts
 gate_chi2: 16.27          # Mahalanobis gate on the 3-D innovation (chi-square, 3 dof, 99.9 %)
 max_rejections: 4         # consecutive gated detections, consistent with one another, that restart the filter on them

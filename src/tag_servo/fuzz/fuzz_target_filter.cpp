@@ -88,12 +88,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   config.max_rejections = in.ConsumeIntegralInRange<int>(1, 10);
   config.history_s = in.ConsumeFloatingPointInRange<double>(0.01, 3.0);  // default 1.5
   config.reset_timeout_s = in.ConsumeFloatingPointInRange<double>(0.01, 10.0);
+  config.pad_yaw_rate_std =
+      in.ConsumeBool() ? 0.0 : in.ConsumeFloatingPointInRange<double>(0.0, 10.0);
+  config.pad_yaw_rate_tau_s = in.ConsumeFloatingPointInRange<double>(0.05, 100.0);
   if (!config.invalidReason().empty()) return 0;  // the nodelet refuses to start
   TRACE(
       "config accel_noise %.17g pad_accel_std %.17g tau %.17g v0 %.17g gate %.17g rej %d "
-      "history %.17g reset %.17g\n",
+      "history %.17g reset %.17g yaw_rate_std %.17g tau %.17g\n",
       config.accel_noise, config.pad_accel_std, config.pad_accel_tau_s, config.initial_velocity_std,
-      config.gate_chi2, config.max_rejections, config.history_s, config.reset_timeout_s);
+      config.gate_chi2, config.max_rejections, config.history_s, config.reset_timeout_s,
+      config.pad_yaw_rate_std, config.pad_yaw_rate_tau_s);
   TargetFilter filter(config);
   const bool wild = in.ConsumeBool();  // also non-physical values
 
@@ -165,9 +169,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
           default:
             break;
         }
+        if (in.ConsumeBool()) {  // a heading, sometimes absurd
+          m.has_yaw = true;
+          m.yaw = realistic(in, 10.0, wild);
+          m.yaw_variance = wild && in.ConsumeBool()
+                               ? anyValue(in, 10.0)
+                               : in.ConsumeFloatingPointInRange<double>(1e-8, 1.0);
+        }
         const TargetFilter::Result r = filter.addMeasurement(m);
-        TRACE("measurement %.17g  %.17g %.17g %.17g  cov", m.stamp, m.position.x(), m.position.y(),
-              m.position.z());
+        TRACE("measurement %.17g  %.17g %.17g %.17g  yaw %d %.17g %.17g  cov", m.stamp,
+              m.position.x(), m.position.y(), m.position.z(), m.has_yaw, m.yaw, m.yaw_variance);
         for (int i = 0; i < 9; ++i) TRACE(" %.17g", m.covariance(i / 3, i % 3));
         TRACE("  -> %s\n", TargetFilter::name(r));
         if (std::strcmp(TargetFilter::name(r), "?") == 0) fail("unnamed result", t);

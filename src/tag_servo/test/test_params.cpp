@@ -35,6 +35,7 @@ TEST(ShippedParameterFiles, AllValidate) {
   EXPECT_EQ(p.board.tags.size(), 3u);
   EXPECT_EQ(error("sitl", &p), "");
   EXPECT_DOUBLE_EQ(p.filter.pad_accel_std, 0.2);  // the override took
+  EXPECT_DOUBLE_EQ(p.filter.pad_yaw_rate_std, 0.3);
   EXPECT_EQ(error("vehicle", &p), "");
 }
 
@@ -47,6 +48,9 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   EXPECT_TRUE(startsWith(threads, "~threads has the wrong type")) << threads;
   const std::string noise = error("nan_noise");
   EXPECT_TRUE(startsWith(noise, "~accel_noise = nan must be > 0")) << noise;
+  const std::string yaw_rate = error("wild_yaw_rate");
+  EXPECT_TRUE(startsWith(yaw_rate, "~pad_yaw_rate_std = 20 must be in [0, 10] (rad/s)"))
+      << yaw_rate;
   const std::string rate = error("slow_target");
   EXPECT_TRUE(startsWith(rate, "~target_rate = 10 must be in [30, 1000] (Hz)")) << rate;
   const std::string future = error("future_beyond_history");

@@ -84,44 +84,89 @@ TEST(TargetFilter, CompensatesLatencyBetterThanTheLatestMeasurement) {
   EXPECT_LT(rms_filter * 3.0, rms_raw);
 }
 
-// RMS horizontal error of the latency-compensated prediction on a pad turning on a
-// 10 m circle at 1.5 m/s (8 Hz vision, 0.37 s latency, 5 mm noise), after 6 s.
-double circleRms(const FilterConfig& config) {
+// A pad turning on a 10 m circle at 1.5 m/s (8 Hz vision, 0.37 s latency, 5 mm noise,
+// the heading measured with 0.01 rad noise), after 6 s: RMS horizontal error of the
+// latency-compensated prediction, of the pad's acceleration (v^2 / r = 0.225 m/s^2 to
+// the centre), and of the yaw rate (0.15 rad/s).
+struct CircleErrors {
+  double position = 0.0, acceleration = 0.0, yaw_rate = 0.0;
+};
+CircleErrors circleRun(const FilterConfig& config) {
   TargetFilter filter{config};
   std::mt19937 rng(4);
-  std::normal_distribution<double> noise(0.0, 0.005);
-  const auto pad = [](double t) {
-    const double w = 1.5 / 10.0;
+  std::normal_distribution<double> noise(0.0, 0.005), heading_noise(0.0, 0.01);
+  const double w = 1.5 / 10.0;
+  const auto pad = [w](double t) {
     return Eigen::Vector3d(10.0 * std::sin(w * t), 10.0 * (1.0 - std::cos(w * t)), -2.0);
   };
-  double sq = 0.0;
+  const auto acceleration = [w](double t) {
+    return Eigen::Vector2d(-1.5 * w * std::sin(w * t), 1.5 * w * std::cos(w * t));
+  };
+  double sq = 0.0, sq_a = 0.0, sq_w = 0.0;
   int n = 0, next = 0;
   for (int step = 0; step <= 600; ++step) {  // 40 Hz output clock, 15 s
     const double now = step * 0.025;
     for (; next * 0.125 + 0.37 <= now + 1e-9; ++next) {
-      const Eigen::Vector3d p = pad(next * 0.125) + Eigen::Vector3d(noise(rng), noise(rng), 0.0);
-      filter.addMeasurement(measure(next * 0.125, p, 0.005));
+      const double t = next * 0.125;
+      const Eigen::Vector3d p = pad(t) + Eigen::Vector3d(noise(rng), noise(rng), 0.0);
+      PositionMeasurement m = measure(t, p, 0.005);
+      m.has_yaw = true;  // the pad heads along its velocity; yaw = w t, wrapped
+      m.yaw = std::remainder(w * t + heading_noise(rng), 2.0 * M_PI);
+      m.yaw_variance = 0.01 * 0.01;
+      filter.addMeasurement(m);
     }
     FilterState s;
     if (now > 6.0 && filter.predict(now, &s)) {
       sq += (s.x.head<2>() - pad(now).head<2>()).squaredNorm();
+      sq_a += (filter.padAcceleration(s).head<2>() - acceleration(now)).squaredNorm();
+      sq_w += std::pow(s.x(kYawRate) - w, 2);
       ++n;
     }
   }
   EXPECT_GT(n, 300);
-  return std::sqrt(sq / std::max(n, 1));
+  const double k = 1.0 / std::max(n, 1);
+  return {std::sqrt(sq * k), std::sqrt(sq_a * k), std::sqrt(sq_w * k)};
 }
 
-TEST(TargetFilter, PadAccelerationStateFollowsATurningPad) {
-  FilterConfig constant_velocity;
+FilterConfig sitlSinger() {
   FilterConfig singer;  // the SITL configuration (launch/config/sitl/tag_servo.yaml)
   singer.pad_accel_std = 0.2;
   singer.pad_accel_tau_s = 5.0;
   singer.accel_noise = 0.05;
-  const double cv = circleRms(constant_velocity), ca = circleRms(singer);
+  return singer;
+}
+
+TEST(TargetFilter, PadAccelerationStateFollowsATurningPad) {
+  FilterConfig constant_velocity;
+  const double cv = circleRun(constant_velocity).position;
+  const double ca = circleRun(sitlSinger()).position;
   // The constant-velocity prediction misses about 1/2 a L^2 = 1.5-3 cm of the turn.
   EXPECT_GT(cv, 0.012);
   EXPECT_LT(ca, 0.7 * cv);
+}
+
+TEST(TargetFilter, MeasuredHeadingGivesTheTurnsAccelerationWithoutTheSingerLag) {
+  const CircleErrors singer = circleRun(sitlSinger());
+  FilterConfig turning = sitlSinger();  // + the SITL heading states
+  turning.pad_yaw_rate_std = 0.3;
+  turning.pad_yaw_rate_tau_s = 20.0;
+  const CircleErrors turn = circleRun(turning);
+  FilterConfig car = turning;  // a pad that only turns: no Singer state
+  car.pad_accel_std = 0.0;
+  const CircleErrors turn_only = circleRun(car);
+  // The Singer state learns the centripetal acceleration over its correlation time and
+  // trails it round the circle (its RMS error is about a quarter of the 0.225 m/s^2);
+  // the turn is measured and yaw_rate x v is its acceleration. The yaw rate is good to
+  // the 0.01 rad heading noise differentiated over the ~1 s the rate noise allows.
+  EXPECT_LT(turn.yaw_rate, 0.2 * 0.15);
+  EXPECT_LT(turn.acceleration, 0.8 * singer.acceleration)
+      << turn.acceleration << " vs " << singer.acceleration;
+  EXPECT_LE(turn.position, singer.position) << turn.position << " vs " << singer.position;
+  // Without the Singer state's own noise the turn is all there is.
+  EXPECT_LT(turn_only.acceleration, 0.6 * singer.acceleration)
+      << turn_only.acceleration << " vs " << singer.acceleration;
+  EXPECT_LT(turn_only.position, 0.8 * singer.position)
+      << turn_only.position << " vs " << singer.position;
 }
 
 TEST(TargetFilter, VehicleVelocityChangeIsTheControlInput) {
@@ -260,6 +305,113 @@ TEST(TargetFilter, RejectsStaleDuplicateAndInvalidMeasurements) {
   EXPECT_EQ(filter.addMeasurement(measure(3.1, padAt(3.1))), TargetFilter::Result::kFused);
 }
 
+PositionMeasurement withYaw(PositionMeasurement m, double yaw, double sigma = 0.01) {
+  m.has_yaw = true;
+  m.yaw = yaw;
+  m.yaw_variance = sigma * sigma;
+  return m;
+}
+
+FilterConfig headingConfig() {
+  FilterConfig c;
+  c.pad_yaw_rate_std = 0.3;
+  c.pad_yaw_rate_tau_s = 20.0;
+  return c;
+}
+
+TEST(TargetFilter, InvalidHeadingIsRefused) {
+  TargetFilter filter{headingConfig()};
+  EXPECT_EQ(filter.addMeasurement(withYaw(measure(0.0, padAt(0.0)), std::nan(""))),
+            TargetFilter::Result::kInvalid);
+  EXPECT_EQ(filter.addMeasurement(withYaw(measure(0.0, padAt(0.0)), 0.1, 0.0)),
+            TargetFilter::Result::kInvalid);
+  EXPECT_EQ(filter.addMeasurement(withYaw(measure(0.0, padAt(0.0)), 0.1, 1e4)),
+            TargetFilter::Result::kInvalid);
+  EXPECT_FALSE(filter.initialised());
+  EXPECT_EQ(filter.addMeasurement(withYaw(measure(0.0, padAt(0.0)), 0.1)),
+            TargetFilter::Result::kStarted);
+}
+
+TEST(TargetFilter, WithoutYawRateStdHeadingsChangeNothing) {
+  // The paper's filter (pad_yaw_rate_std 0) ignores measured headings: bit for bit the
+  // same estimate as without them, and no heading reported.
+  TargetFilter plain{FilterConfig()}, headed{FilterConfig()};
+  for (int k = 0; k <= 40; ++k) {
+    const double t = k * 0.125;
+    plain.addMeasurement(measure(t, padAt(t)));
+    headed.addMeasurement(withYaw(measure(t, padAt(t)), 0.3 * t));
+  }
+  FilterState a, b;
+  ASSERT_TRUE(plain.predict(5.5, &a));
+  ASSERT_TRUE(headed.predict(5.5, &b));
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.P, b.P);
+  EXPECT_FALSE(b.heading_observed);
+  EXPECT_FALSE(headed.estimatesHeading());
+  EXPECT_EQ(headed.padAcceleration(b), Eigen::Vector3d::Zero());
+}
+
+TEST(TargetFilter, HeadingWrapsThroughPiWithoutAJump) {
+  // A pad turning on the spot at 0.5 rad/s through +-pi: the measured heading jumps from
+  // +pi to -pi, the estimated rate must not.
+  TargetFilter filter{headingConfig()};
+  double worst = 0.0;
+  for (int k = 0; k <= 160; ++k) {  // 20 s: more than a full turn
+    const double t = k * 0.125;
+    filter.addMeasurement(withYaw(measure(t, padAt(0.0)), std::remainder(2.5 + 0.5 * t, 2 * M_PI)));
+    FilterState s;
+    ASSERT_TRUE(filter.predict(t, &s));
+    if (t > 3.0) worst = std::max(worst, std::abs(s.x(kYawRate) - 0.5));
+    EXPECT_LE(std::abs(s.x(kYaw)), M_PI + 1e-9);
+  }
+  EXPECT_LT(worst, 0.05);
+}
+
+TEST(TargetFilter, AHeadingFarOffIsGatedAndThePositionStillFused) {
+  // A tag decoded a quarter turn off (or a wrong board tag) gives a heading 90 deg away:
+  // refused on its own gate, the position of the same detection kept.
+  TargetFilter filter{headingConfig()};
+  for (int k = 0; k <= 40; ++k) {
+    const double t = k * 0.125;
+    filter.addMeasurement(withYaw(measure(t, padAt(t)), 0.2));
+  }
+  FilterState before;
+  ASSERT_TRUE(filter.predict(5.125, &before));
+  EXPECT_EQ(filter.addMeasurement(withYaw(measure(5.125, padAt(5.125)), 0.2 + M_PI / 2)),
+            TargetFilter::Result::kFused);
+  FilterState after;
+  ASSERT_TRUE(filter.predict(5.125, &after));
+  EXPECT_NEAR(after.x(kYaw), 0.2, 0.01);
+  EXPECT_NEAR(after.x(kYawRate), 0.0, 0.01);
+  EXPECT_NE(after.x.head<3>(), before.x.head<3>());  // the position was fused
+}
+
+TEST(TargetFilter, TurnPredictsTheArcWhileBlind) {
+  // A pad on a 5 m circle at 1 m/s (0.2 rad/s), seen for 8 s, then blind for 1 s:
+  // predicted along the arc, not the tangent (which is 1/2 v^2/r t^2 = 10 cm off).
+  TargetFilter filter{headingConfig()};
+  const double w = 0.2;
+  const auto pad = [w](double t) {
+    return Eigen::Vector3d(5.0 * std::sin(w * t), 5.0 * (1.0 - std::cos(w * t)), -2.0);
+  };
+  for (int k = 0; k <= 64; ++k) {
+    const double t = k * 0.125;
+    filter.addMeasurement(withYaw(measure(t, pad(t), 0.005), w * t));
+  }
+  FilterState seen, blind;
+  ASSERT_TRUE(filter.predict(8.0, &seen));
+  EXPECT_TRUE(seen.heading_observed);
+  EXPECT_NEAR(seen.x(kYawRate), w, 0.01);
+  ASSERT_TRUE(filter.predict(9.0, &blind));
+  EXPECT_LT((blind.x.head<2>() - pad(9.0).head<2>()).norm(), 0.02);
+  // The tangent: where the same filter without the heading states puts it.
+  FilterConfig tangent;
+  TargetFilter straight{tangent};
+  for (int k = 0; k <= 64; ++k) straight.addMeasurement(measure(k * 0.125, pad(k * 0.125), 0.005));
+  ASSERT_TRUE(straight.predict(9.0, &blind));
+  EXPECT_GT((blind.x.head<2>() - pad(9.0).head<2>()).norm(), 0.05);
+}
+
 // fuzz_target_filter (make fuzz) found this: a covariance with a positive diagonal but
 // indefinite (|off-diagonal| > diagonal) was fused, and the Joseph update's K R K^T term
 // then gave the state a negative variance. Reproducer: the fuzzer's config and its last two
@@ -350,7 +502,7 @@ TEST(TargetFilter, FuzzRegressionLongGapKeepsVariancesPositive) {
   // And the prediction over any horizon up to 10 tau stays a covariance (PSD).
   for (double dt : {0.05, 0.37, 1.0, 2.0, 5.0, 10.0, 21.0}) {
     ASSERT_TRUE(filter.predict(t + dt, &s));
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 9, 9>> eig(s.P);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kStates, kStates>> eig(s.P);
     EXPECT_GE(eig.eigenvalues().minCoeff(), -1e-9 * eig.eigenvalues().maxCoeff()) << "dt " << dt;
   }
 }

@@ -57,6 +57,7 @@ struct PadMeasurement {
   vpHomogeneousMatrix cMp;         // pad frame in the camera optical frame
   double residual_px = 0.0;        // RMS over every fused corner
   Eigen::Matrix3d covariance_cam;  // pad-centre position covariance, camera frame, m^2
+  double yaw_variance = 0.0;       // rad^2, of the pad's heading about its normal
   std::vector<TagPose> tags;       // every board tag that went into the fusion
 };
 

@@ -1,12 +1,23 @@
 // Kalman filter of the pad relative to the vehicle (paper eq. 11-19), extended with
-// height and with the pad's acceleration: state X = [x y z vx vy vz ax ay az] (pad
-// minus vehicle, m and m/s; the pad's own acceleration, m/s^2) in the level frame
-// (vehicle-centred, ENU axes; yaw does not rotate it). The vehicle's own velocity
-// change is the control input (eq. 13). The pad's acceleration is a Singer process
-// (first-order Gauss-Markov: steady-state std pad_accel_std, correlation time
+// height, the pad's acceleration and the pad's heading: state
+// X = [x y z vx vy vz ax ay az yaw yaw_rate] (pad minus vehicle, m and m/s; the pad's own
+// acceleration, m/s^2; the pad's heading in the level frame and its rate, rad and rad/s)
+// in the level frame (vehicle-centred, ENU axes; yaw does not rotate it). The vehicle's
+// own velocity change is the control input (eq. 13). The pad's acceleration is a Singer
+// process (first-order Gauss-Markov: steady-state std pad_accel_std, correlation time
 // pad_accel_tau_s); with pad_accel_std = 0 it stays zero and the filter is the paper's
 // constant-velocity one. Predicting a 0.37 s old detection to the present with
 // constant velocity misses 1/2 a L^2 of a turning pad (3 cm at 1.5 m/s on a 10 m circle).
+//
+// Turning pads (pad_yaw_rate_std > 0): a pad rides on a vehicle, and a vehicle's velocity
+// turns with its heading (a car, a boat, a cart: constant velocity in its own frame).
+// The tag gives the heading; its rate turns the pad's horizontal velocity, so the
+// acceleration of a pad on a curve, yaw_rate x velocity, is known as soon as the turn
+// is, instead of being learnt by the Singer state over its correlation time (on a
+// circle that lags by tens of degrees). The Singer state keeps what the turn does not
+// explain (braking, a sideways sway). The yaw rate is a Gauss-Markov process (std
+// pad_yaw_rate_std, correlation time pad_yaw_rate_tau_s); the model is nonlinear in it,
+// so the filter is an extended one (its Jacobian in propagate()).
 // Measurements arrive late and possibly out of order: each is fused at its capture time and the
 // later ones are replayed (the history is short), so the state predicted to the
 // present is what a zero-latency filter would give.
@@ -22,6 +33,9 @@ struct FilterConfig {
   double accel_noise = 0.1;           // m/s^2/sqrt(Hz): white-acceleration density of the pad
   double pad_accel_std = 0.0;         // m/s^2, steady-state std of the pad's acceleration
   double pad_accel_tau_s = 2.0;       // s, correlation time of the pad's acceleration
+  double pad_yaw_rate_std = 0.0;      // rad/s, steady-state std of the pad's yaw rate; 0 = the
+                                      // heading is not estimated (measured headings ignored)
+  double pad_yaw_rate_tau_s = 5.0;    // s, correlation time of the pad's yaw rate
   double initial_velocity_std = 1.0;  // m/s, relative velocity uncertainty at (re)start
   double gate_chi2 = 16.27;           // Mahalanobis gate on the 3-D innovation (99.9 %)
   int max_rejections = 4;             // consecutive gated measurements, consistent with one
@@ -35,12 +49,21 @@ struct PositionMeasurement {
   double stamp = 0.0;          // capture time, s
   Eigen::Vector3d position;    // pad minus vehicle, level frame, m
   Eigen::Matrix3d covariance;  // m^2
+  // The pad's heading (its x axis in the level frame, rad), when the pose gives it.
+  bool has_yaw = false;
+  double yaw = 0.0;
+  double yaw_variance = 0.0;  // rad^2
 };
+
+// Indices into FilterState::x.
+enum StateIndex { kPos = 0, kVel = 3, kAcc = 6, kYaw = 9, kYawRate = 10, kStates = 11 };
 
 struct FilterState {
   double stamp = 0.0;
-  Eigen::Matrix<double, 9, 1> x;  // position, relative velocity, pad acceleration
-  Eigen::Matrix<double, 9, 9> P;
+  // position, relative velocity, pad acceleration, pad heading (unwrapped), yaw rate
+  Eigen::Matrix<double, kStates, 1> x;
+  Eigen::Matrix<double, kStates, kStates> P;
+  bool heading_observed = false;  // a heading was fused: yaw and yaw_rate are estimates
 };
 
 class TargetFilter {
@@ -64,7 +87,9 @@ class TargetFilter {
   void clearVehicleVelocity() { velocity_.clear(); }
 
   // kInvalid for a non-finite value, a position beyond 1e6 m, a covariance entry beyond
-  // 1e12 m^2 or a covariance that is not symmetric positive definite.
+  // 1e12 m^2, a covariance that is not symmetric positive definite, or a heading (when
+  // has_yaw) that is not finite or has a variance outside (0, 1e6]. The heading is fused
+  // after the position (its own 1-dof gate), only when the position was.
   Result addMeasurement(const PositionMeasurement& m);
 
   // State predicted to time t (>= the last fused capture); false if no estimate.
@@ -73,6 +98,9 @@ class TargetFilter {
   // velocity this filter used at s.stamp. The relative velocity follows every velocity
   // sample (eq. 13), noise included; only the same sample takes that noise out again.
   Eigen::Vector3d padVelocity(const FilterState& s) const;
+  // The pad's own acceleration in `s` (level frame): the Singer state plus the turn,
+  // yaw_rate x the pad's horizontal velocity.
+  Eigen::Vector3d padAcceleration(const FilterState& s) const;
 
   // Drops the estimate when the last fused detection is older than reset_timeout_s.
   // Returns true when it did.
@@ -80,8 +108,11 @@ class TargetFilter {
   void reset();
 
   bool initialised() const { return !history_.empty(); }
-  // The pad's acceleration is a state (pad_accel_std > 0), not held at zero.
-  bool estimatesAcceleration() const { return config_.pad_accel_std > 0.0; }
+  // The pad's acceleration is estimated (the Singer state or the turn), not held at zero.
+  bool estimatesAcceleration() const { return config_.pad_accel_std > 0.0 || estimatesHeading(); }
+  // The pad's heading and yaw rate are states (pad_yaw_rate_std > 0).
+  bool estimatesHeading() const { return config_.pad_yaw_rate_std > 0.0; }
+
   double lastFusedStamp() const;
 
  private:
@@ -92,8 +123,10 @@ class TargetFilter {
   };
   FilterState start(const PositionMeasurement& m) const;
   FilterState propagate(const FilterState& s, double t) const;
-  // Returns true if fused, false if gated.
+  // Returns true if the position was fused, false if gated (the heading is fused or gated
+  // on its own after it).
   bool update(const FilterState& prior, const PositionMeasurement& m, FilterState* out) const;
+  void updateYaw(const PositionMeasurement& m, FilterState* s) const;
   Eigen::Vector3d velocityAt(double t) const;
   Eigen::Vector3d displacement(double t0, double t1) const;  // of the vehicle, integral of v
   // Fuses a gated detection (the newest) into the restart hypothesis; true when

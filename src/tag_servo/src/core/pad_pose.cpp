@@ -198,6 +198,10 @@ bool PadPoseEstimator::estimate(const std::vector<TagObservation>& observations,
   const double depth = sigma * z * z / (f * largest_size);
   m.covariance_cam =
       Eigen::Vector3d(lateral * lateral, lateral * lateral, depth * depth).asDiagonal();
+  // A turn about the normal moves the largest tag's corners, S / sqrt(2) from its centre,
+  // by that radius times the angle: the heading's sigma is the lateral one over it.
+  const double heading = lateral * std::sqrt(2.0) / largest_size;
+  m.yaw_variance = heading * heading;
   *out = m;
   return true;
 }

@@ -8,7 +8,14 @@
 namespace tag_servo {
 namespace {
 
-using Mat9 = Eigen::Matrix<double, 9, 9>;
+using MatX = Eigen::Matrix<double, kStates, kStates>;
+using VecX = Eigen::Matrix<double, kStates, 1>;
+
+// Gate on the 1-dof heading innovation (chi-square, 99.9 %), as gate_chi2 is on the
+// position's 3 dof.
+constexpr double kYawGateChi2 = 10.83;
+// Largest heading variance believed (rad^2): beyond it a heading says nothing.
+constexpr double kMaxYawVariance = 1e6;
 
 // Beyond these a value is a driver's garbage, not a measurement: refused, so that the
 // products in propagate() and update() cannot overflow into inf and NaN.
@@ -31,8 +38,43 @@ bool validMeasurement(const PositionMeasurement& m) {
   if (!((m.covariance - m.covariance.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * scale)) {
     return false;
   }
+  if (m.has_yaw && !(std::isfinite(m.yaw) && std::abs(m.yaw) <= kMaxPosition &&
+                     m.yaw_variance > 0.0 && m.yaw_variance <= kMaxYawVariance)) {
+    return false;
+  }
   const Eigen::LLT<Eigen::Matrix3d> llt(m.covariance);
   return llt.info() == Eigen::Success && m.covariance.diagonal().minCoeff() > 0.0;
+}
+
+// Horizontal rotation by theta, and the integral of the rotation at a constant rate
+// over the step: Phi = int_0^dt R(theta s / dt) ds = dt [[S, -C], [C, S]] with
+// S = sin(theta) / theta, C = (1 - cos(theta)) / theta (a velocity turning at a constant
+// rate moves the pad by Phi u, an arc). dPhi is its derivative in theta.
+struct Turn {
+  Eigen::Matrix2d R, Phi, dR, dPhi;
+};
+Turn turn(double theta, double dt) {
+  const double c = std::cos(theta), s = std::sin(theta), t2 = theta * theta;
+  double S, C, dS, dC;
+  if (std::abs(theta) < 1e-3) {  // series: the closed forms lose every digit near 0
+    S = 1.0 - t2 / 6.0 + t2 * t2 / 120.0;
+    C = theta / 2.0 - theta * t2 / 24.0;
+    dS = -theta / 3.0 + theta * t2 / 30.0;
+    dC = 0.5 - t2 / 8.0;
+  } else {
+    S = s / theta;
+    C = (1.0 - c) / theta;
+    dS = (theta * c - s) / t2;
+    dC = (theta * s - (1.0 - c)) / t2;
+  }
+  Turn r;
+  r.R << c, -s, s, c;
+  r.dR << -s, -c, c, -s;
+  r.Phi << S, -C, C, S;
+  r.Phi *= dt;
+  r.dPhi << dS, -dC, dC, dS;
+  r.dPhi *= dt;
+  return r;
 }
 
 // Covariance that the Singer acceleration's driving noise (spectral density j: da = -a/tau
@@ -69,6 +111,10 @@ std::string FilterConfig::invalidReason() const {
   if (!(accel_noise > 0.0)) return "accel_noise must be > 0";
   if (!(pad_accel_std >= 0.0)) return "pad_accel_std must be >= 0";
   if (!(pad_accel_tau_s > 0.0)) return "pad_accel_tau_s must be > 0";
+  if (!(pad_yaw_rate_std >= 0.0 && pad_yaw_rate_std <= 10.0)) {
+    return "pad_yaw_rate_std must be in [0, 10] rad/s";
+  }
+  if (!(pad_yaw_rate_tau_s > 0.0)) return "pad_yaw_rate_tau_s must be > 0";
   if (!(initial_velocity_std > 0.0)) return "initial_velocity_std must be > 0";
   if (!(gate_chi2 > 0.0)) return "gate_chi2 must be > 0";
   if (max_rejections < 1) return "max_rejections must be >= 1";
@@ -172,8 +218,16 @@ FilterState TargetFilter::start(const PositionMeasurement& m) const {
   s.P.topLeftCorner<3, 3>() = m.covariance;
   s.P.block<3, 3>(3, 3) =
       Eigen::Matrix3d::Identity() * config_.initial_velocity_std * config_.initial_velocity_std;
-  s.P.bottomRightCorner<3, 3>() =
+  s.P.block<3, 3>(kAcc, kAcc) =
       Eigen::Matrix3d::Identity() * config_.pad_accel_std * config_.pad_accel_std;
+  if (estimatesHeading()) {
+    // An unseen heading is anywhere: its variance covers the circle, and the first
+    // measured one replaces it.
+    s.heading_observed = m.has_yaw;
+    s.x(kYaw) = m.has_yaw ? m.yaw : 0.0;
+    s.P(kYaw, kYaw) = m.has_yaw ? m.yaw_variance : M_PI * M_PI;
+    s.P(kYawRate, kYawRate) = config_.pad_yaw_rate_std * config_.pad_yaw_rate_std;
+  }
   return s;
 }
 
@@ -182,23 +236,47 @@ FilterState TargetFilter::propagate(const FilterState& s, double t) const {
   FilterState o = s;
   o.stamp = t;
   if (dt <= 0.0) return o;
-  // Eq. 18: X_k = A X_{k-1} + U_k. The pad keeps its velocity (eq. 11-12) up to its
-  // Singer acceleration a (decaying as e^(-t/tau)), so the relative velocity changes by
-  // the pad's velocity change minus the vehicle's (eq. 13) and the relative position by
-  // the pad's motion minus the vehicle's actual displacement (eq. 14).
-  const Eigen::Vector3d v0 = velocityAt(s.stamp);
-  const Eigen::Vector3d dv = velocityAt(t) - v0;
-  const Eigen::Vector3d ds = displacement(s.stamp, t) - v0 * dt;
+  // Eq. 18: X_k = A X_{k-1} + U_k. The pad keeps its velocity (eq. 11-12), turned by its
+  // yaw rate, up to its Singer acceleration a (decaying as e^(-t/tau)), so the relative
+  // velocity changes by the pad's velocity change minus the vehicle's (eq. 13) and the
+  // relative position by the pad's motion minus the vehicle's actual displacement
+  // (eq. 14). Over the step the yaw rate decays as a Gauss-Markov process does; the turn
+  // is taken at its mean rate (theta / dt), the Singer part unturned (their product,
+  // theta * a * dt, is second order).
+  const Eigen::Vector3d v0 = velocityAt(s.stamp), v1 = velocityAt(t);
+  const Eigen::Vector3d moved = displacement(s.stamp, t);
   const double tau = config_.pad_accel_tau_s, decay = std::exp(-dt / tau);
+  const double cp = tau * (dt - tau * (1.0 - decay)), cv = tau * (1.0 - decay);
+  const double tau_w = config_.pad_yaw_rate_tau_s, decay_w = std::exp(-dt / tau_w);
+  const double cw = tau_w * (1.0 - decay_w);  // heading change per unit yaw rate
+  const double theta = estimatesHeading() ? cw * s.x(kYawRate) : 0.0;
+  const Turn r = turn(theta, dt);
+  const Eigen::Vector3d u = s.x.segment<3>(kVel) + v0;  // the pad's own velocity
+  const Eigen::Vector3d a = s.x.segment<3>(kAcc);
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
-  Mat9 A = Mat9::Identity();
-  A.block<3, 3>(0, 3) = I * dt;
-  A.block<3, 3>(0, 6) = I * tau * (dt - tau * (1.0 - decay));
-  A.block<3, 3>(3, 6) = I * tau * (1.0 - decay);
-  A.block<3, 3>(6, 6) = I * decay;
-  o.x = A * s.x;
-  o.x.head<3>() -= ds;
-  o.x.segment<3>(3) -= dv;
+  Eigen::Matrix3d R = I, Phi = I * dt;
+  R.topLeftCorner<2, 2>() = r.R;
+  Phi.topLeftCorner<2, 2>() = r.Phi;
+
+  o.x.segment<3>(kPos) = s.x.segment<3>(kPos) + Phi * u + cp * a - moved;
+  o.x.segment<3>(kVel) = R * u + cv * a - v1;
+  o.x.segment<3>(kAcc) = decay * a;
+  o.x(kYaw) = s.x(kYaw) + theta;
+  o.x(kYawRate) = decay_w * s.x(kYawRate);
+
+  MatX A = MatX::Identity();
+  A.block<3, 3>(kPos, kVel) = Phi;
+  A.block<3, 3>(kPos, kAcc) = I * cp;
+  A.block<3, 3>(kVel, kVel) = R;
+  A.block<3, 3>(kVel, kAcc) = I * cv;
+  A.block<3, 3>(kAcc, kAcc) = I * decay;
+  if (estimatesHeading()) {
+    // The position and velocity through the turn they took: d/d(yaw_rate) = d/d(theta) * cw.
+    A.block<2, 1>(kPos, kYawRate) = cw * r.dPhi * u.head<2>();
+    A.block<2, 1>(kVel, kYawRate) = cw * r.dR * u.head<2>();
+    A(kYaw, kYawRate) = cw;
+    A(kYawRate, kYawRate) = decay_w;
+  }
   // Discrete white-acceleration noise on [p v] (the paper's model), plus the Singer
   // acceleration's driving noise (spectral density 2 sigma^2 / tau), exact for any dt.
   const double q = config_.accel_noise * config_.accel_noise;
@@ -209,9 +287,15 @@ FilterState TargetFilter::propagate(const FilterState& s, double t) const {
   axis(0, 1) += q * dt2 / 2.0;
   axis(1, 0) += q * dt2 / 2.0;
   axis(1, 1) += q * dt;
-  Mat9 Q;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) Q.block<3, 3>(3 * r, 3 * c) = I * axis(r, c);
+  MatX Q = MatX::Zero();
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) Q.block<3, 3>(3 * row, 3 * col) = I * axis(row, col);
+  }
+  if (estimatesHeading()) {
+    // The yaw rate is Gauss-Markov like the Singer acceleration, and the heading is its
+    // integral as the velocity is the acceleration's: the [v a] block of the same noise.
+    const double jw = 2.0 * config_.pad_yaw_rate_std * config_.pad_yaw_rate_std / tau_w;
+    Q.block<2, 2>(kYaw, kYaw) = singerNoise(dt, tau_w, jw).bottomRightCorner<2, 2>();
   }
   o.P = A * s.P * A.transpose() + Q;
   return o;
@@ -227,14 +311,32 @@ bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m
   if (ldlt.info() != Eigen::Success) return false;
   const double chi2 = innovation.dot(ldlt.solve(innovation));
   if (!(chi2 <= config_.gate_chi2)) return false;  // NaN (an overflow) is gated too
-  const Eigen::Matrix<double, 9, 3> PHt = prior.P.leftCols<3>();
-  const Eigen::Matrix<double, 9, 3> K = ldlt.solve(PHt.transpose()).transpose();
+  const Eigen::Matrix<double, kStates, 3> PHt = prior.P.leftCols<3>();
+  const Eigen::Matrix<double, kStates, 3> K = ldlt.solve(PHt.transpose()).transpose();
   out->x = prior.x + K * innovation;
   // Joseph form keeps P symmetric positive definite.
-  Mat9 IKH = Mat9::Identity();
+  MatX IKH = MatX::Identity();
   IKH.leftCols<3>() -= K;
   out->P = IKH * prior.P * IKH.transpose() + K * m.covariance * K.transpose();
+  updateYaw(m, out);
   return true;
+}
+
+void TargetFilter::updateYaw(const PositionMeasurement& m, FilterState* s) const {
+  if (!estimatesHeading() || !m.has_yaw) return;
+  // H = e_yaw; the innovation is an angle, taken the short way round.
+  const double innovation = std::remainder(m.yaw - s->x(kYaw), 2.0 * M_PI);
+  const double S = s->P(kYaw, kYaw) + m.yaw_variance;
+  // The first heading is not gated: the prior covers the circle. After that a heading
+  // far off (a tag decoded in another orientation) is refused, the position kept.
+  if (s->heading_observed && !(innovation * innovation <= kYawGateChi2 * S)) return;
+  const VecX K = s->P.col(kYaw) / S;
+  s->x += K * innovation;
+  s->x(kYaw) = std::remainder(s->x(kYaw), 2.0 * M_PI);  // only its changes matter
+  MatX IKH = MatX::Identity();
+  IKH.col(kYaw) -= K;
+  s->P = IKH * s->P * IKH.transpose() + (m.yaw_variance * K) * K.transpose();
+  s->heading_observed = true;
 }
 
 TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) {
@@ -313,7 +415,16 @@ bool TargetFilter::predict(double t, FilterState* out) const {
 }
 
 Eigen::Vector3d TargetFilter::padVelocity(const FilterState& s) const {
-  return s.x.segment<3>(3) + velocityAt(s.stamp);
+  return s.x.segment<3>(kVel) + velocityAt(s.stamp);
+}
+
+Eigen::Vector3d TargetFilter::padAcceleration(const FilterState& s) const {
+  Eigen::Vector3d a = s.x.segment<3>(kAcc);
+  if (estimatesHeading()) {
+    const Eigen::Vector3d u = padVelocity(s);
+    a += s.x(kYawRate) * Eigen::Vector3d(-u.y(), u.x(), 0.0);  // yaw_rate z x u
+  }
+  return a;
 }
 
 bool TargetFilter::expire(double now) {

@@ -416,6 +416,12 @@ class TagServoNodelet : public nodelet::Nodelet {
     m.position = cameraToBody(T_level_cam, T_cam_pad.translation());
     const Eigen::Matrix3d R = T_level_cam.linear();
     m.covariance = R * r.pad.covariance_cam * R.transpose();
+    // The pad's heading: its x axis in the level frame (the pad lies level, so the angle
+    // about the vertical is its turn about its normal).
+    const Eigen::Vector3d pad_x = R * T_cam_pad.linear().col(0);
+    m.has_yaw = pad_x.head<2>().norm() > 1e-6;
+    m.yaw = std::atan2(pad_x.y(), pad_x.x());
+    m.yaw_variance = r.pad.yaw_variance;
     TargetFilter::Result result;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -493,9 +499,9 @@ class TagServoNodelet : public nodelet::Nodelet {
     const ros::Time now = ros::Time::now();
     if (now.isZero()) return;  // simulated clock not started
     FilterState s;
-    Eigen::Vector3d pad_velocity;
+    Eigen::Vector3d pad_velocity, pad_acceleration;
     double yaw = 0.0, last = 0.0;
-    bool acceleration_estimated = false;
+    bool acceleration_estimated = false, heading_estimated = false;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (filter_->expire(now.toSec())) {
@@ -504,7 +510,9 @@ class TagServoNodelet : public nodelet::Nodelet {
       if (!filter_->predict(now.toSec(), &s) || !attitude_.latestYaw(&yaw)) return;
       last = filter_->lastFusedStamp();
       pad_velocity = filter_->padVelocity(s);
+      pad_acceleration = filter_->padAcceleration(s);
       acceleration_estimated = filter_->estimatesAcceleration();
+      heading_estimated = filter_->estimatesHeading() && s.heading_observed;
     }
     // Level frame -> base_stabilized (the heading now).
     const Eigen::Matrix3d R = yawRotation(yaw).transpose();
@@ -528,11 +536,14 @@ class TagServoNodelet : public nodelet::Nodelet {
     t.pad_velocity.x = pad_velocity_bs.x();
     t.pad_velocity.y = pad_velocity_bs.y();
     t.pad_velocity.z = pad_velocity_bs.z();
-    const Eigen::Vector3d acceleration = R * s.x.segment<3>(6);
+    const Eigen::Vector3d acceleration = R * pad_acceleration;
     t.acceleration.x = acceleration.x();
     t.acceleration.y = acceleration.y();
     t.acceleration.z = acceleration.z();
     t.acceleration_estimated = acceleration_estimated;
+    t.heading_estimated = heading_estimated;
+    t.pad_yaw = heading_estimated ? std::remainder(s.x(kYaw) - yaw, 2.0 * M_PI) : 0.0;
+    t.pad_yaw_rate = heading_estimated ? s.x(kYawRate) : 0.0;
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) t.covariance[6 * i + j] = P(i, j);
     }

@@ -123,6 +123,9 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
   read(pnh, "accel_noise", &fc.accel_noise, kPositive, "must be > 0 (m/s^2/sqrt(Hz))");
   read(pnh, "pad_accel_std", &fc.pad_accel_std, kNonNegative, "must be >= 0 (m/s^2)");
   read(pnh, "pad_accel_tau", &fc.pad_accel_tau_s, kPositive, "must be > 0 (s)");
+  read(pnh, "pad_yaw_rate_std", &fc.pad_yaw_rate_std, inRange(0.0, 10.0),
+       "must be in [0, 10] (rad/s)");
+  read(pnh, "pad_yaw_rate_tau", &fc.pad_yaw_rate_tau_s, kPositive, "must be > 0 (s)");
   read(pnh, "initial_velocity_std", &fc.initial_velocity_std, kPositive, "must be > 0 (m/s)");
   read(pnh, "gate_chi2", &fc.gate_chi2, kPositive, "must be > 0");
   read<int>(
