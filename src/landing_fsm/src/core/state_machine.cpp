@@ -226,7 +226,7 @@ LandingStateMachine::Freshness LandingStateMachine::freshness(const Inputs& in) 
   // following it lands the vehicle beside the pad.
   if (f.target && f.pose && f.vehicle_uwb && f.pad) {
     const Eigen::Vector2d pad_velocity =
-        params_.pad_static ? Eigen::Vector2d::Zero() : pad_uwb_velocity_.velocity();
+        params_.pad_static ? Eigen::Vector2d::Zero() : pad_uwb_velocity_.velocityNow();
     const Eigen::Vector2d vehicle_velocity =
         f.velocity ? Eigen::Vector2d(in.velocity.velocity.head<2>()) : Eigen::Vector2d::Zero();
     const double pad_age = params_.pad_static ? 0.0 : std::max(0.0, now - in.pad_uwb.stamp);
@@ -569,7 +569,7 @@ Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshne
     command.head<2>() = error / distance * speed;
   }
   if (f.pad && !params_.pad_static) {
-    command.head<2>() += params_.feedforward_gain * pad_uwb_velocity_.velocity();
+    command.head<2>() += params_.feedforward_gain * pad_uwb_velocity_.velocityNow();
   }
   const double h =
       std::isfinite(height) ? height : in.vehicle_uwb.position.z() - in.pad_uwb.position.z();

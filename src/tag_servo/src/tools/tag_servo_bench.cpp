@@ -313,11 +313,109 @@ void benchFilter() {
   std::printf("target_rms_improvement: %.1f x (target >= 3 x)\n", rms_raw / rms_filter);
 }
 
+// fast.yaml's pad (1.5 m/s on a 10 m circle, turning at 0.15 rad/s) under a vehicle that
+// follows it 0.3 s behind, the same paper stream (8 Hz, 0.37 s late): the SITL filter
+// (Singer acceleration) against the same with the heading states, fed the same detections
+// with the heading measured from the rendered tag as the nodelet measures it.
+void benchTurningFilter() {
+  RenderedScene scene{landing_sim::Board()};
+  const CameraModel cam = scene.camera();
+  const double latency = 0.37, height = 3.0, duration = 30.0, out_dt = 0.02;
+  const double radius = 10.0, speed = 1.5, w = speed / radius, behind = 0.3;
+  const auto padPos = [&](double t) {
+    return Eigen::Vector3d(radius * std::sin(w * t), radius * (1.0 - std::cos(w * t)), 0.0);
+  };
+  const auto padVel = [&](double t) {
+    return Eigen::Vector3d(speed * std::cos(w * t), speed * std::sin(w * t), 0.0);
+  };
+  const auto padAcc = [&](double t) {
+    return Eigen::Vector2d(-speed * w * std::sin(w * t), speed * w * std::cos(w * t));
+  };
+  const auto vehiclePos = [&](double t) {
+    return Eigen::Vector3d(padPos(t - behind) + Eigen::Vector3d(0.0, 0.0, height));
+  };
+  FilterConfig singer;  // launch/config/sitl/tag_servo.yaml without the heading states
+  singer.pad_accel_std = 0.2;
+  singer.pad_accel_tau_s = 5.0;
+  singer.accel_noise = 0.05;
+  FilterConfig heading = singer;  // ... and with them
+  heading.pad_yaw_rate_std = 0.3;
+  heading.pad_yaw_rate_tau_s = 20.0;
+  TargetFilter filters[2] = {TargetFilter(singer), TargetFilter(heading)};
+
+  TrackerConfig config;
+  PadTracker tracker(scene.board(), config);
+  std::mt19937 rng(6);
+  std::normal_distribution<double> vel_noise(0.0, 0.05);
+  const Eigen::Vector3d velocity_bias(0.03, -0.02, 0.0);
+  std::deque<PositionMeasurement> in_flight;
+  double sq[2] = {0.0, 0.0}, sq_acc[2] = {0.0, 0.0}, next_capture = 0.0;
+  int n = 0, captured = 0, found = 0;
+  for (double now = 0.0; now <= duration; now += out_dt) {
+    const Eigen::Vector3d v = padVel(now - behind) + velocity_bias +
+                              Eigen::Vector3d(vel_noise(rng), vel_noise(rng), vel_noise(rng));
+    for (auto& f : filters) f.addVehicleVelocity(now, v);
+    while (next_capture <= now + 1e-9) {
+      const double t = next_capture;
+      next_capture += kFrameDt;
+      const double roll = 3 * kDeg * std::sin(1.1 * t), pitch = 4 * kDeg * std::sin(0.7 * t);
+      const double pad_yaw = w * t;  // the pad heads along its velocity
+      // The body (world yaw 0) in the pad frame, which has turned by pad_yaw.
+      const Eigen::Vector3d d =
+          Eigen::AngleAxisd(-pad_yaw, Eigen::Vector3d::UnitZ()) * (vehiclePos(t) - padPos(t));
+      const vpHomogeneousMatrix pMc =
+          scene.cameraInPad(RenderedScene::bodyInPad(d.x(), d.y(), height, roll, pitch, -pad_yaw));
+      vpImage<unsigned char> image;
+      scene.render(pMc, kNoise, rng, image);
+      const Eigen::Vector3d up = RenderedScene::upInCamera(pMc);
+      const TrackResult r = tracker.process(t, image, cam, &up);
+      ++captured;
+      if (!r.pad_found) continue;
+      ++found;
+      const Eigen::Isometry3d bsTc = toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
+                                             scene.simCamera().baseToOptical());
+      const Eigen::Isometry3d cTp = toEigen(r.pad.cMp);
+      PositionMeasurement m;
+      m.stamp = t;
+      m.position = cameraToBody(bsTc, cTp.translation());
+      m.covariance = bsTc.linear() * r.pad.covariance_cam * bsTc.linear().transpose();
+      const Eigen::Vector3d pad_x = bsTc.linear() * cTp.linear().col(0);  // as the nodelet
+      m.has_yaw = true;
+      m.yaw = std::atan2(pad_x.y(), pad_x.x());
+      m.yaw_variance = r.pad.yaw_variance;
+      in_flight.push_back(m);
+    }
+    while (!in_flight.empty() && in_flight.front().stamp + latency <= now + 1e-9) {
+      for (auto& f : filters) f.addMeasurement(in_flight.front());
+      in_flight.pop_front();
+    }
+    FilterState s[2];
+    if (now >= 8.0 && filters[0].predict(now, &s[0]) && filters[1].predict(now, &s[1])) {
+      const Eigen::Vector3d truth = padPos(now) - vehiclePos(now);
+      for (int k = 0; k < 2; ++k) {
+        sq[k] += (s[k].x.head<2>() - truth.head<2>()).squaredNorm();
+        sq_acc[k] += (filters[k].padAcceleration(s[k]).head<2>() - padAcc(now)).squaredNorm();
+      }
+      ++n;
+    }
+  }
+  std::printf(
+      "# turning stream: pad 1.5 m/s on a 10 m circle (0.225 m/s^2), 8 Hz, %.2f s latency, "
+      "vehicle 0.3 s behind at 3 m, %d frames, %d poses\n",
+      latency, captured, found);
+  std::printf("turning_target_rms_singer: %.2f cm (baseline: SITL filter without heading)\n",
+              100.0 * std::sqrt(sq[0] / n));
+  std::printf("turning_target_rms_singer_heading: %.2f cm\n", 100.0 * std::sqrt(sq[1] / n));
+  std::printf("turning_acceleration_rms_singer: %.3f m/s^2 (baseline)\n", std::sqrt(sq_acc[0] / n));
+  std::printf("turning_acceleration_rms_singer_heading: %.3f m/s^2\n", std::sqrt(sq_acc[1] / n));
+}
+
 }  // namespace
 }  // namespace tag_servo
 
 int main() {
   tag_servo::benchDetection();
   tag_servo::benchFilter();
+  tag_servo::benchTurningFilter();
   return 0;
 }
