@@ -104,6 +104,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_tag_servo_nodelet test/tag_servo_nodelet.test test/test_nodelet.cpp)
   target_link_libraries(test_tag_servo_nodelet tag_servo_scene ${catkin_LIBRARIES})
   add_dependencies(test_tag_servo_nodelet tag_servo_node tag_servo_nodelet)
+  # The same test binary against the nodelet with the filter's heading states on.
+  add_rostest(test/tag_servo_heading.test DEPENDENCIES test_tag_servo_nodelet)
   add_rostest_gtest(test_tag_servo_params test/params_check.test test/test_params.cpp)
   target_link_libraries(test_tag_servo_params tag_servo_nodelet ${catkin_LIBRARIES})
 endif()

@@ -227,10 +227,21 @@ TEST_F(NodeletTest, AcknowledgesEveryImageAndTracksThePad) {
   // Hovering: the pad's own velocity is the relative one.
   EXPECT_NEAR(last.pad_velocity.x, v_truth.x(), 0.15);
   EXPECT_NEAR(last.pad_velocity.y, v_truth.y(), 0.15);
-  // The package default is the paper's constant-velocity filter: no acceleration state.
-  EXPECT_FALSE(last.acceleration_estimated);
-  EXPECT_EQ(last.acceleration.x, 0.0);
-  EXPECT_EQ(last.acceleration.y, 0.0);
+  // tag_servo_nodelet.test: the package default, the paper's constant-velocity filter (no
+  // acceleration, no heading). tag_servo_heading.test: with the heading states, the pad's
+  // heading is measured from the tag: the pad frame has world axes (yaw 0), so in
+  // base_stabilized it is minus the vehicle's heading, and the pad does not turn.
+  if (!ros::NodeHandle("~").param("expect_heading", false)) {
+    EXPECT_FALSE(last.acceleration_estimated);
+    EXPECT_FALSE(last.heading_estimated);
+    EXPECT_EQ(last.acceleration.x, 0.0);
+    EXPECT_EQ(last.acceleration.y, 0.0);
+  } else {
+    EXPECT_TRUE(last.acceleration_estimated);
+    EXPECT_TRUE(last.heading_estimated);
+    EXPECT_NEAR(std::remainder(last.pad_yaw + kYaw, 2.0 * M_PI), 0.0, 0.03);
+    EXPECT_NEAR(last.pad_yaw_rate, 0.0, 0.05);
+  }
   EXPECT_GT(last.covariance[0], 0.0);
 
   // Other encodings are converted; unsupported ones are refused, still acknowledged.
