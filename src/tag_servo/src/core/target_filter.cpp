@@ -14,8 +14,10 @@ using VecX = Eigen::Matrix<double, kStates, 1>;
 // Gate on the 1-dof heading innovation (chi-square, 99.9 %), as gate_chi2 is on the
 // position's 3 dof.
 constexpr double kYawGateChi2 = 10.83;
-// Largest heading variance believed (rad^2): beyond it a heading says nothing.
+// Largest heading variance believed (rad^2): beyond it a heading says nothing. Largest
+// heading accepted (rad): a driver's angle may be unwrapped, but not absurd.
 constexpr double kMaxYawVariance = 1e6;
+constexpr double kMaxYaw = 1e3;
 
 // Beyond these a value is a driver's garbage, not a measurement: refused, so that the
 // products in propagate() and update() cannot overflow into inf and NaN.
@@ -38,8 +40,8 @@ bool validMeasurement(const PositionMeasurement& m) {
   if (!((m.covariance - m.covariance.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * scale)) {
     return false;
   }
-  if (m.has_yaw && !(std::isfinite(m.yaw) && std::abs(m.yaw) <= kMaxPosition &&
-                     m.yaw_variance > 0.0 && m.yaw_variance <= kMaxYawVariance)) {
+  if (m.has_yaw && !(std::isfinite(m.yaw) && std::abs(m.yaw) <= kMaxYaw && m.yaw_variance > 0.0 &&
+                     m.yaw_variance <= kMaxYawVariance)) {
     return false;
   }
   const Eigen::LLT<Eigen::Matrix3d> llt(m.covariance);
