@@ -41,6 +41,7 @@ add_library(tag_servo_core
   src/core/attitude_history.cpp
   src/core/camera_model.cpp
   src/core/frames.cpp
+  src/core/level_measurement.cpp
   src/core/image_convert.cpp
   src/core/json_output.cpp
   src/core/pad_board.cpp

@@ -32,6 +32,7 @@
 #include "tag_servo/board_visibility.h"
 #include "tag_servo/frames.h"
 #include "tag_servo/image_convert.h"
+#include "tag_servo/level_measurement.h"
 #include "tag_servo/pad_tracker.h"
 #include "tag_servo/ros/tag_servo_params.h"
 #include "tag_servo/stamp_guard.h"
@@ -410,18 +411,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     }
     ++pads_;
     const Eigen::Isometry3d T_cam_pad = tag_servo::toEigen(r.pad.cMp);
-    // Eq. 9: pad centre in the level frame.
-    PositionMeasurement m;
-    m.stamp = stamp.toSec();
-    m.position = cameraToBody(T_level_cam, T_cam_pad.translation());
-    const Eigen::Matrix3d R = T_level_cam.linear();
-    m.covariance = R * r.pad.covariance_cam * R.transpose();
-    // The pad's heading: its x axis in the level frame (the pad lies level, so the angle
-    // about the vertical is its turn about its normal).
-    const Eigen::Vector3d pad_x = R * T_cam_pad.linear().col(0);
-    m.has_yaw = pad_x.head<2>().norm() > 1e-6;
-    m.yaw = std::atan2(pad_x.y(), pad_x.x());
-    m.yaw_variance = r.pad.yaw_variance;
+    const PositionMeasurement m = levelMeasurement(stamp.toSec(), T_level_cam, r.pad);
     TargetFilter::Result result;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -512,7 +502,7 @@ class TagServoNodelet : public nodelet::Nodelet {
       pad_velocity = filter_->padVelocity(s);
       pad_acceleration = filter_->padAcceleration(s);
       acceleration_estimated = filter_->estimatesAcceleration();
-      heading_estimated = filter_->estimatesHeading() && s.heading_observed;
+      heading_estimated = s.heading_observed;  // only ever set when the filter estimates it
     }
     // Level frame -> base_stabilized (the heading now).
     const Eigen::Matrix3d R = yawRotation(yaw).transpose();

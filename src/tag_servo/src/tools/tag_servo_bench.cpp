@@ -17,6 +17,7 @@
 
 #include "rendered_scene.h"
 #include "tag_servo/frames.h"
+#include "tag_servo/level_measurement.h"
 #include "tag_servo/pad_tracker.h"
 #include "tag_servo/target_filter.h"
 
@@ -281,11 +282,7 @@ void benchFilter() {
           Eigen::Isometry3d(Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ())) *
           toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
                   scene.simCamera().baseToOptical());
-      PositionMeasurement m;
-      m.stamp = t;
-      m.position = cameraToBody(bsTc, toEigen(r.pad.cMp).translation());
-      m.covariance = bsTc.linear() * r.pad.covariance_cam * bsTc.linear().transpose();
-      in_flight.push_back(m);
+      in_flight.push_back(levelMeasurement(t, bsTc, r.pad));
     }
     while (!in_flight.empty() && in_flight.front().stamp + latency <= now + 1e-9) {
       const auto result = filter.addMeasurement(in_flight.front());
@@ -374,16 +371,7 @@ void benchTurningFilter() {
       ++found;
       const Eigen::Isometry3d bsTc = toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
                                              scene.simCamera().baseToOptical());
-      const Eigen::Isometry3d cTp = toEigen(r.pad.cMp);
-      PositionMeasurement m;
-      m.stamp = t;
-      m.position = cameraToBody(bsTc, cTp.translation());
-      m.covariance = bsTc.linear() * r.pad.covariance_cam * bsTc.linear().transpose();
-      const Eigen::Vector3d pad_x = bsTc.linear() * cTp.linear().col(0);  // as the nodelet
-      m.has_yaw = true;
-      m.yaw = std::atan2(pad_x.y(), pad_x.x());
-      m.yaw_variance = r.pad.yaw_variance;
-      in_flight.push_back(m);
+      in_flight.push_back(levelMeasurement(t, bsTc, r.pad));  // as the nodelet measures it
     }
     while (!in_flight.empty() && in_flight.front().stamp + latency <= now + 1e-9) {
       for (auto& f : filters) f.addMeasurement(in_flight.front());
