@@ -75,7 +75,7 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_tag_servo_filter test/test_target_filter.cpp)
+  catkin_add_gtest(test_tag_servo_filter test/test_target_filter.cpp test/test_target_filter_imm.cpp)
   target_link_libraries(test_tag_servo_filter tag_servo_core ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_tag_servo_geometry test/test_geometry.cpp)
   target_link_libraries(test_tag_servo_geometry tag_servo_core ${GTEST_MAIN_LIBRARIES})

@@ -16,3 +16,10 @@ accel_noise: 0.05
 # MeasuredHeadingGivesTheTurnsAccelerationWithoutTheSingerLag: 0.01 rad headings).
 pad_yaw_rate_std: 0.3
 pad_yaw_rate_tau: 20.0
+# Pads that drive straight or stand, and pads that sway: the Singer noise that follows a
+# sway lets the acceleration of a straight pad wander by a few cm/s^2, which a blind final
+# descent extrapolates (random_055 of seed 1: 16 cm in 2.4 s). So a steady model (no
+# acceleration but the turn) runs beside it, and the IMM mixes them. A pad keeps to its
+# kind of motion for a while: a ship's sway or a car's straight run lasts tens of seconds,
+# longer than the ~1 s the filter needs to tell them apart; 10 s is the mean sojourn.
+maneuver_switch: 10.0

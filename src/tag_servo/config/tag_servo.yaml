@@ -45,6 +45,11 @@ pad_yaw_rate_std: 0.0     # rad/s in [0, 10], std of the pad's yaw rate; 0 = its
                           # own frame), so a turn's acceleration, yaw_rate x v, is known as soon as
                           # the turn is, where the Singer state trails it round a circle
 pad_yaw_rate_tau: 5.0     # s, correlation time of the pad's yaw rate (how long a turn is held)
+maneuver_switch: 0.0      # s in [0, 1e6], mean time a pad keeps to steady or manoeuvring motion; 0 = one
+                          # model. > 0 (needs pad_accel_std > 0): an IMM runs a steady model (no
+                          # acceleration but the turn) beside the Singer one and mixes them by how
+                          # well each predicts the detections, so a pad that drives straight or
+                          # stands is not extrapolated with the Singer state's wander while blind
 initial_velocity_std: 1.0 # m/s, relative velocity uncertainty when the filter (re)starts
 gate_chi2: 16.27          # Mahalanobis gate on the 3-D innovation (chi-square, 3 dof, 99.9 %)
 max_rejections: 4         # consecutive gated detections, consistent with one another, that restart the filter on them

@@ -51,6 +51,10 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   const std::string yaw_rate = error("wild_yaw_rate");
   EXPECT_TRUE(startsWith(yaw_rate, "~pad_yaw_rate_std = 20 must be in [0, 10] (rad/s)"))
       << yaw_rate;
+  const std::string imm = error("imm_without_acceleration");
+  EXPECT_TRUE(
+      startsWith(imm, "~maneuver_switch = 5 must be 0, or in (0, 1e6] with ~pad_accel_std > 0"))
+      << imm;
   const std::string rate = error("slow_target");
   EXPECT_TRUE(startsWith(rate, "~target_rate = 10 must be in [30, 1000] (Hz)")) << rate;
   const std::string future = error("future_beyond_history");

@@ -18,12 +18,24 @@
 // explain (braking, a sideways sway). The yaw rate is a Gauss-Markov process (std
 // pad_yaw_rate_std, correlation time pad_yaw_rate_tau_s); the model is nonlinear in it,
 // so the filter is an extended one (its Jacobian in propagate()).
+//
+// Steady and manoeuvring pads (maneuver_switch_s > 0): one Singer noise cannot suit both.
+// Large enough to follow a sway, it lets the acceleration state wander by a few cm/s^2 on a
+// pad that drives straight or stands, and a descent flown blind for the last second or two
+// extrapolates that wander by 1/2 a t^2 (random_055 of seed 1: 16 cm). So two models run
+// side by side as an interacting multiple model filter (IMM; Blom and Bar-Shalom 1988): the
+// configured one, and a steady one in which the pad does not accelerate except by turning
+// (no Singer acceleration). Each detection weighs them by how well each predicted it; the
+// estimate is their mixture, and the pad switches model with a mean sojourn time of
+// maneuver_switch_s.
+//
 // Measurements arrive late and possibly out of order: each is fused at its capture time and the
 // later ones are replayed (the history is short), so the state predicted to the
 // present is what a zero-latency filter would give.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <deque>
 #include <string>
 
@@ -36,6 +48,9 @@ struct FilterConfig {
   double pad_yaw_rate_std = 0.0;      // rad/s, steady-state std of the pad's yaw rate; 0 = the
                                       // heading is not estimated (measured headings ignored)
   double pad_yaw_rate_tau_s = 5.0;    // s, correlation time of the pad's yaw rate
+  double maneuver_switch_s = 0.0;     // s, mean time the pad keeps to steady or manoeuvring
+                                      // motion; 0 = one model (the configured one), > 0 = IMM
+                                      // with a steady model beside it (needs pad_accel_std > 0)
   double initial_velocity_std = 1.0;  // m/s, relative velocity uncertainty at (re)start
   double gate_chi2 = 16.27;           // Mahalanobis gate on the 3-D innovation (99.9 %)
   int max_rejections = 4;             // consecutive gated measurements, consistent with one
@@ -61,9 +76,11 @@ enum StateIndex { kPos = 0, kVel = 3, kAcc = 6, kYaw = 9, kYawRate = 10, kStates
 struct FilterState {
   double stamp = 0.0;
   // position, relative velocity, pad acceleration, pad heading (unwrapped), yaw rate
-  Eigen::Matrix<double, kStates, 1> x;
-  Eigen::Matrix<double, kStates, kStates> P;
+  Eigen::Matrix<double, kStates, 1> x = Eigen::Matrix<double, kStates, 1>::Zero();
+  Eigen::Matrix<double, kStates, kStates> P = Eigen::Matrix<double, kStates, kStates>::Zero();
   bool heading_observed = false;  // a heading was fused: yaw and yaw_rate are estimates
+  // Probability that the pad manoeuvres (the configured model): 1 with one model.
+  double maneuver_probability = 1.0;
 };
 
 class TargetFilter {
@@ -112,20 +129,43 @@ class TargetFilter {
   bool estimatesAcceleration() const { return config_.pad_accel_std > 0.0 || estimatesHeading(); }
   // The pad's heading and yaw rate are states (pad_yaw_rate_std > 0).
   bool estimatesHeading() const { return config_.pad_yaw_rate_std > 0.0; }
+  // Two models (steady and manoeuvring) are mixed (maneuver_switch_s > 0).
+  bool mixesModels() const { return config_.maneuver_switch_s > 0.0; }
 
   double lastFusedStamp() const;
 
  private:
+  // The models, in the order of Mixture::model: the pad keeps its velocity (turning with
+  // its yaw rate) or it also accelerates (the Singer state).
+  enum Model { kSteady = 0, kManeuvering = 1, kModels = 2 };
+  // Each model's estimate and its probability. With one model only kManeuvering is used,
+  // at probability 1.
+  struct Mixture {
+    std::array<FilterState, kModels> model;
+    std::array<double, kModels> probability{{0.0, 1.0}};
+  };
   struct Entry {
     PositionMeasurement m;
-    FilterState posterior;  // after this measurement (or the prediction if it was gated)
+    Mixture posterior;  // after this measurement (or the prediction if it was gated)
     bool fused = false;
   };
   FilterState start(const PositionMeasurement& m) const;
-  FilterState propagate(const FilterState& s, double t) const;
+  Mixture startMixture(const FilterState& s) const;
+  FilterState propagate(const FilterState& s, double t, Model model = kManeuvering) const;
+  // The IMM's interaction and prediction: each model starts the step from its own mix of
+  // the models' estimates (weighted by the chance that the pad switched) and is predicted
+  // to t; the probabilities become the predicted ones.
+  Mixture propagate(const Mixture& s, double t) const;
+  // The mixture as one estimate (its mean and covariance, spread included).
+  FilterState combine(const Mixture& s) const;
   // Returns true if the position was fused, false if gated (the heading is fused or gated
-  // on its own after it).
-  bool update(const FilterState& prior, const PositionMeasurement& m, FilterState* out) const;
+  // on its own after it). With `log_likelihood`: the innovation's Gaussian log-likelihood is
+  // returned there, and the update is made whatever the gate says (the mixture gates).
+  bool update(const FilterState& prior, const PositionMeasurement& m, FilterState* out,
+              double* log_likelihood = nullptr) const;
+  // Every model updated and reweighted; false (and the prediction kept) when every model
+  // gates the position.
+  bool update(const Mixture& prior, const PositionMeasurement& m, Mixture* out) const;
   void updateYaw(const PositionMeasurement& m, FilterState* s) const;
   Eigen::Vector3d velocityAt(double t) const;
   Eigen::Vector3d displacement(double t0, double t1) const;  // of the vehicle, integral of v

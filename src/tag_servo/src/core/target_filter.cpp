@@ -18,6 +18,9 @@ constexpr double kYawGateChi2 = 10.83;
 // heading accepted (rad): a driver's angle may be unwrapped, but not absurd.
 constexpr double kMaxYawVariance = 1e6;
 constexpr double kMaxYaw = 1e3;
+// Smallest model probability kept: a model ruled out by one odd detection must still be
+// able to win the next ones back.
+constexpr double kMinModelProbability = 1e-6;
 
 // Beyond these a value is a driver's garbage, not a measurement: refused, so that the
 // products in propagate() and update() cannot overflow into inf and NaN.
@@ -107,6 +110,32 @@ Eigen::Matrix3d singerNoise(double dt, double tau, double j) {
   return q;
 }
 
+// x with its heading taken within pi of `reference`'s: the models keep their headings
+// unwrapped, and two of them may have wrapped a heading near pi differently.
+VecX headingAligned(const VecX& x, const VecX& reference) {
+  VecX aligned = x;
+  aligned(kYaw) = reference(kYaw) + std::remainder(x(kYaw) - reference(kYaw), 2.0 * M_PI);
+  return aligned;
+}
+
+// Mean and covariance (spread included) of the states weighted by `weights` (summing to 1);
+// the flags and stamp are the first's.
+template <std::size_t N>
+FilterState mixed(const std::array<const FilterState*, N>& states,
+                  const std::array<double, N>& weights, const VecX& reference) {
+  FilterState out = *states[0];
+  out.x.setZero();
+  for (std::size_t i = 0; i < N; ++i) {
+    out.x += weights[i] * headingAligned(states[i]->x, reference);
+  }
+  out.P.setZero();
+  for (std::size_t i = 0; i < N; ++i) {
+    const VecX d = headingAligned(states[i]->x, reference) - out.x;
+    out.P += weights[i] * (states[i]->P + d * d.transpose());
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string FilterConfig::invalidReason() const {
@@ -117,6 +146,13 @@ std::string FilterConfig::invalidReason() const {
     return "pad_yaw_rate_std must be in [0, 10] rad/s";
   }
   if (!(pad_yaw_rate_tau_s > 0.0)) return "pad_yaw_rate_tau_s must be > 0";
+  if (!(maneuver_switch_s >= 0.0 && maneuver_switch_s <= 1e6)) {
+    return "maneuver_switch_s must be in [0, 1e6] s";
+  }
+  if (maneuver_switch_s > 0.0 && !(pad_accel_std > 0.0)) {
+    return "maneuver_switch_s > 0 needs pad_accel_std > 0 (the steady model is the other one "
+           "without its acceleration)";
+  }
   if (!(initial_velocity_std > 0.0)) return "initial_velocity_std must be > 0";
   if (!(gate_chi2 > 0.0)) return "gate_chi2 must be > 0";
   if (max_rejections < 1) return "max_rejections must be >= 1";
@@ -233,7 +269,20 @@ FilterState TargetFilter::start(const PositionMeasurement& m) const {
   return s;
 }
 
-FilterState TargetFilter::propagate(const FilterState& s, double t) const {
+TargetFilter::Mixture TargetFilter::startMixture(const FilterState& s) const {
+  Mixture m;
+  m.model[kManeuvering] = s;
+  if (!mixesModels()) return m;
+  FilterState& steady = m.model[kSteady];
+  steady = s;
+  steady.x.segment<3>(kAcc).setZero();
+  steady.P.middleRows<3>(kAcc).setZero();
+  steady.P.middleCols<3>(kAcc).setZero();
+  m.probability = {{0.5, 0.5}};  // nothing yet says which
+  return m;
+}
+
+FilterState TargetFilter::propagate(const FilterState& s, double t, Model model) const {
   const double dt = t - s.stamp;
   FilterState o = s;
   o.stamp = t;
@@ -254,7 +303,10 @@ FilterState TargetFilter::propagate(const FilterState& s, double t) const {
   const double theta = estimatesHeading() ? cw * s.x(kYawRate) : 0.0;
   const Turn r = turn(theta, dt);
   const Eigen::Vector3d u = s.x.segment<3>(kVel) + v0;  // the pad's own velocity
-  const Eigen::Vector3d a = s.x.segment<3>(kAcc);
+  // The steady model's pad has no acceleration but its turn: its state holds zero.
+  const bool accelerates = model == kManeuvering;
+  const Eigen::Vector3d a =
+      accelerates ? Eigen::Vector3d(s.x.segment<3>(kAcc)) : Eigen::Vector3d::Zero();
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d R = I, Phi = I * dt;
   R.topLeftCorner<2, 2>() = r.R;
@@ -268,10 +320,14 @@ FilterState TargetFilter::propagate(const FilterState& s, double t) const {
 
   MatX A = MatX::Identity();
   A.block<3, 3>(kPos, kVel) = Phi;
-  A.block<3, 3>(kPos, kAcc) = I * cp;
   A.block<3, 3>(kVel, kVel) = R;
-  A.block<3, 3>(kVel, kAcc) = I * cv;
-  A.block<3, 3>(kAcc, kAcc) = I * decay;
+  if (accelerates) {
+    A.block<3, 3>(kPos, kAcc) = I * cp;
+    A.block<3, 3>(kVel, kAcc) = I * cv;
+    A.block<3, 3>(kAcc, kAcc) = I * decay;
+  } else {
+    A.block<3, 3>(kAcc, kAcc).setZero();
+  }
   if (estimatesHeading()) {
     // The position and velocity through the turn they took: d/d(yaw_rate) = d/d(theta) * cw.
     A.block<2, 1>(kPos, kYawRate) = cw * r.dPhi * u.head<2>();
@@ -282,7 +338,7 @@ FilterState TargetFilter::propagate(const FilterState& s, double t) const {
   // Discrete white-acceleration noise on [p v] (the paper's model), plus the Singer
   // acceleration's driving noise (spectral density 2 sigma^2 / tau), exact for any dt.
   const double q = config_.accel_noise * config_.accel_noise;
-  const double j = 2.0 * config_.pad_accel_std * config_.pad_accel_std / tau;
+  const double j = accelerates ? 2.0 * config_.pad_accel_std * config_.pad_accel_std / tau : 0.0;
   const double dt2 = dt * dt, dt3 = dt2 * dt;
   Eigen::Matrix3d axis = singerNoise(dt, tau, j);  // [p v a] of one axis
   axis(0, 0) += q * dt3 / 3.0;
@@ -303,8 +359,78 @@ FilterState TargetFilter::propagate(const FilterState& s, double t) const {
   return o;
 }
 
-bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m,
-                          FilterState* out) const {
+TargetFilter::Mixture TargetFilter::propagate(const Mixture& s, double t) const {
+  Mixture o = s;
+  if (!mixesModels()) {
+    o.model[kManeuvering] = propagate(s.model[kManeuvering], t);
+    return o;
+  }
+  // A symmetric two-state Markov chain switching at rate 1 / maneuver_switch_s each way
+  // switches over dt with probability (1 - e^(-2 dt / T)) / 2.
+  const double dt = std::max(t - s.model[kSteady].stamp, 0.0);
+  const double p = -0.5 * std::expm1(-2.0 * dt / config_.maneuver_switch_s);
+  for (int j = 0; j < kModels; ++j) {
+    // Interaction: model j starts from the models weighted by the chance that the pad is
+    // in j now having been in i.
+    std::array<double, kModels> w;
+    double c = 0.0;
+    for (int i = 0; i < kModels; ++i) {
+      w[i] = (i == j ? 1.0 - p : p) * s.probability[i];
+      c += w[i];
+    }
+    for (double& wi : w) wi = c > 0.0 ? wi / c : 0.0;
+    if (!(c > 0.0)) w[j] = 1.0;
+    const FilterState start = mixed<kModels>({{&s.model[0], &s.model[1]}}, w, s.model[j].x);
+    o.model[j] = propagate(start, t, static_cast<Model>(j));
+    o.probability[j] = c;
+  }
+  return o;
+}
+
+FilterState TargetFilter::combine(const Mixture& s) const {
+  if (!mixesModels()) return s.model[kManeuvering];
+  const int likelier = s.probability[kManeuvering] > s.probability[kSteady] ? 1 : 0;
+  FilterState out =
+      mixed<kModels>({{&s.model[0], &s.model[1]}}, s.probability, s.model[likelier].x);
+  out.x(kYaw) = std::remainder(out.x(kYaw), 2.0 * M_PI);
+  out.maneuver_probability = s.probability[kManeuvering];
+  return out;
+}
+
+bool TargetFilter::update(const Mixture& prior, const PositionMeasurement& m, Mixture* out) const {
+  *out = prior;
+  if (!mixesModels()) {
+    return update(prior.model[kManeuvering], m, &out->model[kManeuvering]);
+  }
+  // Fused when either model accepts it; then both take it (the one that would have gated it
+  // loses its weight instead), and each is reweighted by its likelihood.
+  std::array<double, kModels> log_likelihood;
+  bool inside = false;
+  for (int j = 0; j < kModels; ++j) {
+    log_likelihood[j] = -std::numeric_limits<double>::infinity();
+    inside |= update(prior.model[j], m, &out->model[j], &log_likelihood[j]);
+  }
+  if (!inside) {
+    *out = prior;
+    return false;
+  }
+  const double best = std::max(log_likelihood[0], log_likelihood[1]);
+  double sum = 0.0;
+  for (int j = 0; j < kModels; ++j) {
+    out->probability[j] = prior.probability[j] * std::exp(log_likelihood[j] - best);
+    sum += out->probability[j];
+  }
+  for (int j = 0; j < kModels; ++j) {
+    out->probability[j] = std::max(sum > 0.0 ? out->probability[j] / sum : prior.probability[j],
+                                   kMinModelProbability);
+  }
+  sum = out->probability[0] + out->probability[1];
+  for (double& pj : out->probability) pj /= sum;
+  return true;
+}
+
+bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m, FilterState* out,
+                          double* log_likelihood) const {
   // Eq. 19: Y = H X + R with H = [I 0].
   const Eigen::Vector3d innovation = m.position - prior.x.head<3>();
   const Eigen::Matrix3d S = prior.P.topLeftCorner<3, 3>() + m.covariance;
@@ -312,7 +438,14 @@ bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m
   *out = prior;
   if (ldlt.info() != Eigen::Success) return false;
   const double chi2 = innovation.dot(ldlt.solve(innovation));
-  if (!(chi2 <= config_.gate_chi2)) return false;  // NaN (an overflow) is gated too
+  if (!std::isfinite(chi2)) return false;  // an overflow: nothing to fuse
+  const bool inside = chi2 <= config_.gate_chi2;
+  if (log_likelihood) {
+    // Up to the constant the models share: -1/2 (chi2 + ln det S).
+    *log_likelihood = -0.5 * (chi2 + std::log(ldlt.vectorD().prod()));
+  } else if (!inside) {
+    return false;
+  }
   const Eigen::Matrix<double, kStates, 3> PHt = prior.P.leftCols<3>();
   const Eigen::Matrix<double, kStates, 3> K = ldlt.solve(PHt.transpose()).transpose();
   out->x = prior.x + K * innovation;
@@ -321,7 +454,7 @@ bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m
   IKH.leftCols<3>() -= K;
   out->P = IKH * prior.P * IKH.transpose() + K * m.covariance * K.transpose();
   updateYaw(m, out);
-  return true;
+  return inside;
 }
 
 void TargetFilter::updateYaw(const PositionMeasurement& m, FilterState* s) const {
@@ -347,7 +480,7 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
     reset();  // a long loss: the old velocity says nothing any more
   }
   if (history_.empty()) {
-    history_.push_back({m, start(m), true});
+    history_.push_back({m, startMixture(start(m)), true});
     return Result::kStarted;
   }
   const double newest = history_.back().m.stamp;
@@ -366,7 +499,7 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
     // The gated detections agree with one another, not with the estimate: the estimate,
     // not the measurements, is wrong (the pad was swapped, the vehicle relocalised).
     reset();  // keeps candidate_ (only its count is cleared)
-    history_.push_back({m, candidate_, true});
+    history_.push_back({m, startMixture(candidate_), true});
     return Result::kRestarted;
   }
   pos = history_.insert(pos, entry);
@@ -412,7 +545,7 @@ void TargetFilter::prune() {
 
 bool TargetFilter::predict(double t, FilterState* out) const {
   if (history_.empty()) return false;
-  *out = propagate(history_.back().posterior, std::max(t, history_.back().m.stamp));
+  *out = combine(propagate(history_.back().posterior, std::max(t, history_.back().m.stamp)));
   return true;
 }
 

@@ -503,6 +503,7 @@ class TagServoNodelet : public nodelet::Nodelet {
       pad_acceleration = filter_->padAcceleration(s);
       acceleration_estimated = filter_->estimatesAcceleration();
       heading_estimated = s.heading_observed;  // only ever set when the filter estimates it
+      maneuver_probability_ = s.maneuver_probability;
     }
     // Level frame -> base_stabilized (the heading now).
     const Eigen::Matrix3d R = yawRotation(yaw).transpose();
@@ -560,6 +561,9 @@ class TagServoNodelet : public nodelet::Nodelet {
       stat.add(std::string("filter: ") + TargetFilter::name(static_cast<TargetFilter::Result>(i)),
                results_[i]);
     }
+    if (filter_->mixesModels()) {
+      stat.add("manoeuvring model probability", maneuver_probability_);
+    }
     stat.add("IMU messages refused (stamp)", refused_imu_);
     stat.add("velocity messages refused (stamp)", refused_velocity_);
     stat.add("clock went back (histories reset)", clock_resets_);
@@ -568,6 +572,7 @@ class TagServoNodelet : public nodelet::Nodelet {
   }
 
   static constexpr int kResults = 7;
+  double maneuver_probability_ = 1.0;  // of the last published estimate (mutex_)
 
   // Parameters and core objects.
   PadBoard board_;

@@ -126,6 +126,14 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
   read(pnh, "pad_yaw_rate_std", &fc.pad_yaw_rate_std, inRange(0.0, 10.0),
        "must be in [0, 10] (rad/s)");
   read(pnh, "pad_yaw_rate_tau", &fc.pad_yaw_rate_tau_s, kPositive, "must be > 0 (s)");
+  // The steady model is the manoeuvring one without its acceleration: both alike otherwise.
+  const double pad_accel_std = fc.pad_accel_std;
+  read<double>(
+      pnh, "maneuver_switch", &fc.maneuver_switch_s,
+      [pad_accel_std](const double& v) {
+        return v == 0.0 || (v > 0.0 && v <= 1e6 && pad_accel_std > 0.0);
+      },
+      "must be 0, or in (0, 1e6] with ~pad_accel_std > 0 (s)");
   read(pnh, "initial_velocity_std", &fc.initial_velocity_std, kPositive, "must be > 0 (m/s)");
   read(pnh, "gate_chi2", &fc.gate_chi2, kPositive, "must be > 0");
   read<int>(

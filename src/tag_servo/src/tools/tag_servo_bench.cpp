@@ -338,7 +338,10 @@ void benchTurningFilter() {
   FilterConfig heading = singer;  // ... and with them
   heading.pad_yaw_rate_std = 0.3;
   heading.pad_yaw_rate_tau_s = 20.0;
-  TargetFilter filters[2] = {TargetFilter(singer), TargetFilter(heading)};
+  FilterConfig imm = heading;  // ... and the steady model beside it (the SITL filter)
+  imm.maneuver_switch_s = 10.0;
+  constexpr int kFilters = 3;
+  TargetFilter filters[kFilters] = {TargetFilter(singer), TargetFilter(heading), TargetFilter(imm)};
 
   TrackerConfig config;
   PadTracker tracker(scene.board(), config);
@@ -346,7 +349,7 @@ void benchTurningFilter() {
   std::normal_distribution<double> vel_noise(0.0, 0.05);
   const Eigen::Vector3d velocity_bias(0.03, -0.02, 0.0);
   std::deque<PositionMeasurement> in_flight;
-  double sq[2] = {0.0, 0.0}, sq_acc[2] = {0.0, 0.0}, next_capture = 0.0;
+  double sq[kFilters] = {}, sq_acc[kFilters] = {}, next_capture = 0.0;
   int n = 0, captured = 0, found = 0;
   for (double now = 0.0; now <= duration; now += out_dt) {
     const Eigen::Vector3d v = padVel(now - behind) + velocity_bias +
@@ -377,10 +380,11 @@ void benchTurningFilter() {
       for (auto& f : filters) f.addMeasurement(in_flight.front());
       in_flight.pop_front();
     }
-    FilterState s[2];
-    if (now >= 8.0 && filters[0].predict(now, &s[0]) && filters[1].predict(now, &s[1])) {
+    FilterState s[kFilters];
+    if (now >= 8.0 && filters[0].predict(now, &s[0]) && filters[1].predict(now, &s[1]) &&
+        filters[2].predict(now, &s[2])) {
       const Eigen::Vector3d truth = padPos(now) - vehiclePos(now);
-      for (int k = 0; k < 2; ++k) {
+      for (int k = 0; k < kFilters; ++k) {
         sq[k] += (s[k].x.head<2>() - truth.head<2>()).squaredNorm();
         sq_acc[k] += (filters[k].padAcceleration(s[k]).head<2>() - padAcc(now)).squaredNorm();
       }
@@ -396,6 +400,9 @@ void benchTurningFilter() {
   std::printf("turning_target_rms_singer_heading: %.2f cm\n", 100.0 * std::sqrt(sq[1] / n));
   std::printf("turning_acceleration_rms_singer: %.3f m/s^2 (baseline)\n", std::sqrt(sq_acc[0] / n));
   std::printf("turning_acceleration_rms_singer_heading: %.3f m/s^2\n", std::sqrt(sq_acc[1] / n));
+  std::printf("turning_target_rms_singer_heading_imm: %.2f cm\n", 100.0 * std::sqrt(sq[2] / n));
+  std::printf("turning_acceleration_rms_singer_heading_imm: %.3f m/s^2\n",
+              std::sqrt(sq_acc[2] / n));
 }
 
 }  // namespace

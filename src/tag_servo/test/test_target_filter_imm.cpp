@@ -1,0 +1,199 @@
+// The interacting multiple model (steady + manoeuvring) form of the target filter, on
+// synthetic streams: which model wins where, what each costs, and that the mixture keeps
+// the single filter's invariants (out-of-order replay, heading wrap).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include "tag_servo/target_filter.h"
+
+namespace tag_servo {
+namespace {
+
+// The SITL configuration (launch/config/sitl/tag_servo.yaml) without and with the IMM.
+FilterConfig singer() {
+  FilterConfig c;
+  c.pad_accel_std = 0.2;
+  c.pad_accel_tau_s = 5.0;
+  c.accel_noise = 0.05;
+  c.pad_yaw_rate_std = 0.3;
+  c.pad_yaw_rate_tau_s = 20.0;
+  return c;
+}
+FilterConfig imm() {
+  FilterConfig c = singer();
+  c.maneuver_switch_s = 5.0;
+  return c;
+}
+
+PositionMeasurement measure(double t, const Eigen::Vector3d& p, double sigma) {
+  PositionMeasurement m;
+  m.stamp = t;
+  m.position = p;
+  m.covariance = Eigen::Matrix3d::Identity() * sigma * sigma;
+  return m;
+}
+
+using Path = std::function<Eigen::Vector3d(double)>;  // pad relative to a hovering vehicle
+
+struct Flight {
+  double tracking = 0.0;              // m, RMS of the latency-compensated prediction, seen
+  double blind = 0.0;                 // m, error of the prediction `blind_s` after the last capture
+  double maneuver_probability = 0.0;  // mean while seen (after the first seconds)
+};
+
+// 15 Hz detections with 0.3 s latency and `sigma` noise for `seen_s`, the output predicted
+// at 50 Hz; then no detection, and the prediction blind_s after the last capture.
+Flight fly(const FilterConfig& config, const Path& pad, unsigned seed, double seen_s = 10.0,
+           double blind_s = 2.0, double sigma = 0.01) {
+  TargetFilter filter{config};
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma);
+  const double period = 1.0 / 15.0, latency = 0.3;
+  Flight r;
+  double sq = 0.0, mu = 0.0;
+  int n = 0, next = 0;
+  for (int step = 0; step * 0.02 <= seen_s + latency; ++step) {
+    const double now = step * 0.02;
+    for (; next * period + latency <= now + 1e-9 && next * period <= seen_s; ++next) {
+      const double t = next * period;
+      filter.addMeasurement(
+          measure(t, pad(t) + Eigen::Vector3d(noise(rng), noise(rng), 0.0), sigma));
+    }
+    FilterState s;
+    if (now > 4.0 && filter.predict(now, &s)) {
+      sq += (s.x.head<2>() - pad(now).head<2>()).squaredNorm();
+      mu += s.maneuver_probability;
+      ++n;
+    }
+  }
+  const double last = filter.lastFusedStamp();
+  FilterState s;
+  EXPECT_TRUE(filter.predict(last + blind_s, &s));
+  r.tracking = std::sqrt(sq / std::max(n, 1));
+  r.blind = (s.x.head<2>() - pad(last + blind_s).head<2>()).norm();
+  r.maneuver_probability = mu / std::max(n, 1);
+  return r;
+}
+
+// RMS over seeds of each figure.
+Flight rmsOverSeeds(const FilterConfig& config, const Path& pad, int seeds = 20) {
+  Flight rms;
+  for (int k = 0; k < seeds; ++k) {
+    const Flight r = fly(config, pad, 100 + k);
+    rms.tracking += r.tracking * r.tracking / seeds;
+    rms.blind += r.blind * r.blind / seeds;
+    rms.maneuver_probability += r.maneuver_probability / seeds;
+  }
+  rms.tracking = std::sqrt(rms.tracking);
+  rms.blind = std::sqrt(rms.blind);
+  return rms;
+}
+
+Eigen::Vector3d straight(double t) { return {1.0 + 0.5 * t, -0.5, -2.0}; }
+// A deck swaying sideways: 1 m amplitude, 8 s period (0.62 m/s^2 at the extremes).
+Eigen::Vector3d sway(double t) { return {0.3 * t, std::sin(2.0 * M_PI * t / 8.0), -2.0}; }
+
+TEST(TargetFilterImm, SteadyPadIsPredictedBlindWithoutTheSingerWander) {
+  // random_055 of seed 1 (a straight 0.51 m/s pad) drifted 16 cm in a 2.4 s blind descent:
+  // the Singer state's few cm/s^2 of wander, extrapolated. The steady model has none.
+  const Flight one = rmsOverSeeds(singer(), straight);
+  const Flight two = rmsOverSeeds(imm(), straight);
+  EXPECT_LT(two.maneuver_probability, 0.2);
+  EXPECT_LT(two.blind, 0.6 * one.blind) << two.blind << " vs " << one.blind;
+  EXPECT_LE(two.tracking, one.tracking) << two.tracking << " vs " << one.tracking;
+}
+
+TEST(TargetFilterImm, StandingPadToo) {
+  const Path still = [](double) { return Eigen::Vector3d(0.2, -0.1, -1.5); };
+  const Flight one = rmsOverSeeds(singer(), still);
+  const Flight two = rmsOverSeeds(imm(), still);
+  EXPECT_LT(two.maneuver_probability, 0.2);
+  EXPECT_LT(two.blind, 0.6 * one.blind) << two.blind << " vs " << one.blind;
+}
+
+TEST(TargetFilterImm, SwayingPadIsTrackedByTheManoeuvringModel) {
+  // Without an acceleration state the sway's 0.62 m/s^2 is a lag; the IMM follows it
+  // nearly as well as the Singer filter alone, because the manoeuvring model wins.
+  FilterConfig steady = singer();
+  steady.pad_accel_std = 0.0;
+  const Flight none = rmsOverSeeds(steady, sway);
+  const Flight one = rmsOverSeeds(singer(), sway);
+  const Flight two = rmsOverSeeds(imm(), sway);
+  EXPECT_GT(two.maneuver_probability, 0.5);
+  EXPECT_LT(one.tracking, 0.7 * none.tracking) << one.tracking << " vs " << none.tracking;
+  EXPECT_LT(two.tracking, 1.2 * one.tracking) << two.tracking << " vs " << one.tracking;
+}
+
+TEST(TargetFilterImm, OneModelWhenTheSwitchTimeIsZero) {
+  TargetFilter filter{singer()};
+  EXPECT_FALSE(filter.mixesModels());
+  for (int k = 0; k < 20; ++k) filter.addMeasurement(measure(0.1 * k, straight(0.1 * k), 0.01));
+  FilterState s;
+  ASSERT_TRUE(filter.predict(2.0, &s));
+  EXPECT_EQ(s.maneuver_probability, 1.0);
+}
+
+TEST(TargetFilterImm, NeedsTheSingerStateAndABoundedSwitchTime) {
+  FilterConfig c = imm();
+  EXPECT_EQ(c.invalidReason(), "");
+  c.pad_accel_std = 0.0;
+  EXPECT_NE(c.invalidReason().find("maneuver_switch_s > 0 needs pad_accel_std > 0"),
+            std::string::npos);
+  c = imm();
+  c.maneuver_switch_s = -1.0;
+  EXPECT_NE(c.invalidReason(), "");
+  c.maneuver_switch_s = std::nan("");
+  EXPECT_NE(c.invalidReason(), "");
+}
+
+TEST(TargetFilterImm, OutOfOrderMeasurementsGiveTheInOrderResult) {
+  std::vector<PositionMeasurement> ms;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for (int k = 0; k < 60; ++k) {
+    const double t = k * 0.1;
+    ms.push_back(measure(t, sway(t) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)), 0.01));
+  }
+  TargetFilter in_order{imm()}, shuffled{imm()};
+  for (const auto& m : ms) in_order.addMeasurement(m);
+  std::vector<PositionMeasurement> late = ms;  // each second one arrives a frame late
+  for (std::size_t k = 1; k + 1 < late.size(); k += 2) std::swap(late[k], late[k + 1]);
+  for (const auto& m : late) shuffled.addMeasurement(m);
+  FilterState a, b;
+  ASSERT_TRUE(in_order.predict(6.5, &a));
+  ASSERT_TRUE(shuffled.predict(6.5, &b));
+  EXPECT_LT((a.x - b.x).norm(), 1e-9);
+  EXPECT_LT((a.P - b.P).norm(), 1e-12);
+  EXPECT_NEAR(a.maneuver_probability, b.maneuver_probability, 1e-12);
+}
+
+TEST(TargetFilterImm, HeadingWrapsThroughPiWithoutAJump) {
+  // A pad turning on the spot at 0.5 rad/s through +-pi: the two models may wrap the
+  // heading at different detections; their mixture must not average +pi and -pi to 0.
+  TargetFilter filter{imm()};
+  double worst = 0.0;
+  for (int k = 0; k <= 160; ++k) {
+    const double t = k * 0.125;
+    PositionMeasurement m = measure(t, {1.0, -0.5, -3.0}, 0.02);
+    m.has_yaw = true;
+    m.yaw = std::remainder(2.5 + 0.5 * t, 2 * M_PI);
+    m.yaw_variance = 0.01 * 0.01;
+    filter.addMeasurement(m);
+    FilterState s;
+    ASSERT_TRUE(filter.predict(t, &s));
+    if (t > 3.0) {
+      worst = std::max(worst, std::abs(s.x(kYawRate) - 0.5));
+      EXPECT_LT(std::abs(std::remainder(s.x(kYaw) - m.yaw, 2 * M_PI)), 0.05) << t;
+    }
+    EXPECT_LE(std::abs(s.x(kYaw)), M_PI + 1e-9);
+  }
+  EXPECT_LT(worst, 0.05);
+}
+
+}  // namespace
+}  // namespace tag_servo
