@@ -50,6 +50,11 @@ maneuver_switch: 0.0      # s in [0, 1e6], mean time a pad keeps to steady or ma
                           # acceleration but the turn) beside the Singer one and mixes them by how
                           # well each predicts the detections, so a pad that drives straight or
                           # stands is not extrapolated with the Singer state's wander while blind
+steady_accel_noise: 0.01  # m/s^2/sqrt(Hz) in (0, accel_noise], the steady model's white acceleration (with
+                          # maneuver_switch > 0): quieter than accel_noise, or it follows a mild sway
+                          # as well as the manoeuvring model does and the sway's acceleration is
+                          # diluted by the mixture (narrow_camera_sway: descent RMS 3.8 -> 5.9 cm
+                          # with it equal to accel_noise)
 initial_velocity_std: 1.0 # m/s, relative velocity uncertainty when the filter (re)starts
 gate_chi2: 16.27          # Mahalanobis gate on the 3-D innovation (chi-square, 3 dof, 99.9 %)
 max_rejections: 4         # consecutive gated detections, consistent with one another, that restart the filter on them

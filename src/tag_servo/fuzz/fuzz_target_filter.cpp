@@ -93,6 +93,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   config.pad_yaw_rate_tau_s = in.ConsumeFloatingPointInRange<double>(0.05, 100.0);
   config.maneuver_switch_s =
       in.ConsumeBool() ? 0.0 : in.ConsumeFloatingPointInRange<double>(0.01, 100.0);
+  config.steady_accel_noise = in.ConsumeFloatingPointInRange<double>(1e-4, 10.0);
   if (!config.invalidReason().empty()) return 0;  // the nodelet refuses to start
   TRACE(
       "config accel_noise %.17g pad_accel_std %.17g tau %.17g v0 %.17g gate %.17g rej %d "

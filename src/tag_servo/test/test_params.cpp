@@ -55,6 +55,9 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   EXPECT_TRUE(
       startsWith(imm, "~maneuver_switch = 5 must be 0, or in (0, 1e6] with ~pad_accel_std > 0"))
       << imm;
+  const std::string loud = error("imm_loud_steady_model");
+  EXPECT_TRUE(startsWith(loud, "~steady_accel_noise = 0.5 must be > 0, and <= ~accel_noise"))
+      << loud;
   const std::string rate = error("slow_target");
   EXPECT_TRUE(startsWith(rate, "~target_rate = 10 must be in [30, 1000] (Hz)")) << rate;
   const std::string future = error("future_beyond_history");

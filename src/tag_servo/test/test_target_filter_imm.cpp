@@ -129,6 +129,29 @@ TEST(TargetFilterImm, SwayingPadIsTrackedByTheManoeuvringModel) {
   EXPECT_LT(two.tracking, 1.2 * one.tracking) << two.tracking << " vs " << one.tracking;
 }
 
+TEST(TargetFilterImm, AMildSwayIsNotDilutedByTheSteadyModel) {
+  // narrow_camera_sway.yaml's deck: 0.5 m, 10 s (0.2 m/s^2, the Singer std). With the
+  // steady model as free as the other (steady_accel_noise = accel_noise) it followed the
+  // sway as well, neither won, and the mixture halved the acceleration fed forward (SITL
+  // descent RMS 3.8 -> 5.9 cm); quieter, it loses on the sway.
+  const Path mild = [](double t) {
+    return Eigen::Vector3d(0.3 * t, 0.5 * std::sin(2.0 * M_PI * t / 10.0), -2.0);
+  };
+  FilterConfig steady = singer();
+  steady.pad_accel_std = 0.0;
+  const Flight none = rmsOverSeeds(steady, mild);
+  const Flight one = rmsOverSeeds(singer(), mild);
+  const Flight two = rmsOverSeeds(imm(), mild);
+  FilterConfig free_steady = imm();
+  free_steady.steady_accel_noise = free_steady.accel_noise;
+  const Flight diluted = rmsOverSeeds(free_steady, mild);
+  EXPECT_GT(two.maneuver_probability, 0.5);
+  EXPECT_LT(diluted.maneuver_probability, 0.4);
+  EXPECT_LT(two.tracking, 1.1 * one.tracking) << two.tracking << " vs " << one.tracking;
+  EXPECT_LT(two.tracking, diluted.tracking) << two.tracking << " vs " << diluted.tracking;
+  EXPECT_LT(two.tracking, 0.95 * none.tracking) << two.tracking << " vs " << none.tracking;
+}
+
 TEST(TargetFilterImm, OneModelWhenTheSwitchTimeIsZero) {
   TargetFilter filter{singer()};
   EXPECT_FALSE(filter.mixesModels());
@@ -149,6 +172,11 @@ TEST(TargetFilterImm, NeedsTheSingerStateAndABoundedSwitchTime) {
   EXPECT_NE(c.invalidReason(), "");
   c.maneuver_switch_s = std::nan("");
   EXPECT_NE(c.invalidReason(), "");
+  c = imm();
+  c.steady_accel_noise = 2.0 * c.accel_noise;  // the steady model must be the quieter
+  EXPECT_NE(c.invalidReason().find("steady_accel_noise"), std::string::npos);
+  c.steady_accel_noise = 0.0;
+  EXPECT_NE(c.invalidReason().find("steady_accel_noise"), std::string::npos);
 }
 
 TEST(TargetFilterImm, OutOfOrderMeasurementsGiveTheInOrderResult) {

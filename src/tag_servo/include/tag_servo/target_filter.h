@@ -25,7 +25,8 @@
 // extrapolates that wander by 1/2 a t^2 (random_055 of seed 1: 16 cm). So two models run
 // side by side as an interacting multiple model filter (IMM; Blom and Bar-Shalom 1988): the
 // configured one, and a steady one in which the pad does not accelerate except by turning
-// (no Singer acceleration). Each detection weighs them by how well each predicted it; the
+// (no Singer acceleration, and a smaller white acceleration: steady_accel_noise). Each
+// detection weighs them by how well each predicted it; the
 // estimate is their mixture, and the pad switches model with a mean sojourn time of
 // maneuver_switch_s.
 //
@@ -51,6 +52,10 @@ struct FilterConfig {
   double maneuver_switch_s = 0.0;     // s, mean time the pad keeps to steady or manoeuvring
                                       // motion; 0 = one model (the configured one), > 0 = IMM
                                       // with a steady model beside it (needs pad_accel_std > 0)
+  double steady_accel_noise = 0.01;   // m/s^2/sqrt(Hz), the steady model's white-acceleration
+                                      // density, <= accel_noise: a model as free as the
+                                      // manoeuvring one would follow a mild sway as well, so
+                                      // neither would win and its acceleration would be diluted
   double initial_velocity_std = 1.0;  // m/s, relative velocity uncertainty at (re)start
   double gate_chi2 = 16.27;           // Mahalanobis gate on the 3-D innovation (99.9 %)
   int max_rejections = 4;             // consecutive gated measurements, consistent with one

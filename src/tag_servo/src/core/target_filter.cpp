@@ -149,6 +149,9 @@ std::string FilterConfig::invalidReason() const {
   if (!(maneuver_switch_s >= 0.0 && maneuver_switch_s <= 1e6)) {
     return "maneuver_switch_s must be in [0, 1e6] s";
   }
+  if (maneuver_switch_s > 0.0 && !(steady_accel_noise > 0.0 && steady_accel_noise <= accel_noise)) {
+    return "steady_accel_noise must be in (0, accel_noise] (the steady model is the quieter)";
+  }
   if (maneuver_switch_s > 0.0 && !(pad_accel_std > 0.0)) {
     return "maneuver_switch_s > 0 needs pad_accel_std > 0 (the steady model is the other one "
            "without its acceleration)";
@@ -337,7 +340,8 @@ FilterState TargetFilter::propagate(const FilterState& s, double t, Model model)
   }
   // Discrete white-acceleration noise on [p v] (the paper's model), plus the Singer
   // acceleration's driving noise (spectral density 2 sigma^2 / tau), exact for any dt.
-  const double q = config_.accel_noise * config_.accel_noise;
+  const double white = accelerates ? config_.accel_noise : config_.steady_accel_noise;
+  const double q = white * white;
   const double j = accelerates ? 2.0 * config_.pad_accel_std * config_.pad_accel_std / tau : 0.0;
   const double dt2 = dt * dt, dt3 = dt2 * dt;
   Eigen::Matrix3d axis = singerNoise(dt, tau, j);  // [p v a] of one axis

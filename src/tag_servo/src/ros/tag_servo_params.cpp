@@ -134,6 +134,12 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
         return v == 0.0 || (v > 0.0 && v <= 1e6 && pad_accel_std > 0.0);
       },
       "must be 0, or in (0, 1e6] with ~pad_accel_std > 0 (s)");
+  const double accel_noise = fc.accel_noise;
+  const bool mixes = fc.maneuver_switch_s > 0.0;
+  read<double>(
+      pnh, "steady_accel_noise", &fc.steady_accel_noise,
+      [accel_noise, mixes](const double& v) { return v > 0.0 && (!mixes || v <= accel_noise); },
+      "must be > 0, and <= ~accel_noise with ~maneuver_switch > 0 (m/s^2/sqrt(Hz))");
   read(pnh, "initial_velocity_std", &fc.initial_velocity_std, kPositive, "must be > 0 (m/s)");
   read(pnh, "gate_chi2", &fc.gate_chi2, kPositive, "must be > 0");
   read<int>(
