@@ -7,18 +7,11 @@
 #include <random>
 #include <vector>
 
+#include "filter_test_stream.h"
 #include "tag_servo/target_filter.h"
 
 namespace tag_servo {
 namespace {
-
-PositionMeasurement measure(double t, const Eigen::Vector3d& p, double sigma = 0.02) {
-  PositionMeasurement m;
-  m.stamp = t;
-  m.position = p;
-  m.covariance = Eigen::Matrix3d::Identity() * sigma * sigma;
-  return m;
-}
 
 // Pad relative to a hovering vehicle: starts at (1, -0.5, -3), moves at 0.3 m/s along x.
 Eigen::Vector3d padAt(double t) { return {1.0 + 0.3 * t, -0.5, -3.0}; }

@@ -9,12 +9,14 @@
 #include <random>
 #include <vector>
 
+#include "filter_test_stream.h"
 #include "tag_servo/target_filter.h"
 
 namespace tag_servo {
 namespace {
 
-// The SITL configuration (launch/config/sitl/tag_servo.yaml) without and with the IMM.
+// The SITL filter (launch/config/sitl/tag_servo.yaml) without and with the IMM (here a 5 s
+// switch time; SITL uses 10 s).
 FilterConfig singer() {
   FilterConfig c;
   c.pad_accel_std = 0.2;
@@ -28,14 +30,6 @@ FilterConfig imm() {
   FilterConfig c = singer();
   c.maneuver_switch_s = 5.0;
   return c;
-}
-
-PositionMeasurement measure(double t, const Eigen::Vector3d& p, double sigma) {
-  PositionMeasurement m;
-  m.stamp = t;
-  m.position = p;
-  m.covariance = Eigen::Matrix3d::Identity() * sigma * sigma;
-  return m;
 }
 
 using Path = std::function<Eigen::Vector3d(double)>;  // pad relative to a hovering vehicle
