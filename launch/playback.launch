@@ -45,6 +45,9 @@
         <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
         <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
         <param if="$(eval scenario != '')" name="anchors" type="yaml" command="$(arg params) anchors"/>
+        <!-- The pad may be on either side of the anchors' plane (ground level, anchors on
+             tripods): a tie goes to its last fix. -->
+        <param name="plane_side" value="either"/>
       </node>
     </group>
 

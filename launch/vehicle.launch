@@ -53,6 +53,9 @@
         <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
         <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
         <param name="static_height_prior" value="$(arg pad_tag_height)"/>
+        <!-- The pad may be on either side of the anchors' plane (ground level, anchors on
+             tripods): a tie goes to its last fix. -->
+        <param name="plane_side" value="either"/>
       </node>
     </group>
 

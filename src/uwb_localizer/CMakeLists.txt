@@ -20,17 +20,20 @@ add_library(${PROJECT_NAME}_core
   src/anchor_geometry.cpp
   src/constant_velocity_smoother.cpp
   src/dilution_of_precision.cpp
+  src/fix_pipeline.cpp
   src/linear_multilateration.cpp
   src/localizer.cpp
   src/ml_refinement.cpp
+  src/node_parameters.cpp
+  src/range_bias_estimator.cpp
   src/range_check.cpp
   src/stamp_guard.cpp)
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
 # Thin ROS layer (a library so that its parameter checks are tested) and the node.
 add_library(${PROJECT_NAME}_ros
-  src/ros/anchor_parameter.cpp
-  src/ros/uwb_localizer_ros.cpp)
+  src/ros/uwb_localizer_ros.cpp
+  src/ros/xmlrpc_param_value.cpp)
 target_include_directories(${PROJECT_NAME}_ros PUBLIC src)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})

@@ -17,7 +17,8 @@ using uwb_localizer::Fix;
 using uwb_localizer::Localizer;
 using uwb_localizer::LocalizerOptions;
 using uwb_localizer::RangeMeasurement;
-using uwb_localizer::SidePrior;
+using uwb_localizer::FixAiding;
+using uwb_localizer::HeightMeasurement;
 using uwb_localizer::SolverMethod;
 
 constexpr int kFixes = 10000;
@@ -93,10 +94,12 @@ Result run(const Localizer& localizer, const std::vector<Trial>& trials, bool nl
   // fastest of a few identical passes.
   r.us_per_fix = 1e300;
   for (int pass = 0; pass < kTimingPasses; ++pass) {
-    SidePrior prior;
+    FixAiding prior;
     const double start = threadCpuMicroseconds();
     for (size_t i = 0; i < trials.size(); ++i) {
-      if (prior_kind == Prior::kRangefinder) prior.height = trials[i].rangefinder_height;
+      if (prior_kind == Prior::kRangefinder) {
+        prior.height = HeightMeasurement{trials[i].rangefinder_height, kRangefinderSigma};
+      }
       fixes[i] = localizer.solve(nlos ? trials[i].nlos : trials[i].clean, prior);
       if (prior_kind == Prior::kLastFix && fixes[i].ok()) prior.last_position = fixes[i].position;
     }

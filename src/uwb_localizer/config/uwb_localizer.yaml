@@ -2,7 +2,10 @@
 # Load with: <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml" />
 # then your own file with the surveyed `anchors` (launch/config/vehicle/uwb_localizer.yaml).
 
-# Anchor antenna positions, map {ID: [x, y, z]} in metres, frame `uwb` (ENU). IDs match
+# Anchor antenna positions, map {ID: [x, y, z]} in metres, frame `uwb` (ENU), or, with a
+# calibrated range bias (m; the anchor's ranges read that much too long, an uncalibrated
+# antenna delay; uwb_localizer_calibrate writes this form), {ID: {position: [x, y, z],
+# bias: b}}. IDs match
 # landing_msgs/UwbRange.anchor_id (the simulator names them A0, A1, ... in scenario order).
 # Required; the node exits with a fatal error if it is missing, not a map, an entry is not 3
 # finite numbers, or the anchors are fewer than 3 or collinear. Deliberately not set here:
@@ -57,27 +60,54 @@ max_outliers: 2                # >= 0
 # coplanar: z is then known only up to the mirror across the plane. >= 0.
 planarity_tolerance: 0.05
 
-# Coplanar anchors with neither a height prior nor a recent fix: true = take the side above
-# the plane (+z, reported in diagnostics), false = publish no fix.
-assume_above_plane: true
+# The side of the anchors' plane. Coplanar anchors give two mirror-image solutions, nearly
+# coplanar ones (such as the paper's) a second, mirrored minimum. Each fix decides its side
+# afresh, in this order: (1) the likelihood - the two minima's chi-square over the ranges
+# and the height measurement, when there is one - if they differ by at least
+# mirror_ambiguity_chi2; (2) for a tie, plane_side: "above" (the tag never goes below the
+# anchors' plane: a vehicle over floor-level anchors), "below" (a robot among anchors on
+# poles) or "either"; (3) the previous fix (a tie and plane_side "either"); (4) the lower
+# residual (nearly coplanar) or no fix (coplanar). The previous fix never overrides a clear
+# answer: a wrong side would stick. ("Above" is the side of the plane's normal pointing up;
+# a vertical plane has no above.) The former boolean assume_above_plane (true = above,
+# false = either) is still read; setting both is refused.
+plane_side: above
+mirror_ambiguity_chi2: 4.0     # chi-square difference under which two minima tie, >= 0
 
-# Nearly coplanar anchors (such as the paper's) leave a mirrored second ML minimum. A height
-# prior always picks the side (it is independent of the ranges: an NLOS range can pull the fix
-# into the mirror basin and fit well there). Otherwise, two minima whose chi-square differs by
-# less than this are ambiguous and the last fix chooses, else the lower residual. >= 0.
-mirror_ambiguity_chi2: 4.0
-
-# The previous fix serves as side prior for this long (s). >= 0.
+# The previous fix breaks a tie for this long (s). >= 0.
 last_fix_timeout: 1.0
 
-# Optional height prior: sensor_msgs/Range on topic `height_prior` (remap it, e.g. to
-# mavros/distance_sensor/rangefinder). z (frame uwb) = range + height_prior_offset.
+# Optional height measurement: sensor_msgs/Range on topic `height_prior` (remap it, e.g. to
+# mavros/distance_sensor/rangefinder). z (frame uwb) = range + height_prior_offset, fused in
+# the fit as one more residual with height_prior_std (so it also makes z observable, which
+# nearly coplanar anchors do not), and dropped by the outlier test like a range when it
+# disagrees with them (the rangefinder over the pad instead of the ground beside it).
 height_prior_timeout: 0.5      # s, max |stamp difference| to the ranges, >= 0
 height_prior_offset: 0.0       # m, z of the ground under the vehicle in frame uwb minus the sensor-to-tag height
+height_prior_std: 0.05         # m, 1-sigma of that z (rangefinder noise and the ground's unevenness), > 0
 
-# A fixed height (m, frame uwb) used as side prior when no recent height_prior message exists,
-# e.g. the pad's tag height for the `pad` instance; .nan (or unset) = none.
+# A fixed height (m, frame uwb) fused the same way when no recent height_prior message
+# exists, e.g. the pad's tag height for the `pad` instance; .nan (or unset) = none.
 static_height_prior: .nan
+static_height_prior_std: 0.05  # m, > 0
+
+# Per-anchor range biases (uncalibrated antenna delays: real ranges read 0.1-0.35 m long).
+# The bias in ~anchors (calibrated, default 0) is removed from every range. With
+# estimate_range_bias each anchor's bias is also estimated online, a slowly drifting state
+# learnt from the residuals with the position eliminated (README "Range biases"); the
+# estimates and their std are on diagnostics, with the anchors not yet observed (a single
+# place gives only ranges-minus-3 constraints: move through the anchors' field). The fix's
+# covariance then includes the biases' uncertainty.
+estimate_range_bias: false
+range_bias_prior_std: 0.3      # m, 1-sigma of a bias around the calibrated one before data, > 0
+range_bias_random_walk: 0.002  # m/sqrt(s), drift of a bias (temperature), >= 0
+
+# The covariance is scaled by the variance factor the residuals show against the ranges'
+# sigmas (chi-square / degrees of freedom, averaged over noise_time_constant, applied once
+# 20 degrees of freedom are in), so that it stays consistent when the configured sigma is
+# not the driver's real noise.
+adapt_range_noise: true
+noise_time_constant: 30.0      # s, > 0
 
 # Constant-velocity Kalman smoothing of the published fix (off: one raw fix per message).
 smoothing: false

@@ -66,7 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   options.max_outliers = in.ConsumeIntegralInRange<int>(0, 4);
   options.outlier_threshold_sigma = in.ConsumeFloatingPointInRange<double>(0.1, 10.0);
   options.planarity_tolerance = in.ConsumeFloatingPointInRange<double>(0.0, 1.0);
-  options.assume_above_plane = in.ConsumeBool();
+  options.plane_side = static_cast<uwb_localizer::PlaneSide>(in.ConsumeIntegralInRange<int>(0, 2));
   options.mirror_ambiguity_chi2 = in.ConsumeFloatingPointInRange<double>(0.0, 20.0);
   const uwb_localizer::Localizer localizer(options);
 
@@ -103,8 +103,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     m.sigma = garbage && in.ConsumeBool() ? anyValue(in, 1.0)
                                           : in.ConsumeFloatingPointInRange<double>(1e-3, 1.0);
   }
-  uwb_localizer::SidePrior prior;
-  if (in.ConsumeBool()) prior.height = in.ConsumeBool() ? anyValue(in, 10.0) : tag.z();
+  uwb_localizer::FixAiding prior;
+  if (in.ConsumeBool()) {
+    prior.height = uwb_localizer::HeightMeasurement{in.ConsumeBool() ? anyValue(in, 10.0) : tag.z(),
+                                                    in.ConsumeBool() ? anyValue(in, 1.0) : 0.05};
+  }
   if (in.ConsumeBool()) {
     prior.last_position =
         Eigen::Vector3d(anyValue(in, 20.0), anyValue(in, 20.0), anyValue(in, 10.0));
@@ -113,16 +116,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const uwb_localizer::Fix fix = localizer.solve(ms, prior);
 #ifdef FUZZ_TRACE  // -DFUZZ_TRACE: print the epoch, to turn a crash input into a gtest
   std::fprintf(stderr,
-               "method %d reject %d max_outliers %d sigma %.17g planarity %.17g above %d "
+               "method %d reject %d max_outliers %d sigma %.17g planarity %.17g plane_side %d "
                "mirror %.17g\n",
                static_cast<int>(options.method), options.reject_outliers, options.max_outliers,
                options.outlier_threshold_sigma, options.planarity_tolerance,
-               options.assume_above_plane, options.mirror_ambiguity_chi2);
+               static_cast<int>(options.plane_side), options.mirror_ambiguity_chi2);
   for (const auto& m : ms) {
     std::fprintf(stderr, "anchor %.17g %.17g %.17g range %.17g sigma %.17g\n", m.anchor.x(),
                  m.anchor.y(), m.anchor.z(), m.range, m.sigma);
   }
-  if (prior.height) std::fprintf(stderr, "prior height %.17g\n", *prior.height);
+  if (prior.height) {
+    std::fprintf(stderr, "height %.17g sigma %.17g\n", prior.height->z, prior.height->sigma);
+  }
   if (prior.last_position) {
     std::fprintf(stderr, "prior last %.17g %.17g %.17g\n", prior.last_position->x(),
                  prior.last_position->y(), prior.last_position->z());

@@ -5,9 +5,13 @@
 
 namespace uwb_localizer {
 
-double rangeChi2(const std::vector<RangeMeasurement>& measurements,
-                 const Eigen::Vector3d& position) {
+double rangeChi2(const std::vector<RangeMeasurement>& measurements, const Eigen::Vector3d& position,
+                 const HeightMeasurement* height) {
   double chi2 = 0.0;
+  if (height) {
+    const double r = (position.z() - height->z) / height->sigma;
+    chi2 += r * r;
+  }
   for (const auto& m : measurements) {
     const double r = ((position - m.anchor).norm() - m.range) / m.sigma;
     chi2 += r * r;
@@ -16,10 +20,11 @@ double rangeChi2(const std::vector<RangeMeasurement>& measurements,
 }
 
 MlSolution refineMaximumLikelihood(const std::vector<RangeMeasurement>& measurements,
-                                   const Eigen::Vector3d& start, const MlOptions& options) {
+                                   const Eigen::Vector3d& start, const MlOptions& options,
+                                   const HeightMeasurement* height) {
   MlSolution solution;
   solution.position = start;
-  solution.chi2 = rangeChi2(measurements, start);
+  solution.chi2 = rangeChi2(measurements, start, height);
   // Levenberg-Marquardt on the Newton system. Gauss-Newton's J^T J (the Fisher information
   // at the current point) alone converges only linearly along directions the anchors barely
   // observe (z for nearly coplanar anchors), where the ranges' curvature term
@@ -43,6 +48,12 @@ MlSolution refineMaximumLikelihood(const std::vector<RangeMeasurement>& measurem
       curvature.noalias() +=
           r / (norm * m.sigma) * (Eigen::Matrix3d::Identity() - u * u.transpose());
     }
+    if (height) {
+      // Linear in z: no curvature term.
+      const double r = (solution.position.z() - height->z) / height->sigma;
+      jtj(2, 2) += 1.0 / (height->sigma * height->sigma);
+      jtr.z() += r / height->sigma;
+    }
     const Eigen::Matrix3d newton = jtj + curvature;
     const Eigen::LDLT<Eigen::Matrix3d> newton_ldlt(newton);
     const Eigen::Matrix3d& hessian = newton_ldlt.info() == Eigen::Success &&
@@ -58,7 +69,7 @@ MlSolution refineMaximumLikelihood(const std::vector<RangeMeasurement>& measurem
       step = damped.ldlt().solve(-jtr);
       if (!step.allFinite()) break;
       const Eigen::Vector3d trial = solution.position + step;
-      const double chi2 = rangeChi2(measurements, trial);
+      const double chi2 = rangeChi2(measurements, trial, height);
       if (chi2 <= solution.chi2) {
         converged = solution.chi2 - chi2 <= options.cost_tolerance * (1.0 + chi2);
         solution.position = trial;

@@ -57,8 +57,8 @@ TEST(Fuzz, RandomEpochsNeverYieldANonFiniteFix) {
           m.range = randomValue(rng);
         }
       }
-      SidePrior prior;
-      if (trial % 3 == 0) prior.height = randomValue(rng);
+      FixAiding prior;
+      if (trial % 3 == 0) prior.height = HeightMeasurement{randomValue(rng), std::abs(randomValue(rng))};
       if (trial % 5 == 0) prior.last_position = Eigen::Vector3d(u(rng), u(rng), u(rng));
       const Fix fix = localizer.solve(ms, prior);
       const bool valid_input = std::all_of(ms.begin(), ms.end(), [](const RangeMeasurement& m) {
@@ -95,7 +95,7 @@ TEST(Fuzz, RegressionAbsurdMagnitudesAreInvalidInput) {
   options.max_outliers = 2;
   options.outlier_threshold_sigma = 6.4959398261663477;
   options.planarity_tolerance = 0.70599678621056761;
-  options.assume_above_plane = false;
+  options.plane_side = PlaneSide::kEither;
   options.mirror_ambiguity_chi2 = 11.70960002349184;
   const Localizer localizer(options);
   const auto m = [](double x, double y, double z, double range, double sigma) {
@@ -117,8 +117,8 @@ TEST(Fuzz, RegressionAbsurdMagnitudesAreInvalidInput) {
       m(a.x(), a.y(), a.z(), kBig, 1.7976931348612154e+308),
       m(b.x(), b.y(), b.z(), 483.52822429433468, 1.2388950154303002e+253),
       m(b.x(), b.y(), b.z(), 1.2901091909011912e+308, 1.2901091909011912e+308)};
-  SidePrior prior;
-  prior.height = -4.9310878907615159e+307;
+  FixAiding prior;
+  prior.height = HeightMeasurement{-4.9310878907615159e+307, 0.05};
   const Fix fix = localizer.solve(epoch, prior);
   EXPECT_EQ(fix.status, FixStatus::kInvalidInput);
   EXPECT_FALSE(fix.ok() && !std::isfinite(fix.residual_rms));

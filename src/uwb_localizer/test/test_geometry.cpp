@@ -51,7 +51,7 @@ TEST(Geometry, CollinearAnchorsGiveNoFix) {
   EXPECT_EQ(fix.status, FixStatus::kCollinearAnchors);
 }
 
-TEST(Geometry, CoplanarAnchorsTakeTheSideOfThePrior) {
+TEST(Geometry, CoplanarAnchorsTakeTheSideOfTheHeightThenPlaneSideThenLastFix) {
   const Eigen::Vector3d above(2, -3, 3), below(2, -3, -3);
   const auto ranges = rangesTo(kFloorAnchors, above, 0.1);  // identical for `below`
   const Localizer localizer;
@@ -59,26 +59,63 @@ TEST(Geometry, CoplanarAnchorsTakeTheSideOfThePrior) {
   const Fix assumed = localizer.solve(ranges);
   ASSERT_TRUE(assumed.ok());
   EXPECT_EQ(assumed.layout, AnchorLayout::kCoplanar);
-  EXPECT_EQ(assumed.side_source, SideSource::kAssumedAbove);
+  EXPECT_EQ(assumed.side_source, SideSource::kPlaneSide);
   EXPECT_LT((assumed.position - above).norm(), 1e-6);
 
-  SidePrior height;
-  height.height = -2.5;  // a rangefinder says the tag is below the anchors
+  // A measured height is part of the likelihood: it decides, even against plane_side and
+  // against a last fix on the other side.
+  FixAiding height;
+  height.height = HeightMeasurement{-3.0, 0.05};  // a height says the tag is below
+  height.last_position = above;
   const Fix from_height = localizer.solve(ranges, height);
   ASSERT_TRUE(from_height.ok());
-  EXPECT_EQ(from_height.side_source, SideSource::kHeightPrior);
+  EXPECT_EQ(from_height.side_source, SideSource::kLikelihood);
+  EXPECT_TRUE(from_height.height_used);
   EXPECT_LT((from_height.position - below).norm(), 1e-6);
 
-  SidePrior last;
+  // plane_side outranks the last fix in a tie.
+  FixAiding last;
   last.last_position = Eigen::Vector3d(1.5, -3, -2.0);
-  const Fix from_last = localizer.solve(ranges, last);
+  const Fix against_last = localizer.solve(ranges, last);
+  ASSERT_TRUE(against_last.ok());
+  EXPECT_EQ(against_last.side_source, SideSource::kPlaneSide);
+  EXPECT_LT((against_last.position - above).norm(), 1e-6);
+
+  LocalizerOptions below_side;
+  below_side.plane_side = PlaneSide::kBelow;
+  const Fix from_below = Localizer(below_side).solve(ranges);
+  ASSERT_TRUE(from_below.ok());
+  EXPECT_LT((from_below.position - below).norm(), 1e-6);
+
+  LocalizerOptions no_assumption;
+  no_assumption.plane_side = PlaneSide::kEither;
+  EXPECT_EQ(Localizer(no_assumption).solve(ranges).status, FixStatus::kAmbiguousSide);
+  const Fix from_last = Localizer(no_assumption).solve(ranges, last);
   ASSERT_TRUE(from_last.ok());
   EXPECT_EQ(from_last.side_source, SideSource::kLastFix);
   EXPECT_LT((from_last.position - below).norm(), 1e-6);
+}
 
-  LocalizerOptions no_assumption;
-  no_assumption.assume_above_plane = false;
-  EXPECT_EQ(Localizer(no_assumption).solve(ranges).status, FixStatus::kAmbiguousSide);
+TEST(Geometry, TheLastFixNeverCarriesAWrongSideIntoEpochsThatCanTell) {
+  // Nearly coplanar anchors (the paper's), the tag 3 m up, a last fix on the mirror side (a
+  // tie decided wrongly once): each later epoch whose ranges tell the sides apart decides
+  // for itself, so the wrong side does not stick.
+  const Eigen::Vector3d tag(2, -3, 4.5);
+  std::mt19937 rng(11);
+  LocalizerOptions options;
+  options.plane_side = PlaneSide::kEither;
+  const Localizer localizer(options);
+  FixAiding wrong;
+  wrong.last_position = Eigen::Vector3d(2, -3, -2.0);
+  int clear = 0;
+  for (int i = 0; i < 200; ++i) {
+    const Fix fix = localizer.solve(rangesTo(paperAnchors(), tag, 0.1, &rng), wrong);
+    ASSERT_TRUE(fix.ok());
+    if (fix.side_source == SideSource::kLastFix) continue;
+    ++clear;
+    EXPECT_GT(fix.position.z(), 2.5) << fix.position.transpose();
+  }
+  EXPECT_GT(clear, 150);
 }
 
 TEST(Geometry, VerticalAnchorPlaneCannotBeResolvedByHeight) {
@@ -86,26 +123,28 @@ TEST(Geometry, VerticalAnchorPlaneCannotBeResolvedByHeight) {
   const std::vector<Eigen::Vector3d> wall = {{0, -5, 0}, {0, 5, 0}, {0, 5, 4}, {0, -5, 4}};
   const Eigen::Vector3d tag(3, 1, 2);
   const auto ranges = rangesTo(wall, tag, 0.1);
-  SidePrior height;
-  height.height = 2.0;
+  FixAiding height;
+  height.height = HeightMeasurement{2.0, 0.05};
   EXPECT_EQ(Localizer().solve(ranges, height).status, FixStatus::kAmbiguousSide);
-  SidePrior last;
+  FixAiding last;
   last.last_position = Eigen::Vector3d(2.5, 1, 2);
   const Fix fix = Localizer().solve(ranges, last);
   ASSERT_TRUE(fix.ok());
   EXPECT_LT((fix.position - tag).norm(), 1e-6);
 }
 
-TEST(Geometry, ThreeAnchorsWithHeightPriorGiveAnUntestedFix) {
+TEST(Geometry, ThreeAnchorsAndAHeightGiveATestedFix) {
   const std::vector<Eigen::Vector3d> three = {{-10, -10, 0.2}, {10, -10, 2.5}, {0, 12, 1.0}};
   const Eigen::Vector3d tag(1, 2, 5);
-  SidePrior height;
-  height.height = 4.8;
+  FixAiding height;
+  height.height = HeightMeasurement{5.0, 0.05};
   const Fix fix = Localizer().solve(rangesTo(three, tag, 0.1), height);
   ASSERT_TRUE(fix.ok()) << toString(fix.status);
   EXPECT_EQ(fix.layout, AnchorLayout::kCoplanar);
-  EXPECT_EQ(fix.side_source, SideSource::kHeightPrior);
-  EXPECT_FALSE(fix.consistency_tested);
+  EXPECT_EQ(fix.side_source, SideSource::kLikelihood);
+  // Three ranges and a height: one redundant measurement, so the fix is tested.
+  EXPECT_EQ(fix.dof, 1);
+  EXPECT_TRUE(fix.consistency_tested);
   EXPECT_LT((fix.position - tag).norm(), 1e-6);
 }
 
@@ -120,14 +159,17 @@ TEST(Geometry, CoplanarTagInThePlaneStaysFinite) {
   EXPECT_GT(fix.covariance(2, 2), 100.0 * fix.covariance(0, 0));
 }
 
-TEST(Geometry, NearlyCoplanarPaperAnchorsUseTheHeightPriorForTheMirrorSide) {
+TEST(Geometry, NearlyCoplanarPaperAnchorsUseTheHeightForTheMirrorSide) {
   // At 3 m the paper's anchors (z 0.2-2.5 m) leave a second ML minimum mirrored across their
-  // mean plane that noise sometimes makes the lower one; a height prior picks the right one.
+  // mean plane that noise sometimes makes the lower one; a coarse height (0.1 m off, sigma
+  // 0.2 m) in the likelihood picks the right one.
   const Eigen::Vector3d tag(2, -3, 3.0);
   std::mt19937 rng(3);
-  const Localizer localizer;
-  SidePrior height;
-  height.height = 3.1;
+  LocalizerOptions options;
+  options.plane_side = PlaneSide::kEither;
+  const Localizer localizer(options);
+  FixAiding height;
+  height.height = HeightMeasurement{3.1, 0.2};
   int mirrored_without = 0, mirrored_with = 0, ambiguous = 0;
   for (int i = 0; i < 1000; ++i) {
     const auto ranges = rangesTo(paperAnchors(), tag, 0.1, &rng);
@@ -137,10 +179,10 @@ TEST(Geometry, NearlyCoplanarPaperAnchorsUseTheHeightPriorForTheMirrorSide) {
     if (plain.mirror_ambiguous) {
       ++ambiguous;
       EXPECT_EQ(plain.side_source, SideSource::kLowerResidual);
-      EXPECT_EQ(prior.side_source, SideSource::kHeightPrior);
-      // Of the two minima the one nearer the prior's height.
-      EXPECT_LE(std::abs(prior.position.z() - *height.height),
-                std::abs(plain.position.z() - *height.height) + 1e-9);
+      EXPECT_NE(prior.side_source, SideSource::kLowerResidual);
+      // Of the two minima the one nearer the measured height.
+      EXPECT_LE(std::abs(prior.position.z() - height.height->z),
+                std::abs(plain.position.z() - height.height->z) + 1e-9);
     }
     mirrored_without += plain.position.z() < 1.0;
     mirrored_with += prior.position.z() < 1.0;
@@ -156,9 +198,11 @@ TEST(Geometry, HeightPriorKeepsNlosFromPullingTheFixIntoTheMirrorBasin) {
   const Eigen::Vector3d tag(-8, 6, 4);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const Localizer localizer;
-  SidePrior height;
-  height.height = 4.05;
+  LocalizerOptions options;
+  options.plane_side = PlaneSide::kEither;
+  const Localizer localizer(options);
+  FixAiding height;
+  height.height = HeightMeasurement{4.05, 0.1};
   int mirrored_without = 0, mirrored_with = 0;
   for (int i = 0; i < 3000; ++i) {
     auto ranges = rangesTo(paperAnchors(), tag, 0.1, &rng);

@@ -38,6 +38,7 @@ TEST(ShippedParameterFiles, AllValidate) {
   EXPECT_EQ(anchorIds("sitl").size(), 6u);  // the paper scenario's, from the scenario file
   EXPECT_EQ(problem("vehicle"), "");
   EXPECT_EQ(problem("user_layout"), "");
+  EXPECT_EQ(problem("calibrated"), "");
 }
 
 // The package defaults must not carry anchors: roslaunch merges a map loaded over another
@@ -63,6 +64,14 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   const std::string shape = problem("anchor_wrong_shape");
   EXPECT_TRUE(startsWith(shape, "parameter ~anchors ")) << shape;
   EXPECT_NE(shape.find("A0"), std::string::npos) << shape;
+  const std::string both = problem("both_plane_keys");
+  EXPECT_TRUE(startsWith(both, "parameters ~assume_above_plane and ~plane_side")) << both;
+  const std::string side = problem("bad_plane_side");
+  EXPECT_TRUE(startsWith(side, "parameter ~plane_side = up is invalid")) << side;
+  const std::string bias = problem("bad_bias");
+  EXPECT_TRUE(startsWith(bias, "parameter ~anchors entry 'A0' has a bias")) << bias;
+  const std::string height = problem("bad_height_std");
+  EXPECT_TRUE(startsWith(height, "parameter ~height_prior_std = 0 is invalid")) << height;
   const std::string line = problem("anchors_collinear");
   EXPECT_TRUE(startsWith(line, "the 3 anchors in ~anchors are collinear")) << line;
 }

@@ -101,12 +101,14 @@ TEST(Solver, MaximumLikelihoodReachesTheCramerRaoBound) {
 
 TEST(Solver, HeightPriorRemovesMirrorErrorsAtTheScenarioStart) {
   // At (-8, 6, 4) a mirrored minimum sometimes fits the ranges as well as the true one;
-  // with a height prior (rangefinder or last fix) the ML fix is efficient again.
+  // with a coarse height (0.1 m off, sigma 0.2 m) the ML fix is efficient again.
   const Eigen::Vector3d tag(-8, 6, 4);
   const double bound = std::sqrt(cramerRaoBound(rangesTo(paperAnchors(), tag, 0.1), tag).trace());
-  SidePrior prior;
-  prior.height = 4.1;
-  const Localizer localizer;
+  FixAiding prior;
+  prior.height = HeightMeasurement{4.1, 0.2};
+  LocalizerOptions no_half_space;
+  no_half_space.plane_side = PlaneSide::kEither;
+  const Localizer localizer(no_half_space);
   std::mt19937 rng(7);
   double with_sq = 0.0, without_sq = 0.0;
   for (int i = 0; i < 2000; ++i) {

@@ -1,5 +1,6 @@
 // Maximum-likelihood fix: Levenberg-Marquardt on the range residuals
-// r_i = (|p - a_i| - d_i) / sigma_i, started from a closed-form solution.
+// r_i = (|p - a_i| - d_i) / sigma_i and, when a height is measured, r_h = (z - h) / sigma_h,
+// started from a closed-form solution.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,11 +24,13 @@ struct MlSolution {
   int iterations = 0;
 };
 
+// `height` (may be null): a measured height, one more residual of the fit.
 MlSolution refineMaximumLikelihood(const std::vector<RangeMeasurement>& measurements,
-                                   const Eigen::Vector3d& start, const MlOptions& options);
+                                   const Eigen::Vector3d& start, const MlOptions& options,
+                                   const HeightMeasurement* height = nullptr);
 
-// Sum of squared normalised range residuals at `position`.
-double rangeChi2(const std::vector<RangeMeasurement>& measurements,
-                 const Eigen::Vector3d& position);
+// Sum of squared normalised range residuals at `position`, plus the height's when given.
+double rangeChi2(const std::vector<RangeMeasurement>& measurements, const Eigen::Vector3d& position,
+                 const HeightMeasurement* height = nullptr);
 
 }  // namespace uwb_localizer
