@@ -14,11 +14,11 @@
 namespace {
 
 using uwb_localizer::Fix;
+using uwb_localizer::FixAiding;
+using uwb_localizer::HeightMeasurement;
 using uwb_localizer::Localizer;
 using uwb_localizer::LocalizerOptions;
 using uwb_localizer::RangeMeasurement;
-using uwb_localizer::FixAiding;
-using uwb_localizer::HeightMeasurement;
 using uwb_localizer::SolverMethod;
 
 constexpr int kFixes = 10000;

@@ -153,8 +153,8 @@ EpochResult FixPipeline::process(double stamp, const std::vector<RawRange>& rang
     // Exponential average of chi2 and dof: their ratio is the variance factor the residuals
     // show against the configured sigmas.
     const double decay = noise_timed_ && stamp > noise_stamp_
-                              ? std::exp(-(stamp - noise_stamp_) / options_.noise_time_constant)
-                              : 1.0;
+                             ? std::exp(-(stamp - noise_stamp_) / options_.noise_time_constant)
+                             : 1.0;
     noise_chi2_ = decay * noise_chi2_ + out.fix.chi2;
     noise_dof_ = decay * noise_dof_ + out.fix.dof;
     noise_stamp_ = stamp;

@@ -206,7 +206,8 @@ Fix Localizer::solveSubset(const std::vector<RangeMeasurement>& all, const std::
       two_sides = true;
     }
     if (two_sides) {
-      const MlSolution second = refineMaximumLikelihood(measurements, starts[1], options_.ml, height);
+      const MlSolution second =
+          refineMaximumLikelihood(measurements, starts[1], options_.ml, height);
       candidates[1] = second.position;
       chi2s[1] = second.chi2;
       fix.iterations += second.iterations;
@@ -278,8 +279,9 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
       return invalid;
     }
   }
-  if (aiding.height && (!(std::abs(aiding.height->z) <= kMaxCoordinate) ||
-                        !(aiding.height->sigma >= kMinSigma && aiding.height->sigma <= kMaxSigma))) {
+  if (aiding.height &&
+      (!(std::abs(aiding.height->z) <= kMaxCoordinate) ||
+       !(aiding.height->sigma >= kMinSigma && aiding.height->sigma <= kMaxSigma))) {
     return invalid;
   }
   if (aiding.last_position && !(aiding.last_position->cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
@@ -304,7 +306,9 @@ Fix Localizer::solve(const std::vector<RangeMeasurement>& measurements,
   // same dof, so their chi-squares compare.
   std::vector<int> rejected;
   bool height_rejected = false;
-  const auto rejections = [&] { return static_cast<int>(rejected.size()) + (height_rejected ? 1 : 0); };
+  const auto rejections = [&] {
+    return static_cast<int>(rejected.size()) + (height_rejected ? 1 : 0);
+  };
   while (fix.ok() && fails_test(fix) && rejections() < options_.max_outliers && fix.dof - 1 >= 1) {
     Fix best;
     int best_index = -1;  // a range's index, or kHeight

@@ -67,8 +67,7 @@ bool convert(const ParamValue& v, std::string* out) {
 // key when the value is of the wrong type or fails `valid`.
 template <typename T>
 bool read(const ParamValue& root, const std::string& name, T* value,
-          const std::function<bool(const T&)>& valid, const char* requirement,
-          std::string* error) {
+          const std::function<bool(const T&)>& valid, const char* requirement, std::string* error) {
   const ParamValue* raw = root.find(name);
   if (raw && !convert(*raw, value)) {
     *error = "parameter ~" + name + " has the wrong type (" + requirement + ")";
@@ -89,9 +88,7 @@ const std::function<bool(const double&)> kPositive = [](const double& v) {
 const std::function<bool(const double&)> kNonNegative = [](const double& v) {
   return std::isfinite(v) && v >= 0.0;
 };
-const std::function<bool(const double&)> kFinite = [](const double& v) {
-  return std::isfinite(v);
-};
+const std::function<bool(const double&)> kFinite = [](const double& v) { return std::isfinite(v); };
 const std::function<bool(const bool&)> kAnyBool = [](const bool&) { return true; };
 
 bool readVector(const ParamValue& v, Eigen::Vector3d* out) {
@@ -177,8 +174,7 @@ std::string readNodeParameters(const ParamValue& root, NodeParameters* p) {
           root, "plane_side", &plane_side,
           [&l](const std::string& s) { return parsePlaneSide(s, &l.plane_side); },
           "'above', 'below' or 'either'", &error) &&
-      read(root, "mirror_ambiguity_chi2", &l.mirror_ambiguity_chi2, kNonNegative, ">= 0",
-           &error) &&
+      read(root, "mirror_ambiguity_chi2", &l.mirror_ambiguity_chi2, kNonNegative, ">= 0", &error) &&
       read(root, "last_fix_timeout", &o.last_fix_timeout, kNonNegative, ">= 0 s", &error) &&
       read(root, "height_prior_timeout", &o.height_timeout, kNonNegative, ">= 0 s", &error) &&
       read(root, "height_prior_offset", &p->height_prior_offset, kFinite, "finite m", &error) &&
@@ -195,8 +191,8 @@ std::string readNodeParameters(const ParamValue& root, NodeParameters* p) {
       read(root, "adapt_range_noise", &o.adapt_range_noise, kAnyBool, "bool", &error) &&
       read(root, "noise_time_constant", &o.noise_time_constant, kPositive, "> 0 s", &error) &&
       read(root, "smoothing", &o.smoothing, kAnyBool, "bool", &error) &&
-      read(root, "smoothing_acceleration_std", &o.smoother.acceleration_std, kPositive,
-           "> 0 m/s^2", &error) &&
+      read(root, "smoothing_acceleration_std", &o.smoother.acceleration_std, kPositive, "> 0 m/s^2",
+           &error) &&
       read(root, "smoothing_reset_timeout", &o.smoother.reset_timeout, kPositive, "> 0 s", &error);
   if (!ok) return error;
   // The former boolean form of plane_side: true = above, false = either.

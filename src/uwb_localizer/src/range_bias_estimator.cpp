@@ -70,7 +70,8 @@ bool RangeBiasEstimator::update(const WhitenedEpoch& epoch) {
   if (ldlt.info() != Eigen::Success) return false;
   const double nis = z.dot(ldlt.solve(z));
   if (!std::isfinite(nis) || nis > chi2Threshold(m - 3, options_.gate_sigma)) return false;
-  const Eigen::MatrixXd gain = covariance_ * h.transpose() * ldlt.solve(Eigen::MatrixXd::Identity(m - 3, m - 3));
+  const Eigen::MatrixXd gain =
+      covariance_ * h.transpose() * ldlt.solve(Eigen::MatrixXd::Identity(m - 3, m - 3));
   bias_ += gain * z;
   // Joseph form: keeps the covariance symmetric positive semi-definite.
   const Eigen::MatrixXd i_kh = Eigen::MatrixXd::Identity(size(), size()) - gain * h;

@@ -58,7 +58,8 @@ TEST(Fuzz, RandomEpochsNeverYieldANonFiniteFix) {
         }
       }
       FixAiding prior;
-      if (trial % 3 == 0) prior.height = HeightMeasurement{randomValue(rng), std::abs(randomValue(rng))};
+      if (trial % 3 == 0)
+        prior.height = HeightMeasurement{randomValue(rng), std::abs(randomValue(rng))};
       if (trial % 5 == 0) prior.last_position = Eigen::Vector3d(u(rng), u(rng), u(rng));
       const Fix fix = localizer.solve(ms, prior);
       const bool valid_input = std::all_of(ms.begin(), ms.end(), [](const RangeMeasurement& m) {

@@ -51,13 +51,13 @@ struct PipelineOptions {
 };
 
 struct EpochResult {
-  Fix fix;                         // the solver's, biases removed from the ranges
-  bool published = false;          // fix.ok(): a position to publish
+  Fix fix;                 // the solver's, biases removed from the ranges
+  bool published = false;  // fix.ok(): a position to publish
   Eigen::Vector3d position = Eigen::Vector3d::Zero();    // published (smoothed if on), m
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // published, m^2
   std::vector<std::string> used_ids, rejected_ids;
-  DroppedRanges dropped;           // screened out before the solver
-  size_t usable = 0;               // ranges handed to the solver
+  DroppedRanges dropped;  // screened out before the solver
+  size_t usable = 0;      // ranges handed to the solver
   bool bias_updated = false;
 };
 

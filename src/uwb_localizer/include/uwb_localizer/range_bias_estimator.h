@@ -28,7 +28,7 @@ struct WhitenedEpoch {
 };
 
 struct RangeBiasOptions {
-  double prior_std = 0.3;    // m, 1-sigma of a bias before any data (around the anchor file's)
+  double prior_std = 0.3;      // m, 1-sigma of a bias before any data (around the anchor file's)
   double random_walk = 0.002;  // m/sqrt(s), drift of a bias
   // An update whose normalised innovation exceeds the chi-square quantile of this one-sided
   // Gaussian threshold is skipped (an NLOS range the outlier test let through).

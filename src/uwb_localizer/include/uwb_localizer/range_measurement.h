@@ -14,7 +14,7 @@ struct RangeMeasurement {
 // A measured height of the tag: z in frame `uwb` (a rangefinder over known ground, a
 // barometer, the known height of a pad's tag), fused in the fit as one more residual.
 struct HeightMeasurement {
-  double z = 0.0;      // m, frame `uwb`
+  double z = 0.0;       // m, frame `uwb`
   double sigma = 0.05;  // 1-sigma of `z`, m (> 0)
 };
 

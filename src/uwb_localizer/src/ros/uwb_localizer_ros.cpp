@@ -135,7 +135,8 @@ bool UwbLocalizerRos::checkStamp(const ros::Time& stamp) {
     // No clock yet (simulated time not started): only the order can be checked.
     verdict = stamp.toSec() > newest ? StampVerdict::kAccept : StampVerdict::kOutOfOrder;
   } else {
-    verdict = uwb_localizer::checkStamp(stamp.toSec(), now.toSec(), newest, params_.max_future_stamp);
+    verdict =
+        uwb_localizer::checkStamp(stamp.toSec(), now.toSec(), newest, params_.max_future_stamp);
     if (verdict == StampVerdict::kClockWentBack) {
       // A simulation or bag restarted: forget the old timeline instead of calling every
       // new message out of order until the clock catches up with it.
@@ -147,7 +148,8 @@ bool UwbLocalizerRos::checkStamp(const ros::Time& stamp) {
                         last_stamp_.toSec(), (last_stamp_ - now).toSec(), now.toSec(),
                         params_.max_future_stamp);
       resetTimeline();
-      verdict = uwb_localizer::checkStamp(stamp.toSec(), now.toSec(), kNone, params_.max_future_stamp);
+      verdict =
+          uwb_localizer::checkStamp(stamp.toSec(), now.toSec(), kNone, params_.max_future_stamp);
     }
   }
   switch (verdict) {
@@ -169,7 +171,8 @@ bool UwbLocalizerRos::checkStamp(const ros::Time& stamp) {
     case StampVerdict::kAccept:
       break;
   }
-  if (params_.max_stamp_age > 0.0 && !now.isZero() && (now - stamp).toSec() > params_.max_stamp_age) {
+  if (params_.max_stamp_age > 0.0 && !now.isZero() &&
+      (now - stamp).toSec() > params_.max_stamp_age) {
     s << "stale stamp " << stamp << ", " << (now - stamp).toSec() << " s old > max_stamp_age "
       << params_.max_stamp_age << " s";
     last_problem_ = s.str();
@@ -187,9 +190,9 @@ void UwbLocalizerRos::heightCallback(const sensor_msgs::Range::ConstPtr& msg) {
                       msg->range, msg->min_range, msg->max_range);
     return;
   }
-  pipeline_->setHeight(msg->header.stamp.toSec(),
-                       HeightMeasurement{msg->range + params_.height_prior_offset,
-                                         params_.height_prior_std});
+  pipeline_->setHeight(
+      msg->header.stamp.toSec(),
+      HeightMeasurement{msg->range + params_.height_prior_offset, params_.height_prior_std});
 }
 
 void UwbLocalizerRos::rangesCallback(const landing_msgs::UwbRangeArray::ConstPtr& msg) {
