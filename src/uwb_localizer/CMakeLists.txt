@@ -7,6 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(catkin REQUIRED COMPONENTS
   roscpp landing_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -46,10 +47,22 @@ add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
 add_executable(${PROJECT_NAME}_bench bench/uwb_localizer_bench.cpp)
 target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core)
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+# ROS-free tools on the node's code path: replay a range log, calibrate the range biases.
+add_library(${PROJECT_NAME}_tools
+  src/tools/replay_input.cpp
+  src/tools/yaml_param_value.cpp)
+target_include_directories(${PROJECT_NAME}_tools PUBLIC src)
+target_link_libraries(${PROJECT_NAME}_tools ${PROJECT_NAME}_core yaml-cpp)
+add_executable(${PROJECT_NAME}_replay src/tools/uwb_localizer_replay.cpp)
+target_link_libraries(${PROJECT_NAME}_replay ${PROJECT_NAME}_tools)
+add_executable(${PROJECT_NAME}_calibrate src/tools/uwb_localizer_calibrate.cpp)
+target_link_libraries(${PROJECT_NAME}_calibrate ${PROJECT_NAME}_tools)
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_tools
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS ${PROJECT_NAME}_node ${PROJECT_NAME}_bench
+install(TARGETS ${PROJECT_NAME}_node ${PROJECT_NAME}_bench ${PROJECT_NAME}_replay
+  ${PROJECT_NAME}_calibrate
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -66,6 +79,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_uwb_localizer_fuzz test/test_fuzz.cpp)
   target_link_libraries(test_uwb_localizer_fuzz ${PROJECT_NAME}_core)
 
+  catkin_add_gtest(test_uwb_localizer_pipeline test/test_pipeline.cpp)
+  target_link_libraries(test_uwb_localizer_pipeline ${PROJECT_NAME}_core)
+
   catkin_add_gtest(test_uwb_localizer_smoother test/test_smoother.cpp)
   target_link_libraries(test_uwb_localizer_smoother ${PROJECT_NAME}_core)
 
@@ -78,6 +94,9 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_uwb_localizer_node ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
   add_rostest(test/bad_anchors.test DEPENDENCIES test_uwb_localizer_node)
   add_rostest(test/sim_clock.test DEPENDENCIES test_uwb_localizer_node)
+  # Real ranges (the planar trolley dataset in ../shared) through the replay tool.
+  add_rostest(test/trolley_replay.test
+    DEPENDENCIES ${PROJECT_NAME}_replay ${PROJECT_NAME}_calibrate)
   # Every shipped parameter set validates, broken ones are refused naming the key.
   add_rostest_gtest(test_uwb_localizer_params test/params_check.test test/test_params.cpp)
   target_include_directories(test_uwb_localizer_params PRIVATE ${catkin_INCLUDE_DIRS})

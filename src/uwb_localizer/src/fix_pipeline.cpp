@@ -69,10 +69,15 @@ void FixPipeline::setHeight(double stamp, const HeightMeasurement& height) {
 
 double FixPipeline::noiseFactor() const {
   if (!options_.adapt_range_noise || noise_dof_ < options_.noise_min_dof) return 1.0;
-  return noise_chi2_ / noise_dof_;
+  // Only ever inflated: the residuals do not see the part of the error the position absorbs,
+  // nor multipath that varies slowly along the path (on the trolley data the fix error is
+  // mostly such, 0.11 m of 1 s means against 0.03 m within each second), so residuals
+  // quieter than the configured sigma do not make the fix better than it.
+  return std::max(1.0, noise_chi2_ / noise_dof_);
 }
 
 WhitenedEpoch FixPipeline::whiten(const std::vector<RangeMeasurement>& measurements,
+                                  const std::vector<double>& range_sigmas,
                                   const std::vector<int>& anchor_of, const FixAiding& aiding,
                                   const Fix& fix) const {
   const int rows = static_cast<int>(fix.used.size()) + (fix.height_used ? 1 : 0);
@@ -82,12 +87,13 @@ WhitenedEpoch FixPipeline::whiten(const std::vector<RangeMeasurement>& measureme
   int k = 0;
   for (int i : fix.used) {
     const RangeMeasurement& m = measurements[i];
+    const double sigma = range_sigmas[i];  // the range's own noise, without the bias' share
     const Eigen::Vector3d d = fix.position - m.anchor;
     const double norm = d.norm();
-    if (norm > 1e-9) epoch.jacobian.row(k) = d.transpose() / (norm * m.sigma);
-    epoch.residuals(k) = (m.range - norm) / m.sigma;
+    if (norm > 1e-9) epoch.jacobian.row(k) = d.transpose() / (norm * sigma);
+    epoch.residuals(k) = (m.range - norm) / sigma;
     epoch.anchors.push_back(anchor_of[i]);
-    epoch.sigmas.push_back(m.sigma);
+    epoch.sigmas.push_back(sigma);
     ++k;
   }
   if (fix.height_used) {
@@ -105,6 +111,7 @@ EpochResult FixPipeline::process(double stamp, const std::vector<RawRange>& rang
   std::map<std::string, int> occurrences;
   for (const auto& r : ranges) ++occurrences[r.anchor_id];
   std::vector<RangeMeasurement> measurements;
+  std::vector<double> range_sigmas;
   std::vector<int> anchor_of;
   std::vector<std::string> ids;
   for (const auto& r : ranges) {
@@ -127,8 +134,16 @@ EpochResult FixPipeline::process(double stamp, const std::vector<RawRange>& rang
     m.anchor = anchors_[anchor->second].position;
     // The bias the estimator holds (the calibrated one when estimation is off).
     m.range = r.range - biases_.bias(anchor->second);
-    m.sigma = r.range_std > 0.0 ? r.range_std : options_.default_range_std;
+    const double sigma = r.range_std > 0.0 ? r.range_std : options_.default_range_std;
+    // The fit weighs a range by its noise and what is not yet known of its bias: before
+    // the biases are learnt, ranges 0.1-0.3 m long must not outvote a height measurement
+    // (the outlier test would drop the height and the fix would climb off the anchors'
+    // plane), and as the biases are learnt the weights return to the noise alone.
+    const double bias_variance =
+        options_.estimate_range_bias ? std::pow(biases_.stddev(anchor->second), 2) : 0.0;
+    m.sigma = std::sqrt(sigma * sigma + bias_variance);
     measurements.push_back(m);
+    range_sigmas.push_back(sigma);
     anchor_of.push_back(anchor->second);
     ids.push_back(r.anchor_id);
   }
@@ -148,7 +163,7 @@ EpochResult FixPipeline::process(double stamp, const std::vector<RawRange>& rang
   for (int i : out.fix.rejected) out.rejected_ids.push_back(ids[i]);
   if (!out.fix.ok()) return out;
 
-  const WhitenedEpoch epoch = whiten(measurements, anchor_of, aiding, out.fix);
+  const WhitenedEpoch epoch = whiten(measurements, range_sigmas, anchor_of, aiding, out.fix);
   if (options_.adapt_range_noise && out.fix.dof > 0) {
     // Exponential average of chi2 and dof: their ratio is the variance factor the residuals
     // show against the configured sigmas.
@@ -160,10 +175,11 @@ EpochResult FixPipeline::process(double stamp, const std::vector<RawRange>& rang
     noise_stamp_ = stamp;
     noise_timed_ = true;
   }
-  Eigen::Matrix3d covariance = noiseFactor() * out.fix.covariance;
+  // With the biases estimated, the fix's covariance holds their uncertainty through the
+  // ranges' weights above.
+  const Eigen::Matrix3d covariance = noiseFactor() * out.fix.covariance;
   if (options_.estimate_range_bias) {
     biases_.predict(stamp);
-    covariance += biases_.positionCovariance(epoch);
     out.bias_updated = biases_.update(epoch);
   }
   out.position = out.fix.position;

@@ -4,14 +4,9 @@
 #include <Eigen/QR>
 #include <cmath>
 
-#include "uwb_localizer/dilution_of_precision.h"
 #include "uwb_localizer/localizer.h"
 
 namespace uwb_localizer {
-
-namespace {
-constexpr double kMaxPositionVariance = 1e6;  // m^2, as LocalizerOptions::max_variance
-}  // namespace
 
 RangeBiasEstimator::RangeBiasEstimator(const Eigen::VectorXd& initial,
                                        const RangeBiasOptions& options)
@@ -78,17 +73,6 @@ bool RangeBiasEstimator::update(const WhitenedEpoch& epoch) {
   covariance_ = i_kh * covariance_ * i_kh.transpose() + gain * gain.transpose();
   covariance_ = 0.5 * (covariance_ + covariance_.transpose()).eval();
   return true;
-}
-
-Eigen::Matrix3d RangeBiasEstimator::positionCovariance(const WhitenedEpoch& epoch) const {
-  if (size() == 0 || epoch.anchors.empty()) return Eigen::Matrix3d::Zero();
-  const Eigen::MatrixXd& a = epoch.jacobian;
-  // A bias error db moves the fix by -(A^T A)^-1 A^T S_b db (the inverse bounded as the
-  // fix's own covariance is, along a direction the anchors do not observe).
-  const Eigen::Matrix3d inverse = boundedInverse(a.transpose() * a, kMaxPositionVariance);
-  const Eigen::MatrixXd g = inverse * a.transpose() * biasJacobian(epoch);
-  const Eigen::Matrix3d c = g * covariance_ * g.transpose();
-  return c.allFinite() ? c : Eigen::Matrix3d::Zero();
 }
 
 }  // namespace uwb_localizer

@@ -41,8 +41,9 @@ struct PipelineOptions {
   std::optional<HeightMeasurement> static_height;
   bool estimate_range_bias = false;
   RangeBiasOptions bias;
-  // The covariance is scaled by the variance factor the residuals show (chi2 / dof,
-  // averaged with this time constant), once they hold noise_min_dof degrees of freedom.
+  // The covariance is inflated by the variance factor the residuals show (chi2 / dof,
+  // averaged with this time constant, never below 1), once they hold noise_min_dof degrees
+  // of freedom.
   bool adapt_range_noise = true;
   double noise_time_constant = 30.0;  // s
   double noise_min_dof = 20.0;
@@ -78,13 +79,13 @@ class FixPipeline {
 
   // The online estimate (the calibrated biases when estimation is off).
   const RangeBiasEstimator& biases() const { return biases_; }
-  // The residuals' variance factor applied to the covariance (1 until enough data).
+  // The residuals' variance factor applied to the covariance (>= 1; 1 until enough data).
   double noiseFactor() const;
 
  private:
   WhitenedEpoch whiten(const std::vector<RangeMeasurement>& measurements,
-                       const std::vector<int>& anchor_of, const FixAiding& aiding,
-                       const Fix& fix) const;
+                       const std::vector<double>& range_sigmas, const std::vector<int>& anchor_of,
+                       const FixAiding& aiding, const Fix& fix) const;
 
   std::vector<Anchor> anchors_;
   std::map<std::string, int> index_;

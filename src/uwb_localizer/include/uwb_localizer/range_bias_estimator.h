@@ -57,10 +57,6 @@ class RangeBiasEstimator {
   // (m <= 3) or fails the gate.
   bool update(const WhitenedEpoch& epoch);
 
-  // The position covariance added by the biases' uncertainty: G P G^T with
-  // G = (A^T A)^-1 A^T S_b, the position error a bias error makes through the fit.
-  Eigen::Matrix3d positionCovariance(const WhitenedEpoch& epoch) const;
-
   // Restores the initial biases and prior covariance (the clock went back).
   void reset();
 
