@@ -56,6 +56,8 @@ const char* toString(SideSource source) {
       return "not needed";
     case SideSource::kLikelihood:
       return "likelihood";
+    case SideSource::kRejectedHeight:
+      return "the height (left out of the fit)";
     case SideSource::kPlaneSide:
       return "plane_side (a tie)";
     case SideSource::kLastFix:
@@ -112,17 +114,25 @@ Eigen::Vector3d upwardNormal(const AnchorGeometry& geometry) {
 
 int Localizer::chooseSide(const Eigen::Vector3d& a, double chi2_a, const Eigen::Vector3d& b,
                           double chi2_b, const AnchorGeometry& geometry, const FixAiding& aiding,
-                          bool allow_residual, Fix* fix) const {
+                          bool height_hint, bool allow_residual, Fix* fix) const {
+  const Eigen::Vector3d normal = upwardNormal(geometry);
+  fix->mirror_ambiguous = std::abs(chi2_a - chi2_b) < options_.mirror_ambiguity_chi2;
+  // A height the consensus left out disagrees with the ranges by decimetres (a rangefinder
+  // over a box), not by the metres between two mirror sides, so it still names the side -
+  // before the ranges' own likelihood, which one NLOS range can turn along the weak z.
+  if (height_hint && normal.z() >= kMinNormalZForHeight) {
+    fix->side_source = SideSource::kRejectedHeight;
+    const double h = aiding.height->z;
+    return std::abs(b.z() - h) < std::abs(a.z() - h) ? 1 : 0;
+  }
   // The likelihood first: it holds the height when one is measured, so a height picks the
   // side as firmly as its sigma allows (an NLOS range that pulls the fix into the mirror
   // basin along the weak z pays the height's residual there).
-  fix->mirror_ambiguous = std::abs(chi2_a - chi2_b) < options_.mirror_ambiguity_chi2;
   if (!fix->mirror_ambiguous) {
     fix->side_source = SideSource::kLikelihood;
     return chi2_b < chi2_a ? 1 : 0;
   }
   // A tie: the half-space the tag is known to be in, when the plane has an above and below.
-  const Eigen::Vector3d normal = upwardNormal(geometry);
   if (options_.plane_side != PlaneSide::kEither && normal.z() >= kMinNormalZForHeight) {
     fix->side_source = SideSource::kPlaneSide;
     const bool b_higher = normal.dot(b - a) > 0.0;
@@ -226,7 +236,7 @@ Fix Localizer::solveSubset(const std::vector<RangeMeasurement>& all, const std::
   int side = 0;
   if (two_sides) {
     side = chooseSide(candidates[0], chi2s[0], candidates[1], chi2s[1], geometry, aiding,
-                      nearly_flat, &fix);
+                      !height && aiding.height.has_value(), nearly_flat, &fix);
     if (side < 0) {
       fix.status = FixStatus::kAmbiguousSide;
       return fix;

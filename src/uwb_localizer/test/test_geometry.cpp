@@ -96,6 +96,25 @@ TEST(Geometry, CoplanarAnchorsTakeTheSideOfTheHeightThenPlaneSideThenLastFix) {
   EXPECT_LT((from_last.position - below).norm(), 1e-6);
 }
 
+TEST(Geometry, AHeightLeftOutOfTheFitStillNamesTheSide) {
+  // Anchors on a ceiling 3 m up, the tag 1.5 m below them, every range 0.3 m long
+  // (uncalibrated antenna delays): no point at the measured height fits the ranges, so the
+  // consensus drops the height; the two range-only minima (1.2 m and 4.8 m) tie, and
+  // plane_side (above) would pick the wrong one. The dropped height still names the side.
+  std::vector<Eigen::Vector3d> ceiling;
+  for (const auto& a : kFloorAnchors) ceiling.push_back(a + Eigen::Vector3d(0, 0, 3));
+  const Eigen::Vector3d tag(2, -3, 1.5);
+  auto ranges = rangesTo(ceiling, tag, 0.05);
+  for (auto& r : ranges) r.range += 0.3;
+  FixAiding height;
+  height.height = HeightMeasurement{1.5, 0.03};
+  const Fix fix = Localizer().solve(ranges, height);
+  ASSERT_TRUE(fix.ok()) << toString(fix.status);
+  EXPECT_TRUE(fix.height_rejected);
+  EXPECT_EQ(fix.side_source, SideSource::kRejectedHeight);
+  EXPECT_LT(fix.position.z(), 3.0);
+}
+
 TEST(Geometry, TheLastFixNeverCarriesAWrongSideIntoEpochsThatCanTell) {
   // Nearly coplanar anchors (the paper's), the tag 3 m up, a last fix on the mirror side (a
   // tie decided wrongly once): each later epoch whose ranges tell the sides apart decides

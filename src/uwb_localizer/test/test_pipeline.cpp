@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "synthetic_ranges.h"
@@ -120,6 +121,57 @@ TEST(RangeBias, CalibratedBiasesAreRemovedWithEstimationOff) {
   const FlightErrors without = fly(&uncalibrated, kBiases, 0.05, 30.0, true, true, 3, 30.0);
   EXPECT_LT(with.rmse, 0.1);
   EXPECT_LT(with.rmse, 0.5 * without.rmse);
+}
+
+// The held-back real flights' setting, synthesised: a drone in a motion-capture room with 4
+// anchors at 0.6-1.1 m, flying 0.2-2.0 m up through their plane, ranges 0.16-0.35 m long
+// (uncalibrated) with 7 cm of noise, and a 3 cm height measurement.
+struct RoomFlight {
+  int wrong_side = 0;  // fixes on the mirror side where the truth is > 0.3 m off the plane
+  int far_from_plane = 0;
+  double rmse = 0.0;  // 3-D, m
+};
+
+RoomFlight flyTheRoom(bool estimate_bias, unsigned seed) {
+  const std::vector<Eigen::Vector3d> room = {
+      {-2.5, -2.5, 0.6}, {2.5, -2.5, 1.1}, {2.5, 2.5, 0.8}, {-2.5, 2.5, 0.9}};
+  const std::vector<double> biases = {0.16, 0.25, 0.35, 0.20};
+  PipelineOptions options;
+  options.estimate_range_bias = estimate_bias;
+  FixPipeline pipeline(anchorsOf(room), options);
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> height_noise(0.0, 0.03);
+  const double plane_z = 0.85;  // the anchors' mean height; their plane is nearly level
+  RoomFlight f;
+  double sum_sq = 0.0;
+  int n = 0;
+  for (double t = 0.0; t < 120.0; t += 0.05) {
+    const Eigen::Vector3d truth(1.5 * std::cos(0.3 * t), 1.5 * std::sin(0.3 * t),
+                                1.1 + 0.9 * std::sin(0.11 * t));
+    pipeline.setHeight(t, HeightMeasurement{truth.z() + height_noise(rng), 0.03});
+    const EpochResult r = pipeline.process(t, biasedRanges(room, truth, biases, 0.07, &rng));
+    if (!r.published) continue;
+    const bool far = std::abs(truth.z() - plane_z) > 0.3;
+    f.far_from_plane += far;
+    f.wrong_side += far && (r.position.z() - plane_z) * (truth.z() - plane_z) < 0.0;
+    sum_sq += (r.position - truth).squaredNorm();
+    ++n;
+  }
+  f.rmse = std::sqrt(sum_sq / std::max(n, 1));
+  return f;
+}
+
+TEST(Height, NoWrongSideFixAwayFromThePlaneWithBiasedRangesAndAHeight) {
+  for (const bool estimate : {false, true}) {
+    const RoomFlight f = flyTheRoom(estimate, 12);
+    std::printf(
+        "room flight, estimate_range_bias %d: 3-D RMSE %.3f m, %d wrong-side of %d fixes "
+        "> 0.3 m off the plane\n",
+        estimate, f.rmse, f.wrong_side, f.far_from_plane);
+    EXPECT_GT(f.far_from_plane, 1000) << estimate;
+    EXPECT_EQ(f.wrong_side, 0) << "estimate_range_bias " << estimate;
+    if (estimate) EXPECT_LE(f.rmse, 0.35);
+  }
 }
 
 TEST(Height, MakesTheWeakZOfNearlyCoplanarAnchorsObservable) {

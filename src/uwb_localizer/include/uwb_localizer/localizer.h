@@ -73,11 +73,12 @@ const char* toString(FixStatus status);
 
 // How the side of the anchors' plane was chosen, in the order solve() tries them.
 enum class SideSource {
-  kNotNeeded,      // one minimum only
-  kLikelihood,     // the minima's chi-square (ranges and height) differ by >= the threshold
-  kPlaneSide,      // a tie, decided by LocalizerOptions::plane_side
-  kLastFix,        // a tie, no half-space: the side of the previous fix
-  kLowerResidual,  // a tie and nothing else: the lower chi-square (nearly coplanar only)
+  kNotNeeded,       // one minimum only
+  kLikelihood,      // the minima's chi-square (ranges and height) differ by >= the threshold
+  kRejectedHeight,  // the height, dropped from the fit as an outlier, still names the side
+  kPlaneSide,       // a tie, decided by LocalizerOptions::plane_side
+  kLastFix,         // a tie, no half-space: the side of the previous fix
+  kLowerResidual,   // a tie and nothing else: the lower chi-square (nearly coplanar only)
 };
 const char* toString(SideSource source);
 
@@ -141,10 +142,11 @@ class Localizer {
   // Covariance, residual RMS and DOP of a chosen fix.
   void describe(const std::vector<RangeMeasurement>& all, const FixAiding& aiding, Fix* fix) const;
   // Of two mirrored solutions a and b (chi-squares chi2_a, chi2_b), the index of the one to
-  // take, with how it was chosen; -1 when nothing tells them apart.
+  // take, with how it was chosen; -1 when nothing tells them apart. `height_hint`: a height
+  // left out of the fit, which still names the side.
   int chooseSide(const Eigen::Vector3d& a, double chi2_a, const Eigen::Vector3d& b, double chi2_b,
-                 const AnchorGeometry& geometry, const FixAiding& aiding, bool allow_residual,
-                 Fix* fix) const;
+                 const AnchorGeometry& geometry, const FixAiding& aiding, bool height_hint,
+                 bool allow_residual, Fix* fix) const;
 
   LocalizerOptions options_;
 };

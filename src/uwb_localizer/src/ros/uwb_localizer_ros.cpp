@@ -55,6 +55,15 @@ std::string UwbLocalizerRos::configure() {
         "in plane): z is poorly conditioned near their height; a height measurement helps",
         geometry.spread(2), geometry.spread(1));
   }
+  const bool flat = geometry.layout == AnchorLayout::kCoplanar ||
+                    geometry.spread(2) < options.mirror_check_flatness * geometry.spread(1);
+  if (flat && params_.pipeline.estimate_range_bias && !params_.pipeline.static_height) {
+    ROS_WARN(
+        "uwb_localizer: estimate_range_bias with (nearly) coplanar anchors: near their plane a "
+        "common range bias and the height off the plane are one unknown; the biases are "
+        "learnt only while a height measurement arrives on %s",
+        height_sub_ ? height_sub_.getTopic().c_str() : "height_prior");
+  }
   return "";
 }
 
