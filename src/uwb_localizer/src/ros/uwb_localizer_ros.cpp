@@ -60,8 +60,8 @@ std::string UwbLocalizerRos::configure() {
   if (flat && params_.pipeline.estimate_range_bias && !params_.pipeline.static_height) {
     ROS_WARN(
         "uwb_localizer: estimate_range_bias with (nearly) coplanar anchors: near their plane a "
-        "common range bias and the height off the plane are one unknown; the biases are "
-        "learnt only while a height measurement arrives on %s",
+        "common range bias and the height off the plane are one unknown: give a height "
+        "measurement (%s or static_height_prior)",
         height_sub_ ? height_sub_.getTopic().c_str() : "height_prior");
   }
   return "";
