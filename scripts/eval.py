@@ -45,7 +45,29 @@ def stats(values):
     return {"mean": sum(v) / len(v), "max": v[-1], "min": v[0], "p95": p95}
 
 
+# A free port can be taken between free_port() and roscore binding it (another eval on the
+# same machine starting at that moment): the master then fails before anything of the stack
+# ran, so the trial is started again on another port, at most this many times in all.
+PORT_ATTEMPTS = 3
+PORT_TAKEN = "Address already in use"
+
+
 def run_trial(args, index, seed, out_dir):
+    for attempt in range(PORT_ATTEMPTS):
+        trial = launch_trial(args, index, seed, out_dir)
+        log = os.path.join(out_dir, "trial_%03d.log" % index)
+        if trial.result_stamp is not None or os.path.exists(
+                os.path.join(out_dir, "trial_%03d.bag" % index)):
+            break
+        with open(log) as f:
+            if PORT_TAKEN not in f.read():
+                break
+        print("eval: trial %d: the master's port was taken, starting again (%d of %d)"
+              % (index + 1, attempt + 2, PORT_ATTEMPTS), flush=True)
+    return trial
+
+
+def launch_trial(args, index, seed, out_dir):
     bag = os.path.join(out_dir, "trial_%03d.bag" % index)
     log = os.path.join(out_dir, "trial_%03d.log" % index)
     port = free_port()
