@@ -9,3 +9,6 @@ anchors:
   A4: [0.0, -12.0, 1.5]
   A5: [0.0, 12.0, 1.0]
 default_range_std: 0.10   # m, your driver's ranging noise if it does not report range_std
+# These anchors (0.2-2.5 m) straddle the landing volume: no half-space holds, a tie of the
+# two mirror sides goes to the last fix. Anchors at floor level: `above`.
+plane_side: either

@@ -125,10 +125,14 @@ Result run(const Localizer& localizer, const std::vector<Trial>& trials, bool nl
   return r;
 }
 
-Localizer makeLocalizer(SolverMethod method, bool reject) {
+// plane_side "either", as SITL and the vehicle example configure it for this layout: its
+// anchors (0.2-2.5 m) straddle the landing volume, so no half-space holds.
+Localizer makeLocalizer(SolverMethod method, bool reject,
+                        uwb_localizer::PlaneSide side = uwb_localizer::PlaneSide::kEither) {
   LocalizerOptions options;
   options.method = method;
   options.reject_outliers = reject;
+  options.plane_side = side;
   return Localizer(options);
 }
 
@@ -182,7 +186,17 @@ int main() {
       "%.4f m)\n",
       plain_nlos.p95, paper_nlos.p95);
 
-  // Independent fixes with a rangefinder height as side prior.
+  // The same with plane_side "above" (the package default): ties go to the +z side, right
+  // for the 80 % of this volume above the anchors' mean plane, wrong below it.
+  const Localizer ml_above = makeLocalizer(SolverMethod::kMaximumLikelihood, true,
+                                           uwb_localizer::PlaneSide::kAbove);
+  std::printf(
+      "independent_no_prior_plane_side_above_ml_rmse_over_crlb: %.4f ratio (baseline "
+      "paper_wls: %.4f ratio)\n",
+      run(ml_above, independent, false, Prior::kNone).rmse_over_crlb, paper_clean.rmse_over_crlb);
+
+  // Independent fixes with a rangefinder height (sigma 0.05 m) fused in the fit: the ratio is
+  // to the ranges' CRLB, which the height's information takes below 1.
   printCase("independent_rangefinder", run(ml, independent, false, Prior::kRangefinder),
             run(ml, independent, true, Prior::kRangefinder), paper_clean, paper_nlos);
 
