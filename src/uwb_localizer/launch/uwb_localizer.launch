@@ -1,7 +1,7 @@
 <!-- One localizer for the vehicle's tag (uwb/ranges -> uwb/pose) and, with pad:=true, a second
      instance in namespace `pad` for the landing pad's tag (pad/uwb/ranges -> pad/uwb/pose).
-     Include it inside the vehicle namespace. The vehicle instance takes its height prior
-     (side of the anchors' plane) from the rangefinder; the pad instance from pad_height. -->
+     Include it inside the vehicle namespace. The vehicle instance fuses the rangefinder's
+     height; the pad instance the fixed pad_height. -->
 <launch>
   <!-- Your overrides of config/uwb_localizer.yaml, with the surveyed ~anchors (required). -->
   <arg name="config" />
@@ -22,6 +22,8 @@
       <rosparam command="load" file="$(arg config)" />
       <param if="$(eval pad_height != '')" name="static_height_prior" type="double"
              value="$(arg pad_height)" />
+      <!-- A pad on the ground may be below the anchors' plane: a tie goes to its last fix. -->
+      <param name="plane_side" value="either" />
     </node>
   </group>
 </launch>
