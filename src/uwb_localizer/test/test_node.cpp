@@ -423,6 +423,13 @@ TEST_F(SimClock, FutureStampedMessagesDoNotBlockRealOnes) {
             static_cast<unsigned long>(future_sent));
   EXPECT_EQ(counter(after, "clock went back (timeline resets)"),
             counter(before, "clock went back (timeline resets)"));
+  // Each anchor's range bias is on diagnostics (the calibrated 0 m: estimation is off here),
+  // with what was done with the height and the covariance's noise factor (exact ranges: 1).
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(value(after, "range bias A" + std::to_string(i)), "0.000 m (calibrated)") << i;
+  }
+  EXPECT_EQ(value(after, "height used"), "no");
+  EXPECT_EQ(value(after, "range noise variance factor"), "1");
 }
 
 // The clock goes back by 0.8 s (more than max_future_stamp, less than max_stamp_age): the
