@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -67,6 +68,32 @@ bool readCsv(const std::string& path, const std::vector<std::string>& header,
 }
 
 }  // namespace
+
+int parseArguments(int argc, char** argv, const char* tool, const char* usage,
+                   const std::vector<std::string>& keys, const std::vector<std::string>& required,
+                   std::map<std::string, std::string>* values) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(usage, stdout);
+      return 0;
+    }
+    const bool known =
+        arg.size() > 2 && std::find(keys.begin(), keys.end(), arg.substr(2)) != keys.end();
+    if (!known || i + 1 >= argc) {
+      std::fprintf(stderr, "%s: unexpected argument '%s'\n%s", tool, arg.c_str(), usage);
+      return 2;
+    }
+    (*values)[arg.substr(2)] = argv[++i];
+  }
+  for (const auto& key : required) {
+    if (!values->count(key)) {
+      std::fprintf(stderr, "%s: --%s is required\n%s", tool, key.c_str(), usage);
+      return 2;
+    }
+  }
+  return -1;
+}
 
 bool loadToolParameters(const std::string& anchors_path, const std::string& params_path,
                         NodeParameters* parameters, std::string* error) {

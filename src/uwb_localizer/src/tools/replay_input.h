@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,13 @@
 #include "uwb_localizer/node_parameters.h"
 
 namespace uwb_localizer {
+
+// The tools' command lines: "--key value" pairs, each key one of `keys`, those of `required`
+// present. Returns -1 to go on with `values` filled, else the exit code after printing
+// `usage` (0 for --help, 2 for a bad or missing argument, naming it).
+int parseArguments(int argc, char** argv, const char* tool, const char* usage,
+                   const std::vector<std::string>& keys, const std::vector<std::string>& required,
+                   std::map<std::string, std::string>* values);
 
 // `anchors_path`: a YAML map of anchors, or a file with an `anchors:` key (a node parameter
 // file, a calibrated anchors file); `params_path` (may be empty): a node parameter file such

@@ -132,32 +132,14 @@ std::string calibrateOnline(const NodeParameters& parameters, const std::vector<
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string anchors_path, ranges, truth_path, height, params, out_path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    std::string* target = arg == "--anchors"  ? &anchors_path
-                          : arg == "--ranges" ? &ranges
-                          : arg == "--truth"  ? &truth_path
-                          : arg == "--height" ? &height
-                          : arg == "--params" ? &params
-                          : arg == "--out"    ? &out_path
-                                              : nullptr;
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-    if (!target || i + 1 >= argc) {
-      std::fprintf(stderr, "uwb_localizer_calibrate: unexpected argument '%s'\n%s", arg.c_str(),
-                   kUsage);
-      return 2;
-    }
-    *target = argv[++i];
-  }
-  if (anchors_path.empty() || ranges.empty() || out_path.empty()) {
-    std::fprintf(stderr, "uwb_localizer_calibrate: --anchors, --ranges and --out are required\n%s",
-                 kUsage);
-    return 2;
-  }
+  std::map<std::string, std::string> args;
+  const int exit_code = parseArguments(argc, argv, "uwb_localizer_calibrate", kUsage,
+                                       {"anchors", "ranges", "truth", "height", "params", "out"},
+                                       {"anchors", "ranges", "out"}, &args);
+  if (exit_code >= 0) return exit_code;
+  const std::string anchors_path = args["anchors"], ranges = args["ranges"],
+                    truth_path = args["truth"], height = args["height"], params = args["params"],
+                    out_path = args["out"];
   NodeParameters parameters;
   std::vector<RangeEpoch> epochs;
   std::vector<TimedPoint> heights, truth;

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <string>
 
 #include "tools/replay_input.h"
@@ -29,31 +30,13 @@ const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string anchors, ranges, height, params, out_path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    std::string* target = arg == "--anchors"  ? &anchors
-                          : arg == "--ranges" ? &ranges
-                          : arg == "--height" ? &height
-                          : arg == "--params" ? &params
-                          : arg == "--out"    ? &out_path
-                                              : nullptr;
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(kUsage, stdout);
-      return 0;
-    }
-    if (!target || i + 1 >= argc) {
-      std::fprintf(stderr, "uwb_localizer_replay: unexpected argument '%s'\n%s", arg.c_str(),
-                   kUsage);
-      return 2;
-    }
-    *target = argv[++i];
-  }
-  if (anchors.empty() || ranges.empty() || out_path.empty()) {
-    std::fprintf(stderr, "uwb_localizer_replay: --anchors, --ranges and --out are required\n%s",
-                 kUsage);
-    return 2;
-  }
+  std::map<std::string, std::string> args;
+  const int exit_code = uwb_localizer::parseArguments(
+      argc, argv, "uwb_localizer_replay", kUsage, {"anchors", "ranges", "height", "params", "out"},
+      {"anchors", "ranges", "out"}, &args);
+  if (exit_code >= 0) return exit_code;
+  const std::string anchors = args["anchors"], ranges = args["ranges"], height = args["height"],
+                    params = args["params"], out_path = args["out"];
   using namespace uwb_localizer;
   NodeParameters parameters;
   std::vector<RangeEpoch> epochs;
