@@ -188,8 +188,8 @@ int main() {
 
   // The same with plane_side "above" (the package default): ties go to the +z side, right
   // for the 80 % of this volume above the anchors' mean plane, wrong below it.
-  const Localizer ml_above = makeLocalizer(SolverMethod::kMaximumLikelihood, true,
-                                           uwb_localizer::PlaneSide::kAbove);
+  const Localizer ml_above =
+      makeLocalizer(SolverMethod::kMaximumLikelihood, true, uwb_localizer::PlaneSide::kAbove);
   std::printf(
       "independent_no_prior_plane_side_above_ml_rmse_over_crlb: %.4f ratio (baseline "
       "paper_wls: %.4f ratio)\n",
