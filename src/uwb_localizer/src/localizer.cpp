@@ -125,7 +125,7 @@ int Localizer::chooseSide(const Eigen::Vector3d& a, double chi2_a, const Eigen::
     const double h = aiding.height->z;
     return std::abs(b.z() - h) < std::abs(a.z() - h) ? 1 : 0;
   }
-  // The likelihood first: it holds the height when one is measured, so a height picks the
+  // Otherwise the likelihood: it holds the height when one is fused, so a height picks the
   // side as firmly as its sigma allows (an NLOS range that pulls the fix into the mirror
   // basin along the weak z pays the height's residual there).
   if (!fix->mirror_ambiguous) {
