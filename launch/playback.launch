@@ -19,6 +19,7 @@
   <arg name="out" default="" doc="record the re-run estimates to this bag when set"/>
   <arg name="config_dir" default="$(dirname)/config/vehicle" doc="parameter overrides of the recorded vehicle (anchors, tag)"/>
   <arg name="scenario" default="" doc="for a simulator bag: take anchors and tag from this scenario instead"/>
+  <arg name="pad_tag_height" default="0.0" doc="m, height of the pad's UWB tag in frame uwb (as vehicle.launch's; a simulator bag's scenario gives its own)"/>
   <arg name="params" value="$(find landing_bringup)/scripts/scenario_params $(arg scenario)"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -45,8 +46,11 @@
         <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
         <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
         <param if="$(eval scenario != '')" name="anchors" type="yaml" command="$(arg params) anchors"/>
-        <!-- The pad may be on either side of the anchors' plane (ground level, anchors on
-             tripods): a tie goes to its last fix. -->
+        <!-- The pad's UWB tag rides at the platform's height: fused as a measurement, it
+             decides the side of the anchors' plane; a tie goes to the pad's last fix (a pad
+             on the ground may be below tripod anchors). -->
+        <param if="$(eval scenario != '')" name="static_height_prior" type="yaml" command="$(arg params) pad_height"/>
+        <param unless="$(eval scenario != '')" name="static_height_prior" value="$(arg pad_tag_height)"/>
         <param name="plane_side" value="either"/>
       </node>
     </group>

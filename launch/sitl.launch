@@ -62,8 +62,10 @@
         <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
       <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
         <param name="anchors" type="yaml" command="$(arg params) anchors"/>
-        <!-- The pad may be on either side of the anchors' plane (ground level, anchors on
-             tripods): a tie goes to its last fix. -->
+        <!-- The pad's UWB tag rides at the platform's height: fused as a measurement, it
+             decides the side of the anchors' plane; a tie goes to the pad's last fix (a pad
+             on the ground may be below tripod anchors). -->
+        <param name="static_height_prior" type="yaml" command="$(arg params) pad_height"/>
         <param name="plane_side" value="either"/>
       </node>
     </group>

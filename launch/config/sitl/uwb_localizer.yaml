@@ -1,6 +1,6 @@
 # SITL overrides of src/uwb_localizer/config/uwb_localizer.yaml (only values that differ).
 frame_id: uwb
-# The scenarios' anchors (the paper's: 0.2-2.5 m) straddle the landing volume - the vehicle
-# lands below their mean plane - so no half-space holds: a tie of the two mirror sides goes
-# to the last fix (src/uwb_localizer/README.md, "The side of the plane").
-plane_side: either
+# plane_side stays `above` (the default) for the vehicle: it starts 3-8 m up, over anchors
+# at 0-3 m, and a coplanar layout (one random scenario in four) has no other way to its
+# first fix (no height in SITL: this copy has no rangefinder remap). The pad instance in
+# sitl.launch fuses the platform's height and breaks ties with its last fix.

@@ -125,10 +125,10 @@ Result run(const Localizer& localizer, const std::vector<Trial>& trials, bool nl
   return r;
 }
 
-// plane_side "either", as SITL and the vehicle example configure it for this layout: its
-// anchors (0.2-2.5 m) straddle the landing volume, so no half-space holds.
+// plane_side "above" is the package default (and SITL's vehicle's); "either" leaves a tie
+// to the last fix.
 Localizer makeLocalizer(SolverMethod method, bool reject,
-                        uwb_localizer::PlaneSide side = uwb_localizer::PlaneSide::kEither) {
+                        uwb_localizer::PlaneSide side = uwb_localizer::PlaneSide::kAbove) {
   LocalizerOptions options;
   options.method = method;
   options.reject_outliers = reject;
@@ -186,25 +186,28 @@ int main() {
       "%.4f m)\n",
       plain_nlos.p95, paper_nlos.p95);
 
-  // The same with plane_side "above" (the package default): ties go to the +z side, right
-  // for the 80 % of this volume above the anchors' mean plane, wrong below it.
-  const Localizer ml_above =
-      makeLocalizer(SolverMethod::kMaximumLikelihood, true, uwb_localizer::PlaneSide::kAbove);
+  // The same with plane_side "either": a tie goes to the lower residual (no last fix here).
+  // "above" sends ties to the +z side, right for the 80 % of this volume above the anchors'
+  // mean plane, wrong below it.
+  const Localizer ml_either =
+      makeLocalizer(SolverMethod::kMaximumLikelihood, true, uwb_localizer::PlaneSide::kEither);
   std::printf(
-      "independent_no_prior_plane_side_above_ml_rmse_over_crlb: %.4f ratio (baseline "
+      "independent_no_prior_plane_side_either_ml_rmse_over_crlb: %.4f ratio (baseline "
       "paper_wls: %.4f ratio)\n",
-      run(ml_above, independent, false, Prior::kNone).rmse_over_crlb, paper_clean.rmse_over_crlb);
+      run(ml_either, independent, false, Prior::kNone).rmse_over_crlb, paper_clean.rmse_over_crlb);
 
   // Independent fixes with a rangefinder height (sigma 0.05 m) fused in the fit: the ratio is
   // to the ranges' CRLB, which the height's information takes below 1.
   printCase("independent_rangefinder", run(ml, independent, false, Prior::kRangefinder),
             run(ml, independent, true, Prior::kRangefinder), paper_clean, paper_nlos);
 
-  // A 10 Hz trajectory through the same volume, each fix's side prior the previous fix (what
-  // the node does without a rangefinder).
+  // A 10 Hz trajectory through the same volume, plane_side "either": the previous fix breaks
+  // ties (what the node does without a rangefinder and without a half-space).
   const std::vector<Trial> tracked = makeTrials(true);
-  printCase("trajectory_last_fix", run(ml, tracked, false, Prior::kLastFix),
-            run(ml, tracked, true, Prior::kLastFix), run(paper, tracked, false, Prior::kNone),
+  const Localizer ml_last =
+      makeLocalizer(SolverMethod::kMaximumLikelihood, true, uwb_localizer::PlaneSide::kEither);
+  printCase("trajectory_last_fix", run(ml_last, tracked, false, Prior::kLastFix),
+            run(ml_last, tracked, true, Prior::kLastFix), run(paper, tracked, false, Prior::kNone),
             run(paper, tracked, true, Prior::kNone));
 
   std::printf("timing: thread CPU time, fastest of %d passes over the %d independent fixes\n",
