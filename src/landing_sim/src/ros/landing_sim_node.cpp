@@ -26,6 +26,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -150,6 +151,13 @@ class SimNode {
     marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("sim/markers", 2);
     result_pub_ = nh_.advertise<landing_msgs::LandingResult>("sim/landing_result", 1, true);
     camera_pub_ = it_.advertiseCamera("camera/image_raw", 5);
+    // The camera publisher counts max(image, camera_info) subscribers: a recorder that has
+    // the images but not yet camera_info passes that count, and its bag then lacks
+    // camera_info for the first seconds (a replay of it detects tags without a pose; seen
+    // 2026-12-20: 28 of 66 infos). Handles on the same two topics count each one; they
+    // share the camera publisher's publications and never publish.
+    image_count_pub_ = nh_.advertise<sensor_msgs::Image>(camera_pub_.getTopic(), 5);
+    info_count_pub_ = nh_.advertise<sensor_msgs::CameraInfo>(camera_pub_.getInfoTopic(), 5);
     setpoint_sub_ = nh_.subscribe("mavros/setpoint_velocity/cmd_vel", 20, &SimNode::onSetpoint,
                                   this, ros::TransportHints().tcpNoDelay());
     detections_sub_ = nh_.subscribe("tag_servo/detections", 20, &SimNode::onDetections, this,
@@ -235,7 +243,11 @@ class SimNode {
   // be over before a late recorder has connected, and its bag would miss the start.
   void setSubscriberWaits(const std::map<std::string, int>& waits) {
     const std::map<std::string, std::function<std::uint32_t()>> counts = {
-        {"camera/image_raw", [this] { return camera_pub_.getNumSubscribers(); }},
+        {"camera/image_raw",  // the image and its camera_info, each
+         [this] {
+           return std::min(image_count_pub_.getNumSubscribers(),
+                           info_count_pub_.getNumSubscribers());
+         }},
         {"sim/landing_result", [this] { return result_pub_.getNumSubscribers(); }},
         {"mavros/state", [this] { return state_pub_.getNumSubscribers(); }},
         {"uwb/ranges", [this] { return uwb_pub_.getNumSubscribers(); }},
@@ -709,6 +721,7 @@ class SimNode {
   ros::Publisher clock_pub_, state_pub_, extended_pub_, imu_pub_, pose_pub_, velocity_pub_,
       range_pub_, uwb_pub_, pad_uwb_pub_, marker_pub_, result_pub_;
   image_transport::CameraPublisher camera_pub_;
+  ros::Publisher image_count_pub_, info_count_pub_;  // subscriber counts only
   ros::Subscriber setpoint_sub_, detections_sub_;
   ros::ServiceServer arming_srv_, mode_srv_;
   std::vector<std::thread> operator_calls_;  // joined at exit
