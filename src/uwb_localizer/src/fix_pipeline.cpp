@@ -180,7 +180,7 @@ EpochResult FixPipeline::process(double stamp, const std::vector<RawRange>& rang
   const Eigen::Matrix3d covariance = noiseFactor() * out.fix.covariance;
   if (options_.estimate_range_bias) {
     biases_.predict(stamp);
-    out.bias_updated = biases_.update(epoch);
+    biases_.update(epoch);
   }
   out.position = out.fix.position;
   out.covariance = covariance;

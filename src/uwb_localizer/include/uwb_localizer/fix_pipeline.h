@@ -67,9 +67,6 @@ class FixPipeline {
   // `anchors` must be valid (validateAnchors()).
   FixPipeline(std::vector<Anchor> anchors, const PipelineOptions& options);
 
-  const std::vector<Anchor>& anchors() const { return anchors_; }
-  const PipelineOptions& options() const { return options_; }
-
   // The latest measured height of the tag, stamped (s).
   void setHeight(double stamp, const HeightMeasurement& height);
   // One epoch of ranges stamped `stamp` (s, increasing).

@@ -151,46 +151,58 @@ bool readRangesCsv(const std::string& path, std::vector<RangeEpoch>* epochs, std
   return true;
 }
 
-bool readHeightsCsv(const std::string& path, std::vector<TimedPoint>* heights, std::string* error) {
-  heights->clear();
+namespace {
+
+// The rows of a CSV of time-stamped points (`parse` reads one row), sorted by t (stable).
+bool readTimedCsv(
+    const std::string& path, const std::vector<std::string>& header,
+    const std::function<bool(const std::vector<std::string>&, TimedPoint*, std::string*)>& parse,
+    std::vector<TimedPoint>* points, std::string* error) {
+  points->clear();
   const bool ok = readCsv(
-      path, {"t", "z", "std"},
-      [heights](const std::vector<std::string>& f, std::string* problem) {
+      path, header,
+      [&](const std::vector<std::string>& f, std::string* problem) {
         TimedPoint p;
-        if (f.size() < 3 || !toNumber(f[0], &p.t) || !toNumber(f[1], &p.z) ||
-            !toNumber(f[2], &p.std) || !std::isfinite(p.t) || !std::isfinite(p.z) ||
-            !(p.std > 0.0)) {
-          *problem = "expected t,z,std with finite t and z and std > 0";
-          return false;
-        }
-        heights->push_back(p);
+        if (!parse(f, &p, problem)) return false;
+        points->push_back(p);
         return true;
       },
       error);
-  std::stable_sort(heights->begin(), heights->end(),
+  std::stable_sort(points->begin(), points->end(),
                    [](const TimedPoint& a, const TimedPoint& b) { return a.t < b.t; });
   return ok;
 }
 
+}  // namespace
+
+bool readHeightsCsv(const std::string& path, std::vector<TimedPoint>* heights, std::string* error) {
+  return readTimedCsv(
+      path, {"t", "z", "std"},
+      [](const std::vector<std::string>& f, TimedPoint* p, std::string* problem) {
+        if (f.size() < 3 || !toNumber(f[0], &p->t) || !toNumber(f[1], &p->z) ||
+            !toNumber(f[2], &p->std) || !std::isfinite(p->t) || !std::isfinite(p->z) ||
+            !(p->std > 0.0)) {
+          *problem = "expected t,z,std with finite t and z and std > 0";
+          return false;
+        }
+        return true;
+      },
+      heights, error);
+}
+
 bool readTruthCsv(const std::string& path, std::vector<TimedPoint>* truth, std::string* error) {
-  truth->clear();
-  const bool ok = readCsv(
+  return readTimedCsv(
       path, {"t", "x", "y", "z"},
-      [truth](const std::vector<std::string>& f, std::string* problem) {
-        TimedPoint p;
-        if (f.size() < 4 || !toNumber(f[0], &p.t) || !toNumber(f[1], &p.position.x()) ||
-            !toNumber(f[2], &p.position.y()) || !toNumber(f[3], &p.position.z()) ||
-            !std::isfinite(p.t) || !p.position.allFinite()) {
+      [](const std::vector<std::string>& f, TimedPoint* p, std::string* problem) {
+        if (f.size() < 4 || !toNumber(f[0], &p->t) || !toNumber(f[1], &p->position.x()) ||
+            !toNumber(f[2], &p->position.y()) || !toNumber(f[3], &p->position.z()) ||
+            !std::isfinite(p->t) || !p->position.allFinite()) {
           *problem = "expected t,x,y,z, all finite";
           return false;
         }
-        truth->push_back(p);
         return true;
       },
-      error);
-  std::stable_sort(truth->begin(), truth->end(),
-                   [](const TimedPoint& a, const TimedPoint& b) { return a.t < b.t; });
-  return ok;
+      truth, error);
 }
 
 void replay(const std::vector<RangeEpoch>& epochs, const std::vector<TimedPoint>& heights,
