@@ -256,9 +256,8 @@ const TransitionRow kRows[] = {
        w->in.velocity.velocity.z() = -0.3;  // still descending, never low enough
        lose_tag(w);
      },
-     // 4 s, + 0.92 s the flare from 0.3 m takes over the plain rate (lead 0.3 s, T 0.9 s:
-     // 0.9 (1 + ln(0.18 / 0.09)) - 0.18 / 0.3), + 3 x 0.3 s of pauses: 5.82 s
-     176, State::kUwbGuidance, "touchdown_timeout", 1},
+     // 4 s + 3 x 0.3 s (the unidentified lead) of pauses for alignment: 4.9 s
+     150, State::kUwbGuidance, "touchdown_timeout", 1},
     {"offboard_lost", descending, [](World* w) { w->in.autopilot.mode = "POSCTL"; }, 1,
      State::kHold, "offboard_lost", 0},
     {"autopilot_lost", tracking, [](World* w) { w->autopilot_alive = false; }, 100, State::kHold,
@@ -612,11 +611,7 @@ TEST_F(StateMachineTest, LandedDetectionDisarmsWithoutAHeight) {
 // while the law re-centres it. The hover is still, but in the air: never "landed".
 TEST_F(StateMachineTest, TouchdownHoversWhileOffTheToleranceAndThatHoverIsNotLanded) {
   toTouchdown();  // 0.3 m, the vehicle's measured vertical speed 0 throughout
-  const Params& p = machine.params();
-  // Seen, the rate flares: (0.3 - disarm_height) / (3 x lead 0.3 s) = 0.2 m/s; blind, the
-  // full touchdown_rate.
-  const double rate = (0.3 - p.disarm_height) / (3.0 * p.accel_feedforward_s);
-  ASSERT_LT(rate, p.touchdown_rate);
+  const double rate = machine.params().touchdown_rate;
   EXPECT_NEAR(step(10).velocity_enu.z(), -rate, 1e-9);
   // tol(0.3 m) = 0.05 + 0.05 * 0.3 = 0.065 m, exit 1.5 x = 0.0975 m: 0.1 m off hovers ...
   world.relative = {0.1, 0.0};
@@ -640,7 +635,7 @@ TEST_F(StateMachineTest, TouchdownHoversWhileOffTheToleranceAndThatHoverIsNotLan
   world.relative = {0.1, 0.0};
   step();
   lose_tag(&world);
-  EXPECT_NEAR(step(5).velocity_enu.z(), -p.touchdown_rate, 1e-3);
+  EXPECT_NEAR(step(5).velocity_enu.z(), -rate, 1e-3);
   EXPECT_EQ(step().state, State::kTouchdown);
   world.target_visible = true;
   // Aligned again: the descent resumes, and a vehicle that then stops moving down while
@@ -664,61 +659,34 @@ TEST_F(StateMachineTest, TouchdownWaitsForAlignmentThreeResponseTimesAtMost) {
 }
 
 // A slow vehicle (vertical velocity lag 1 s after 0.2 s of dead time, the lead known as
-// 1.2 s) must be able to stop for alignment wherever in the last metre the error grows: the
-// flare keeps its rate below what it can stop above disarm_height, and the contact test
-// waits out its lag before a still vehicle counts as standing on the pad. Not in the last
-// 2 x landed_speed x lead = 0.12 m above disarm_height: the least rate a contact needs
-// cannot be stopped there.
-TEST_F(StateMachineTest, ASlowVehiclePausedAnywhereInTheFlareStopsAboveTheDisarmHeight) {
+// 1.2 s) paused for alignment in TOUCHDOWN resumes at a rate faded by the error to just over
+// 2 x landed_speed: it is still for longer than landed_time_s twice over, in the air. The
+// contact test waits out its lag before a still vehicle counts as standing on the pad.
+TEST_F(StateMachineTest, ASlowVehicleResumingFromAPauseIsNotLandedInTheAir) {
   Params p = testParams();
   p.accel_feedforward_s = 1.2;
+  machine.setParams(p);
   const double tau = 1.0;
-  const int dead_ticks = 6;  // 0.2 s
-  for (const double pause_at : {0.9, 0.6, 0.35, 0.27}) {
-    SCOPED_TRACE(pause_at);
-    machine = LandingStateMachine(p);
-    world = World();
-    has_last = false;
-    toDescending();
-    std::deque<double> sent(dead_ticks, 0.0);
-    double vz = 0.0;
-    // One tick of the vehicle: the setpoint sent dead_ticks ago, a first-order lag, the pad
-    // below stopping it.
-    auto fly = [&](const Output& out) {
-      sent.push_back(out.velocity_enu.z());
-      vz += (sent.front() - vz) * (1.0 - std::exp(-kDt / tau));
-      sent.pop_front();
-      world.height = std::max(world.height + vz * kDt, 0.0);
-      if (world.height == 0.0) vz = 0.0;
-      world.in.velocity.velocity.z() = vz;
-    };
-    double lowest = world.height;
-    bool paused = false, stopped = false, disarm = false;
-    for (int k = 0; k < 600 && !disarm; ++k) {
-      if (!paused && world.height <= pause_at) {
-        paused = true;
-        // Past the exit threshold below 1 m (1.5 x 0.1 m), short of touchdown_max_error.
-        world.relative = {0.16, 0.0};
-      }
-      const Output out = step();
-      disarm = out.request_disarm;
-      fly(out);
-      if (paused) lowest = std::min(lowest, world.height);
-      stopped = stopped || (paused && out.velocity_enu.z() >= 0.0);
-      // At rest within 5 mm (tau x 5 mm/s), or TOUCHDOWN's wait is spent and it descends.
-      if (paused && (vz > -0.005 || (stopped && out.velocity_enu.z() < 0.0))) break;
-    }
-    EXPECT_TRUE(paused);
-    EXPECT_FALSE(disarm);
-    EXPECT_GT(lowest, p.disarm_height);
-    // Aligned again, it resumes from rest at the flare's low rate, which it reaches only
-    // after its lag: still for a while, but in the air, so never "landed" up there.
-    world.relative = {0.01, 0.0};
-    Output out;
-    for (int k = 0; k < 900 && !out.request_disarm; ++k) fly(out = step());
-    EXPECT_TRUE(out.request_disarm) << out.reason;
-    EXPECT_LE(world.height, p.disarm_height) << out.reason;
-  }
+  std::deque<double> sent(6, 0.0);  // 0.2 s of dead time
+  double vz = 0.0;
+  // One tick of the vehicle: the setpoint sent 0.2 s ago, a first-order lag, the pad below
+  // stopping it.
+  auto fly = [&](const Output& out) {
+    sent.push_back(out.velocity_enu.z());
+    vz += (sent.front() - vz) * (1.0 - std::exp(-kDt / tau));
+    sent.pop_front();
+    world.height = std::max(world.height + vz * kDt, 0.0);
+    if (world.height == 0.0) vz = 0.0;
+    world.in.velocity.velocity.z() = vz;
+  };
+  toTouchdown();  // 0.3 m, at rest
+  // tol(0.3 m) = 0.065 m, exit 0.0975 m: 0.0856 m off fades touchdown_rate 0.3 m/s to
+  // 0.11 m/s (2 x landed_speed = 0.1 m/s).
+  world.relative = {0.0856, 0.0};
+  Output out;
+  for (int k = 0; k < 300 && !out.request_disarm; ++k) fly(out = step());
+  EXPECT_TRUE(out.request_disarm) << out.reason;
+  EXPECT_LE(world.height, p.disarm_height) << out.reason;
 }
 
 TEST_F(StateMachineTest, TouchdownDeadReckonsThePadAfterTheTagIsLost) {

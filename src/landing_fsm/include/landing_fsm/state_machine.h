@@ -108,17 +108,11 @@ class LandingStateMachine {
   // Fraction of the scheduled descent rate at this error and height: 1 inside
   // descentTolerance, fading to 0 at descent_exit_factor times it (DESCENDING, TOUCHDOWN).
   double descentScale(double error, double height) const;
-  // DESCENDING's scheduled rate, capped by flareRate.
   double descentRate(double height) const;
-  // m/s, the fastest descent from which the vehicle still stops above disarm_height
-  // (at least 2 x landed_speed).
-  double flareRate(double height) const;
-  // s, the flare's time constant: kFlareResponses lead times.
-  double flareTime() const;
   // s a descent must be commanded before a still vehicle counts as standing on the pad.
   double pushTime() const;
   // s in TOUCHDOWN without a safe disarm before it retries (touchdown_timeout_s and the
-  // time the descent itself, its flare and its pauses take).
+  // time the blind descent and the pauses take).
   double touchdownTimeout() const;
   bool requestDue(double* last_request, double now) const;
   // True when an input last stamped at `stamp` is older than timeout +

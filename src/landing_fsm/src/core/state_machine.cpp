@@ -43,14 +43,6 @@ constexpr double kMinClosingSpeed = 0.2;
 // time): a first-order vehicle removes 95 % of an offset in 3 tau; one that has not by
 // then cannot (a pad curving faster than it follows), and the contact decides instead.
 constexpr double kTouchdownWaitResponses = 3.0;
-// The flare's time constant T, in response times (lead = tau + dead time). A first-order
-// vehicle following a descent that decays as exp(-t / T) runs T / (T - tau) times faster
-// than commanded, and commanded to stop from speed v it comes to rest v x tau lower: a
-// pause ordered at height h stops it (h - h_disarm) / (T / tau - 1) lower. T = 2 tau only
-// just stops it at h_disarm; 3 tau stops it half-way there. The vertical response is taken
-// to be the horizontal one identified (VelocityResponse): where it is faster, as PX4's
-// usually is, the flare is only slower than it needs to be.
-constexpr double kFlareResponses = 3.0;
 
 bool fresh(bool received, double stamp, double now, double timeout) {
   return received && now - stamp <= timeout;
@@ -496,47 +488,30 @@ double LandingStateMachine::descentScale(double error, double height) const {
 
 double LandingStateMachine::descentRate(double height) const {
   const double h = std::isfinite(height) ? std::max(height, 0.0) : 0.0;
-  const double scheduled =
-      std::min(params_.descent_rate_min + params_.descent_rate_per_m * h, params_.descent_rate_max);
-  return std::min(scheduled, flareRate(height));
-}
-
-double LandingStateMachine::flareRate(double height) const {
-  // A pause for alignment (DESCENDING's and TOUCHDOWN's descentScale) acts only if the
-  // vehicle can stop above disarm_height, where the contact is decided: the rate is
-  // (height - disarm_height) / T, a constant time T to the decision height (a flare), down
-  // to the least rate the contact test counts as a push (see kFlareResponses for T).
-  const double floor = 2.0 * params_.landed_speed;
-  if (!std::isfinite(height)) return floor;
-  return std::max((height - params_.disarm_height) / flareTime(), floor);
-}
-
-double LandingStateMachine::flareTime() const {
-  return kFlareResponses * std::max(derived_.lead_s, 0.05);
+  return std::min(params_.descent_rate_min + params_.descent_rate_per_m * h,
+                  params_.descent_rate_max);
 }
 
 double LandingStateMachine::touchdownTimeout() const {
-  // touchdown_timeout_s covers the contact from touch_height at touchdown_rate. On top:
-  // from a blind height the descent takes (height - touch_height) / rate longer; the flare
-  // (flareRate, time constant T) to disarm_height takes at most T (1 + ln(dh / (floor T)))
-  // where the plain rate took dh / rate; and the pauses for alignment at most
-  // kTouchdownWaitResponses response times.
-  const double rate = params_.touchdown_rate;
-  const double floor = 2.0 * params_.landed_speed;
-  const double entry =
-      std::isfinite(touchdown_entry_height_) ? touchdown_entry_height_ : params_.touch_height;
-  const double blind_descent = std::max(0.0, entry - params_.touch_height) / rate;
-  const double T = flareTime();
-  const double dh = std::max(0.0, std::min(entry, params_.touch_height) - params_.disarm_height);
-  const double flare = dh > floor * T ? T * (1.0 + std::log(dh / (floor * T))) : dh / floor;
-  return params_.touchdown_timeout_s + blind_descent + std::max(0.0, flare - dh / rate) +
+  // touchdown_timeout_s covers the contact from touch_height at touchdown_rate. From a
+  // blind height the descent takes (height - touch_height) / rate longer, and the pauses
+  // for alignment take up to kTouchdownWaitResponses response times (6 s for the longest
+  // lead, 2 s, where touchdown_timeout_s is 4 s).
+  const double blind_descent =
+      std::isfinite(touchdown_entry_height_)
+          ? std::max(0.0, touchdown_entry_height_ - params_.touch_height) / params_.touchdown_rate
+          : 0.0;
+  return params_.touchdown_timeout_s + blind_descent +
          kTouchdownWaitResponses * std::max(derived_.lead_s, 0.05);
 }
 
 double LandingStateMachine::pushTime() const {
-  // A free vehicle commanded down at 2 x landed_speed from a hover passes landed_speed
-  // after its dead time and tau ln 2 (first-order lag); until then "still" proves nothing.
-  // Unidentified, the lead is taken as all lag.
+  // A free vehicle commanded down at rate r >= 2 x landed_speed from a hover passes
+  // landed_speed after its dead time and at most tau ln 2 (first-order lag: r (1 -
+  // exp(-t / tau)) = landed_speed); until then "still" proves nothing. A slow vehicle
+  // (tau 1 s, dead time 0.2 s) resuming from a pause at a faded rate of 0.11 m/s is still
+  // 0.04 m/s after landed_time_s twice over: in the air, not on the pad. Unidentified, the
+  // lead is taken as all lag.
   const double tau = derived_.response_identified ? derived_.vehicle_tau : derived_.lead_s;
   const double dead = derived_.response_identified ? derived_.vehicle_dead_time : 0.0;
   return std::max(params_.landed_time_s, dead + tau * std::log(2.0));
@@ -679,16 +654,12 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
     fallBack("left_the_pad", in.now);
     return hold(in.now);
   }
-  // The descent from the tracking height at the slowest scheduled rate or on the flare
-  // (time constant T: T ln((h - h_disarm) / (h_touch - h_disarm)) to touch_height), twice
-  // over (the rate fades while the error grows): longer is a descent that does not progress.
+  // The descent from the tracking height at the slowest scheduled rate, twice over (the
+  // rate fades while the error grows): longer is a descent that does not progress.
   descent_spent_ += dt;
-  const double top = std::max(derived_.hover_height, params_.touch_height);
-  const double flare_descent =
-      flareTime() * std::log(std::max(top - params_.disarm_height, 1e-3) /
-                             std::max(params_.touch_height - params_.disarm_height, 1e-3));
   const double descent_budget =
-      2.0 * std::max(top / params_.descent_rate_min, flare_descent) + params_.descent_exit_s;
+      2.0 * std::max(derived_.hover_height, params_.touch_height) / params_.descent_rate_min +
+      params_.descent_exit_s;
   if (descent_spent_ > descent_budget) {
     fallBack("descent_timeout", in.now);
     return hold(in.now);
@@ -762,12 +733,7 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
       f.target && touchdown_waited_ < kTouchdownWaitResponses * std::max(derived_.lead_s, 0.05);
   const double scale = may_wait ? descentScale(error, height) : 1.0;
   if (scale < 1.0) touchdown_waited_ += dt;
-  // While a pause can still come the rate flares (flareRate) so that it can stop the
-  // vehicle before the contact; blind or with the wait spent, the full rate shortens the
-  // extrapolation and the time a drifting estimate steers.
-  const double rate =
-      may_wait ? std::min(params_.touchdown_rate, flareRate(height)) : params_.touchdown_rate;
-  command.z() = -rate * scale;
+  command.z() = -params_.touchdown_rate * scale;
   // "Still" means stopped by the pad only while a descent is commanded that a free vehicle
   // would visibly follow: twice the still band, for pushTime() (its lag) before it
   // counts. A hover paused for alignment is still too, in the air.
