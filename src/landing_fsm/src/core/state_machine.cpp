@@ -510,8 +510,9 @@ double LandingStateMachine::pushTime() const {
   // landed_speed after its dead time and at most tau ln 2 (first-order lag: r (1 -
   // exp(-t / tau)) = landed_speed); until then "still" proves nothing. A slow vehicle
   // (tau 1 s, dead time 0.2 s) resuming from a pause at a faded rate of 0.11 m/s is still
-  // 0.04 m/s after landed_time_s twice over: in the air, not on the pad. Unidentified, the
-  // lead is taken as all lag.
+  // 0.04 m/s after landed_time_s twice over: in the air, not on the pad. The horizontal
+  // response identified stands for the vertical one; unidentified, the lead is taken as
+  // all lag.
   const double tau = derived_.response_identified ? derived_.vehicle_tau : derived_.lead_s;
   const double dead = derived_.response_identified ? derived_.vehicle_dead_time : 0.0;
   return std::max(params_.landed_time_s, dead + tau * std::log(2.0));
