@@ -114,6 +114,8 @@ class LandingStateMachine {
   // s in TOUCHDOWN without a safe disarm before it retries (touchdown_timeout_s and the
   // time the blind descent and the pauses take).
   double touchdownTimeout() const;
+  // s TOUCHDOWN may pause for alignment in all: kTouchdownWaitResponses response times.
+  double touchdownWaitBudget() const;
   bool requestDue(double* last_request, double now) const;
   // True when an input last stamped at `stamp` is older than timeout +
   // stale_grace_s, or, never received, the state began handshake_timeout_s ago.

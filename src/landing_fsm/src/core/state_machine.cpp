@@ -501,8 +501,11 @@ double LandingStateMachine::touchdownTimeout() const {
       std::isfinite(touchdown_entry_height_)
           ? std::max(0.0, touchdown_entry_height_ - params_.touch_height) / params_.touchdown_rate
           : 0.0;
-  return params_.touchdown_timeout_s + blind_descent +
-         kTouchdownWaitResponses * std::max(derived_.lead_s, 0.05);
+  return params_.touchdown_timeout_s + blind_descent + touchdownWaitBudget();
+}
+
+double LandingStateMachine::touchdownWaitBudget() const {
+  return kTouchdownWaitResponses * std::max(derived_.lead_s, 0.05);
 }
 
 double LandingStateMachine::pushTime() const {
@@ -730,8 +733,7 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   // (random_031 of seed 1: 15 cm inside a 1.45 m/s circle, tau 0.87 s) otherwise waits
   // until touchdown_error or the timeout retries, where descending lands it on the pad
   // (disarm_max_error decides at the contact).
-  const bool may_wait =
-      f.target && touchdown_waited_ < kTouchdownWaitResponses * std::max(derived_.lead_s, 0.05);
+  const bool may_wait = f.target && touchdown_waited_ < touchdownWaitBudget();
   const double scale = may_wait ? descentScale(error, height) : 1.0;
   if (scale < 1.0) touchdown_waited_ += dt;
   command.z() = -params_.touchdown_rate * scale;

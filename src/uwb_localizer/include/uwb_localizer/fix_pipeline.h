@@ -59,7 +59,6 @@ struct EpochResult {
   std::vector<std::string> used_ids, rejected_ids;
   DroppedRanges dropped;  // screened out before the solver
   size_t usable = 0;      // ranges handed to the solver
-  bool bias_updated = false;
 };
 
 class FixPipeline {
