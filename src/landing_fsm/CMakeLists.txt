@@ -25,6 +25,7 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 # ROS-free core: state machine, PID, ViSP servo law, command limits.
 add_library(${PROJECT_NAME}_core
   src/core/command_limiter.cpp
+  src/core/detection_rhythm.cpp
   src/core/log_limiter.cpp
   src/core/params.cpp
   src/core/pid.cpp
@@ -77,6 +78,9 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(test_landing_fsm_velocity_response test/test_velocity_response.cpp)
   target_link_libraries(test_landing_fsm_velocity_response ${PROJECT_NAME}_core)
+
+  catkin_add_gtest(test_landing_fsm_detection_rhythm test/test_detection_rhythm.cpp)
+  target_link_libraries(test_landing_fsm_detection_rhythm ${PROJECT_NAME}_core)
 
   catkin_add_gtest(test_landing_fsm_velocity_disturbance test/test_velocity_disturbance.cpp)
   target_link_libraries(test_landing_fsm_velocity_disturbance ${PROJECT_NAME}_core)

@@ -32,6 +32,10 @@ struct World {
   Eigen::Vector2d relative = Eigen::Vector2d::Zero();
   double height = 2.0;
   bool target_visible = true;
+  // false: no new detection, tag_servo only predicts (LandingTarget.visible for its
+  // visibility timeout, the detection's age growing from last_capture).
+  bool detections = true;
+  double last_capture = 0.0;
   bool uwb_alive = true, pad_alive = true, pose_alive = true, velocity_alive = true;
   bool autopilot_alive = true;
 
@@ -61,10 +65,11 @@ struct World {
     in.pose.position =
         Eigen::Vector3d(in.vehicle_uwb.position.x(), in.vehicle_uwb.position.y(), height);
     if (target_visible) {
+      if (detections) last_capture = t;
       in.target.received = true;
       in.target.stamp = t;
       in.target.visible = true;
-      in.target.detection_age = 0.0;
+      in.target.detection_age = t - last_capture;
       in.target.position = Eigen::Vector3d(relative.x(), relative.y(), -height);
     }
   }
@@ -645,6 +650,53 @@ TEST_F(StateMachineTest, TouchdownHoversWhileOffTheToleranceAndThatHoverIsNotLan
   for (int k = 0; k < 30 && !out.request_disarm; ++k) out = step();
   EXPECT_TRUE(out.request_disarm);
   EXPECT_NE(out.reason.find("landed"), std::string::npos) << out.reason;
+}
+
+// tag_servo predicts for a second after the last detection, and the target stays
+// visible. An error then is predicted, not measured: waiting on it only lengthens the
+// extrapolation, so neither TOUCHDOWN nor DESCENDING pauses for it (the detections' own
+// rhythm, 30 Hz here, says when the next one was due).
+TEST_F(StateMachineTest, TouchdownPausesOnAMeasuredErrorOnly) {
+  toTouchdown();
+  const double rate = machine.params().touchdown_rate;
+  world.relative = {0.1, 0.0};  // outside the exit threshold (0.0975 m at 0.3 m)
+  EXPECT_NEAR(step(3).velocity_enu.z(), 0.0, 1e-9);  // measured: it waits
+  world.detections = false;
+  // Three frames missed (2.5 intervals), then the slew limit's 3 ticks to the full rate.
+  Output out = step(8);
+  EXPECT_EQ(out.state, State::kTouchdown);
+  EXPECT_NEAR(out.velocity_enu.z(), -rate, 1e-3);
+  world.detections = true;
+  EXPECT_NEAR(step(4).velocity_enu.z(), 0.0, 1e-9);  // seen again: it waits again
+}
+
+TEST_F(StateMachineTest, DescentFadesOnAMeasuredErrorOnly) {
+  toDescending();
+  world.height = 1.0;
+  world.relative = {0.0, 0.0};
+  const double full = step(30).velocity_enu.z();
+  world.relative = {0.125, 0.0};  // tol(1.0) = 0.1, exit at 0.15: half the rate
+  EXPECT_NEAR(step(30).velocity_enu.z(), full / 2, 1e-3);
+  world.detections = false;
+  EXPECT_NEAR(step(10).velocity_enu.z(), full, 1e-3);
+}
+
+// Below the board's fit height the descent ends on the prediction, whose error grows with
+// its horizon: it is flown at least at touchdown_rate, above it at the schedule's rate.
+TEST_F(StateMachineTest, BelowTheFitHeightTheDescentIsFlownAtLeastAtTheTouchdownRate) {
+  Params p = testParams();
+  p.descent_rate_per_m = 0.0;  // the schedule: 0.2 m/s at every height
+  p.touchdown_rate = 0.5;
+  machine.setParams(p);
+  world.in.board = board(1.0, 30.0, 0.75);  // blind below 1.0 + 0.15 / 0.75 = 1.2 m
+  toDescending();
+  world.relative = {0.0, 0.0};
+  world.height = 1.5;
+  EXPECT_NEAR(step(30).velocity_enu.z(), -p.descent_rate_min, 1e-6);
+  world.height = 1.1;
+  const Output out = step(30);
+  EXPECT_EQ(out.state, State::kDescending);
+  EXPECT_NEAR(out.velocity_enu.z(), -p.touchdown_rate, 1e-6);
 }
 
 // A vehicle that cannot align (a pad curving faster than it follows) would wait until a

@@ -23,6 +23,7 @@
 #include <string>
 
 #include "landing_fsm/command_limiter.h"
+#include "landing_fsm/detection_rhythm.h"
 #include "landing_fsm/params.h"
 #include "landing_fsm/tracking_law.h"
 #include "landing_fsm/types.h"
@@ -74,6 +75,8 @@ class LandingStateMachine {
   struct Freshness {
     bool autopilot = false, pose = false, velocity = false, vehicle_uwb = false, pad = false,
          rangefinder = false, target = false, target_current = false;
+    // target, and a detection is coming in: the error is measured, not only predicted.
+    bool target_seen = false;
     bool target_rejected = false;      // visible, but inconsistent with UWB (see freshness)
     double vision_uwb_distance = 0.0;  // m, when both are known
   };
@@ -109,6 +112,8 @@ class LandingStateMachine {
   // descentTolerance, fading to 0 at descent_exit_factor times it (DESCENDING, TOUCHDOWN).
   double descentScale(double error, double height) const;
   double descentRate(double height) const;
+  // DESCENDING's rate: the schedule's, and at least touchdown_rate below blind_height.
+  double blindAwareRate(double height) const;
   // s a descent must be commanded before a still vehicle counts as standing on the pad.
   double pushTime() const;
   // s in TOUCHDOWN without a safe disarm before it retries (touchdown_timeout_s and the
@@ -177,6 +182,7 @@ class LandingStateMachine {
   WindowVelocity pad_uwb_velocity_;
   // Pad acceleration: the slope of its vision velocity estimate.
   WindowVelocity pad_acceleration_;
+  DetectionRhythm detections_;
 };
 
 }  // namespace landing_fsm

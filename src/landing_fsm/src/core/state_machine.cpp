@@ -245,6 +245,7 @@ LandingStateMachine::Freshness LandingStateMachine::freshness(const Inputs& in) 
   } else {
     f.vision_uwb_distance = std::numeric_limits<double>::quiet_NaN();
   }
+  f.target_seen = f.target && detections_.seen(now, params_.target_timeout_s);
   return f;
 }
 
@@ -492,6 +493,19 @@ double LandingStateMachine::descentRate(double height) const {
                   params_.descent_rate_max);
 }
 
+double LandingStateMachine::blindAwareRate(double height) const {
+  // Below the height at which the board still fits the image the descent ends on the
+  // prediction, whose error grows with its horizon (a pad's unmodelled acceleration
+  // a: a t^2 / 2): so it is flown at least at the contact's rate, the shortest horizon
+  // the touchdown allows (random_100 of eval-random seed 1, a swaying pad: 43 cm at a
+  // 2.2 s blind descent at the schedule's 0.3-0.4 m/s).
+  const double rate = descentRate(height);
+  if (std::isfinite(height) && height < derived_.blind_height) {
+    return std::max(rate, params_.touchdown_rate);
+  }
+  return rate;
+}
+
 double LandingStateMachine::touchdownTimeout() const {
   // touchdown_timeout_s covers the contact from touch_height at touchdown_rate. From a
   // blind height the descent takes (height - touch_height) / rate longer, and the pauses
@@ -690,8 +704,10 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
     }
   }
   // Full rate inside the tolerance, fading to zero at the exit threshold, so a
-  // growing error first stops the descent before it aborts it.
-  command.z() = -descentRate(height) * descentScale(error, height);
+  // growing error first stops the descent before it aborts it; but only an error
+  // measured (target_seen): a predicted one grows with every second of waiting.
+  const double scale = f.target_seen ? descentScale(error, height) : 1.0;
+  command.z() = -blindAwareRate(height) * scale;
   return command;
 }
 
@@ -733,7 +749,7 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   // (random_031 of seed 1: 15 cm inside a 1.45 m/s circle, tau 0.87 s) otherwise waits
   // until touchdown_error or the timeout retries, where descending lands it on the pad
   // (disarm_max_error decides at the contact).
-  const bool may_wait = f.target && touchdown_waited_ < touchdownWaitBudget();
+  const bool may_wait = f.target_seen && touchdown_waited_ < touchdownWaitBudget();
   const double scale = may_wait ? descentScale(error, height) : 1.0;
   if (scale < 1.0) touchdown_waited_ += dt;
   command.z() = -params_.touchdown_rate * scale;
@@ -793,6 +809,9 @@ Output LandingStateMachine::update(const Inputs& in) {
   transitioned_ = false;
 
   derive(in);
+  if (in.target.received && in.target.visible) {
+    detections_.add(now, in.target.stamp - in.target.detection_age);
+  }
   const Freshness f = freshness(in);
   updatePadTrack(in, f);
   updatePadUwbVelocity(in);
