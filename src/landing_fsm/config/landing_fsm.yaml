@@ -155,7 +155,8 @@ descent_exit_s: 0.3            # [0, 5] s ... for this long (a jump of the estim
 # --- Touchdown -------------------------------------------------------------------
 touch_height: 0.4              # [0.05, 2] m, h_touch: TOUCHDOWN below it (or when the tag is lost below it) [dyn]
                                #   why: the blind final metres: the tag leaves the view below ~0.25 m
-touchdown_rate: 0.3            # [0.05, 1.5] m/s descent in TOUCHDOWN while aligned; >= 2 x landed_speed [dyn]
+touchdown_rate: 0.3            # [0.05, 1.5] m/s descent in TOUCHDOWN while aligned, and DESCENDING's least rate
+                               #   below blind_height (flown on the prediction: shorter is better); >= 2 x landed_speed [dyn]
                                #   why: contact at 1.5 m/s equals an 11 cm free drop (PX4 MPC_LAND_SPEED 0.7)
 disarm_height: 0.12            # [0, 1] m, disarm at/below this height (or when landed) ...; set just above the
                                #   height read standing on the pad (rangefinder offset, gear; sim: 0.1) [dyn]

@@ -107,7 +107,7 @@ struct Params {
 
   // Touchdown.
   double touch_height = 0.4;    // m, h_touch: below it (or tag lost below it) -> TOUCHDOWN
-  double touchdown_rate = 0.3;  // m/s descent during touchdown
+  double touchdown_rate = 0.3;  // m/s descent during touchdown, least one below blind_height
   // m, disarm at or below this height ... (just above what the rangefinder or the
   // tag reads with the vehicle standing on the pad: the sim's gear puts it at 0.1 m)
   double disarm_height = 0.12;
