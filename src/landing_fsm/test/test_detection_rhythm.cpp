@@ -66,6 +66,18 @@ TEST(DetectionRhythm, OldRepeatedAndNonFiniteCapturesAreNotNew) {
   EXPECT_FALSE(r.seen(1.1, 0.5));
 }
 
+TEST(DetectionRhythm, AClockThatGoesBackStartsAfresh) {
+  DetectionRhythm r;
+  r.add(100.0, 99.7);
+  r.add(100.1, 99.8);
+  // A bag replayed from its start: the captures are older than any seen, yet new.
+  r.add(10.0, 9.7);
+  EXPECT_DOUBLE_EQ(r.interval(), 0.0);  // the old timeline's interval is forgotten
+  EXPECT_TRUE(r.seen(10.2, 0.5));
+  r.add(10.1, 9.8);
+  EXPECT_NEAR(r.interval(), 0.1, 1e-9);
+}
+
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

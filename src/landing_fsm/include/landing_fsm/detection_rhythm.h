@@ -21,7 +21,8 @@ class DetectionRhythm {
   static constexpr int kIntervals = 9;
 
   // On every tick with a target: `capture` is the capture time of its newest fused
-  // detection (stamp - detection age), `now` the tick's time.
+  // detection (stamp - detection age), `now` the tick's time. A `now` before the last
+  // arrival (the clock went back) starts afresh.
   void add(double now, double capture);
   // A new detection arrived within kSeenIntervals usual intervals of `now`. Until two have
   // arrived (no interval known yet), within `fallback_s`.

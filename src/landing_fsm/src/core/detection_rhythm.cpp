@@ -8,6 +8,9 @@ namespace landing_fsm {
 
 void DetectionRhythm::add(double now, double capture) {
   if (!std::isfinite(now) || !std::isfinite(capture)) return;
+  // The clock went back (a bag replayed from its start, a simulator restarted): what was
+  // measured belongs to another timeline, and its captures would never be "newer" again.
+  if (any_ && now < arrival_) reset();
   if (any_ && !(capture > capture_)) return;  // the same detection, or an older one
   if (any_ && now > arrival_) {
     intervals_.push_back(now - arrival_);
