@@ -28,7 +28,7 @@ class DetectionRhythm {
   // arrived (no interval known yet), within `fallback_s`.
   bool seen(double now, double fallback_s) const;
   // s, the median interval between new detections; 0 until one is known.
-  double interval() const;
+  double interval() const { return interval_; }
   void reset();
 
  private:
@@ -36,6 +36,7 @@ class DetectionRhythm {
   double arrival_ = 0.0;  // tick at which it arrived
   bool any_ = false;
   std::deque<double> intervals_;
+  double interval_ = 0.0;  // their median, 0 while there are none
 };
 
 }  // namespace landing_fsm

@@ -15,29 +15,25 @@ void DetectionRhythm::add(double now, double capture) {
   if (any_ && now > arrival_) {
     intervals_.push_back(now - arrival_);
     if (static_cast<int>(intervals_.size()) > kIntervals) intervals_.pop_front();
+    // The median changes only here, once per detection; seen() asks on every tick.
+    std::vector<double> sorted(intervals_.begin(), intervals_.end());
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    interval_ = sorted[sorted.size() / 2];
   }
   any_ = true;
   capture_ = capture;
   arrival_ = now;
 }
 
-double DetectionRhythm::interval() const {
-  if (intervals_.empty()) return 0.0;
-  std::vector<double> sorted(intervals_.begin(), intervals_.end());
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  return sorted[sorted.size() / 2];
-}
-
 bool DetectionRhythm::seen(double now, double fallback_s) const {
   if (!any_) return false;
-  const double usual = interval();
-  const double window = usual > 0.0 ? kSeenIntervals * usual : fallback_s;
+  const double window = interval_ > 0.0 ? kSeenIntervals * interval_ : fallback_s;
   return now - arrival_ <= window;
 }
 
 void DetectionRhythm::reset() {
   any_ = false;
-  capture_ = arrival_ = 0.0;
+  capture_ = arrival_ = interval_ = 0.0;
   intervals_.clear();
 }
 
