@@ -118,6 +118,11 @@ disturbance_observer_tau_s: 0.3 # [0, 5] s, low-pass of the velocity-disturbance
                                #   why: 0 is off; gusts correlate over ~2 s, an observer slower than 5 s rejects none of them
 disturbance_limit: 0.5         # [0, 2] m/s, bound of the disturbance taken off
                                #   why: the autopilot rejects steady wind itself: a residue above 2 m/s is a wrong model
+tracking_damping: 0.8          # [0, 2], damping ratio the horizontal PID keeps once the response is identified:
+                               #   kd_xy is raised to 2 zeta sqrt(kp_xy (tau + dead time)) - 1, at most 0.8, never
+                               #   lowered (0 = off, kd_xy as configured); the gain in force is in landing_fsm/status
+                               #   (kd_xy). With kp_xy 1.2 a vehicle of tau 0.3 s needs none, one of tau 1 s 0.75
+                               #   why: 0 is off; above 1 the loop is overdamped and slower for no gain in overshoot
 pbvs_gain_zero: 2.0            # [0.01, 4.2] 1/s, visp_pbvs vpAdaptiveGain at zero error [dyn]
                                #   why: PBVS is a P loop v = -lambda e: unstable above pi/(2 tau) = 4.2 with tau = 0.37 s
 pbvs_gain_inf: 0.8             # [0.01, 4.2] 1/s, visp_pbvs gain for large errors [dyn]

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -1092,6 +1094,105 @@ TEST_F(StateMachineTest, TrackingTakesTheVehiclesVelocityDisturbanceOffTheComman
   EXPECT_NEAR(out.derived.vehicle_tau, tau, 0.06);
   EXPECT_NEAR(out.velocity_disturbance.x(), 0.2, 0.02);
   EXPECT_NEAR(out.velocity_disturbance.y(), 0.0, 0.02);
+}
+
+// A vehicle of velocity lag `tau` tracks a pad swaying +-0.6 m (period 4 s, its
+// acceleration fed forward as tag_servo's filter would), long enough for its response to
+// be identified; at 16 s, passing the middle at 0.94 m/s, the pad stops dead.
+struct StopResponse {
+  double sway_error = 0.0;  // m, largest |error| over the last 4 s of the sway (identified)
+  double peak = 0.0;        // m, largest |error| after the stop (the vehicle runs on)
+  double overshoot = 0.0;   // m, largest error past the pad after that peak
+  double kd = 0.0;          // the derivative gain in force at the end
+};
+
+StopResponse stopResponse(const Params& params, double tau) {
+  StopResponse r;
+  LandingStateMachine machine(params);
+  World world;
+  Eigen::Vector2d vehicle = Eigen::Vector2d::Zero(), v = Eigen::Vector2d::Zero();
+  world.refresh();
+  machine.update(world.in);
+  std::string why;
+  if (!machine.start(world.in.now, &why)) {
+    ADD_FAILURE() << "start refused: " << why;
+    return r;
+  }
+  double peak_sign = 0.0;
+  for (int k = 0; k < 26 * 30; ++k) {
+    const double t = k * kDt, w = 2.0 * M_PI / 4.0;
+    const bool moving = t < 16.0;
+    const Eigen::Vector2d pad(moving ? 0.6 * std::sin(w * t) : 0.0, 0.0),
+        pad_velocity(moving ? 0.6 * w * std::cos(w * t) : 0.0, 0.0);
+    world.relative = pad - vehicle;
+    world.in.target.velocity = pad_velocity - v;
+    world.in.target.acceleration_estimated = true;
+    world.in.target.acceleration = {moving ? -0.6 * w * w * std::sin(w * t) : 0.0, 0.0};
+    world.in.velocity.velocity.head<2>() = v;
+    world.in.now += kDt;
+    world.refresh();
+    const Output out = machine.update(world.in);
+    // The world's height does not change: a descent, once aligned, tracks on at 2 m.
+    if (out.state != State::kUwbGuidance && out.state != State::kTracking &&
+        out.state != State::kDescending) {
+      ADD_FAILURE() << "left tracking at " << t << " s: " << stateName(out.state) << " ("
+                    << out.reason << ")";
+      return r;
+    }
+    const double e = world.relative.x();
+    if (t >= 12.0 && moving) r.sway_error = std::max(r.sway_error, std::abs(e));
+    if (!moving) {
+      if (std::abs(e) > r.peak) {
+        r.peak = std::abs(e);
+        peak_sign = e > 0.0 ? 1.0 : -1.0;
+        r.overshoot = 0.0;
+      }
+      r.overshoot = std::max(r.overshoot, -peak_sign * e);
+    }
+    r.kd = out.derived.kd_xy;
+    const Eigen::Vector2d u = out.velocity_enu.head<2>();
+    const Eigen::Vector2d v_next = u + std::exp(-kDt / tau) * (v - u);
+    vehicle += 0.5 * (v + v_next) * kDt;
+    v = v_next;
+  }
+  return r;
+}
+
+// The law tracks throughout: TRACKING never times out on the error.
+Params trackingOnly(Params p) {
+  p.align_settle_responses = 200.0;
+  return p;
+}
+
+TEST_F(StateMachineTest, ASlowVehicleIsDampedByTheDerivativeGainItsResponseNeeds) {
+  Params p = trackingOnly(machine.params());
+  const StopResponse damped = stopResponse(p, 1.0);
+  // kp_xy 1.2 and a lag of 1 s: 2 x 0.8 x sqrt(1.2 x 1) - 1 = 0.75.
+  EXPECT_NEAR(damped.kd, 2.0 * p.tracking_damping * std::sqrt(p.pid_xy.kp * 1.0) - 1.0, 0.05);
+  p.tracking_damping = 0.0;  // kd_xy as configured (0.05): damping 0.48
+  const StopResponse undamped = stopResponse(p, 1.0);
+  EXPECT_EQ(undamped.kd, p.pid_xy.kd);
+  // Damping 0.8 overshoots by 1.5 %, 0.48 by 18 % (second-order step response); the
+  // same damping holds the sway closer.
+  ASSERT_GT(damped.peak, 0.3);
+  ASSERT_GT(undamped.peak, 0.3);
+  EXPECT_LT(damped.overshoot, 0.05 * damped.peak);
+  EXPECT_GT(undamped.overshoot, 0.1 * undamped.peak);
+  EXPECT_LT(damped.sway_error, 0.5 * undamped.sway_error);
+}
+
+TEST_F(StateMachineTest, AFastVehicleKeepsTheConfiguredDerivativeGain) {
+  // 2 x 0.8 x sqrt(1.2 x 0.3) - 1 < 0: a vehicle of tau 0.3 s is damped by kp alone.
+  const StopResponse fast = stopResponse(trackingOnly(machine.params()), 0.3);
+  EXPECT_EQ(fast.kd, machine.params().pid_xy.kd);
+  ASSERT_GT(fast.peak, 0.1);
+  EXPECT_LT(fast.overshoot, 0.05 * fast.peak);
+}
+
+TEST_F(StateMachineTest, TheDerivedDerivativeGainIsBoundedForStability) {
+  Params p = trackingOnly(machine.params());
+  p.tracking_damping = 2.0;  // would need 2 x 2 x sqrt(1.2) - 1 = 3.4
+  EXPECT_EQ(stopResponse(p, 1.0).kd, 0.8);
 }
 
 TEST_F(StateMachineTest, TrackingLeadsWithTheFiltersAccelerationWhenItHasOne) {

@@ -20,5 +20,7 @@ float64 lead                      # s, the pad's acceleration x this is fed forw
 bool response_identified          # lead = vehicle_tau + vehicle_dead_time, identified online
 float64 vehicle_tau               # s, first-order lag of the vehicle's velocity response
 float64 vehicle_dead_time         # s, its dead time
+float64 kd_xy                     # s, horizontal derivative gain in force: kd_xy raised to keep
+                                  # tracking_damping with the identified response (pid only)
 geometry_msgs/Vector3 velocity_disturbance  # m/s ENU, taken off the tracking command: what the
                                   # vehicle does on top of its identified response (z = 0)

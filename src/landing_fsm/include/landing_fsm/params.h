@@ -84,6 +84,12 @@ struct Params {
   // pad on a curve is followed with the velocity it will have once the vehicle's
   // velocity loop responds (0 = off)
   double accel_feedforward_s = 0.3;
+  // Damping ratio the horizontal PID keeps with the identified response: once the
+  // response is identified, kd_xy is raised to 2 zeta sqrt(kp_xy (tau + dead time)) - 1
+  // (at most 0.8, kMaxDerivedKd), never lowered (0 = off: kd_xy as configured). With a
+  // first-order lag tau, the error obeys tau s^2 + (1 + kd) s + kp = 0: kp_xy 1.2 at tau
+  // 1 s has zeta 0.48 and overshoots a static pad by a fifth (docs/results.md, 2026-12-22).
+  double tracking_damping = 0.8;
   // s, low-pass T of the velocity-disturbance observer on the identified response: the
   // gust the autopilot has not rejected is taken off the command (0 = off). Faster
   // rejects more of a gust but feeds back what the first-order model misses (at 0.2 s,

@@ -1,11 +1,21 @@
 #include "landing_fsm/pid_law.h"
 
+#include <cmath>
+
 namespace landing_fsm {
 
 void PidLaw::setParams(const Params& params) {
-  axes_[0].setGains(params.pid_xy);
-  axes_[1].setGains(params.pid_xy);
+  xy_ = params.pid_xy;
+  axes_[0].setGains(xy_);
+  axes_[1].setGains(xy_);
   axes_[2].setGains(params.pid_z);
+}
+
+void PidLaw::setHorizontalDerivativeGain(double kd) {
+  if (!std::isfinite(kd) || kd < 0.0 || kd == xy_.kd) return;
+  xy_.kd = kd;
+  axes_[0].setGains(xy_);
+  axes_[1].setGains(xy_);
 }
 
 void PidLaw::reset() {

@@ -43,6 +43,10 @@ constexpr double kMinClosingSpeed = 0.2;
 // time): a first-order vehicle removes 95 % of an offset in 3 tau; one that has not by
 // then cannot (a pad curving faster than it follows), and the contact decides instead.
 constexpr double kTouchdownWaitResponses = 3.0;
+// The derivative gain kept for damping is at most this: the D term feeds the vehicle's
+// velocity back through its lag and dead time, a loop of gain kd that is stable for any
+// such response while kd < 1 (small gain); 0.8 keeps a margin of 1.25.
+constexpr double kMaxDerivedKd = 0.8;
 
 bool fresh(bool received, double stamp, double now, double timeout) {
   return received && now - stamp <= timeout;
@@ -443,6 +447,17 @@ void LandingStateMachine::derive(const Inputs& in) {
   d.vehicle_dead_time = r.valid ? r.dead_time : 0.0;
   d.lead_s =
       d.response_identified ? std::min(r.tau + r.dead_time, 2.0) : params_.accel_feedforward_s;
+  // Damping. With the pad's velocity and acceleration fed forward, the horizontal error
+  // of a vehicle of lag T (tau + dead time) under u = kp e + kd de/dt obeys
+  // T s^2 + (1 + kd) s + kp = 0: damping (1 + kd) / (2 sqrt(kp T)). kp_xy 1.2 at tau 1 s
+  // leaves 0.48 (a fifth of an offset overshot, ringing for 5-7 s; random_066 of seed 1
+  // swung +-9 cm over a static pad), so kd is raised to reach tracking_damping.
+  d.kd_xy = params_.pid_xy.kd;
+  if (d.response_identified && params_.tracking_damping > 0.0) {
+    const double needed =
+        2.0 * params_.tracking_damping * std::sqrt(params_.pid_xy.kp * d.lead_s) - 1.0;
+    d.kd_xy = std::max(params_.pid_xy.kd, std::min(needed, kMaxDerivedKd));
+  }
 
   // Alignment: never demand more than the estimate can tell (kAlignSigmas sigmas), and
   // never accept more than a touchdown would (touchdown_max_error retries).
@@ -809,6 +824,7 @@ Output LandingStateMachine::update(const Inputs& in) {
   transitioned_ = false;
 
   derive(in);
+  law_->setHorizontalDerivativeGain(derived_.kd_xy);
   if (in.target.received && in.target.visible) {
     detections_.add(now, in.target.stamp - in.target.detection_age);
   }

@@ -369,6 +369,7 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
   status.response_identified = out.derived.response_identified;
   status.vehicle_tau = out.derived.vehicle_tau;
   status.vehicle_dead_time = out.derived.vehicle_dead_time;
+  status.kd_xy = out.derived.kd_xy;
   status.velocity_disturbance.x = out.velocity_disturbance.x();
   status.velocity_disturbance.y = out.velocity_disturbance.y();
   status_pub_.publish(status);
@@ -388,9 +389,10 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
       std::abs(out.derived.lead_s - logged_lead_) > 0.1) {
     logged_lead_ = out.derived.lead_s;
     NODELET_INFO(
-        "landing_fsm: lead %.2f s (%s: tau %.2f s, dead time %.2f s)", out.derived.lead_s,
+        "landing_fsm: lead %.2f s (%s: tau %.2f s, dead time %.2f s), horizontal kd %.2f s",
+        out.derived.lead_s,
         out.derived.response_identified ? "identified" : "accel_feedforward_s, not yet identified",
-        out.derived.vehicle_tau, out.derived.vehicle_dead_time);
+        out.derived.vehicle_tau, out.derived.vehicle_dead_time, out.derived.kd_xy);
   }
 
   if (out.transitioned) {

@@ -74,6 +74,7 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
   ok &= read(pnh, "align_settle_responses", &p->align_settle_responses, error);
   ok &= read(pnh, "disturbance_observer_tau_s", &p->disturbance_observer_tau_s, error);
   ok &= read(pnh, "disturbance_limit", &p->disturbance_limit, error);
+  ok &= read(pnh, "tracking_damping", &p->tracking_damping, error);
   ok &= read(pnh, "pad_edge_drop", &p->pad_edge_drop, error);
 
   // Everything dynamic_reconfigure can tune (gains, heights, tolerances, limits) is
