@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <deque>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -310,68 +311,69 @@ void benchFilter() {
   std::printf("target_rms_improvement: %.1f x (target >= 3 x)\n", rms_raw / rms_filter);
 }
 
-// fast.yaml's pad (1.5 m/s on a 10 m circle, turning at 0.15 rad/s) under a vehicle that
-// follows it 0.3 s behind, the same paper stream (8 Hz, 0.37 s late): the SITL filter
-// (Singer acceleration) against the same with the heading states, fed the same detections
-// with the heading measured from the rendered tag as the nodelet measures it.
-void benchTurningFilter() {
+// A pad's motion in the world (yaw: its heading, the pad frame's x axis).
+struct PadMotion {
+  std::function<Eigen::Vector3d(double)> position, velocity;
+  std::function<Eigen::Vector2d(double)> acceleration;
+  std::function<double(double)> yaw;
+};
+
+// Each filter's RMS error, predicted to now, over a stream.
+struct StreamErrors {
+  double position = 0.0;      // m, relative position (horizontal)
+  double velocity = 0.0;      // m/s, the pad's own velocity (horizontal)
+  double acceleration = 0.0;  // m/s^2, the pad's own acceleration (horizontal)
+};
+
+// The pad seen by the paper camera from a vehicle that follows it `behind` s late at 3 m,
+// at `rate_hz` and `latency` s late, the detections made on rendered frames and measured
+// as the nodelet measures them, the vehicle velocity input noisy and biased. Every filter
+// is fed the same detections; errors from `settle` s on.
+std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz, double latency,
+                                       const std::vector<FilterConfig>& configs, unsigned seed,
+                                       int* captured, int* found) {
   RenderedScene scene{landing_sim::Board()};
   const CameraModel cam = scene.camera();
-  const double latency = 0.37, height = 3.0, duration = 30.0, out_dt = 0.02;
-  const double radius = 10.0, speed = 1.5, w = speed / radius, behind = 0.3;
-  const auto padPos = [&](double t) {
-    return Eigen::Vector3d(radius * std::sin(w * t), radius * (1.0 - std::cos(w * t)), 0.0);
-  };
-  const auto padVel = [&](double t) {
-    return Eigen::Vector3d(speed * std::cos(w * t), speed * std::sin(w * t), 0.0);
-  };
-  const auto padAcc = [&](double t) {
-    return Eigen::Vector2d(-speed * w * std::sin(w * t), speed * w * std::cos(w * t));
-  };
+  const double height = 3.0, duration = 30.0, settle = 8.0, out_dt = 0.02, behind = 0.3;
   const auto vehiclePos = [&](double t) {
-    return Eigen::Vector3d(padPos(t - behind) + Eigen::Vector3d(0.0, 0.0, height));
+    return Eigen::Vector3d(pad.position(t - behind) + Eigen::Vector3d(0.0, 0.0, height));
   };
-  FilterConfig singer;  // launch/config/sitl/tag_servo.yaml without the heading states
-  singer.pad_accel_std = 0.2;
-  singer.pad_accel_tau_s = 5.0;
-  singer.accel_noise = 0.05;
-  FilterConfig heading = singer;  // ... and with them
-  heading.pad_yaw_rate_std = 0.3;
-  heading.pad_yaw_rate_tau_s = 20.0;
-  FilterConfig imm = heading;  // ... and the steady model beside it (the SITL filter)
-  imm.maneuver_switch_s = 10.0;
-  constexpr int kFilters = 3;
-  TargetFilter filters[kFilters] = {TargetFilter(singer), TargetFilter(heading), TargetFilter(imm)};
+  std::vector<TargetFilter> filters;
+  for (const auto& c : configs) filters.emplace_back(c);
+  const std::size_t kFilters = filters.size();
 
   TrackerConfig config;
   PadTracker tracker(scene.board(), config);
-  std::mt19937 rng(6);
+  std::mt19937 rng(seed);
   std::normal_distribution<double> vel_noise(0.0, 0.05);
   const Eigen::Vector3d velocity_bias(0.03, -0.02, 0.0);
   std::deque<PositionMeasurement> in_flight;
-  double sq[kFilters] = {}, sq_acc[kFilters] = {}, next_capture = 0.0;
-  int n = 0, captured = 0, found = 0;
+  std::vector<StreamErrors> sq(kFilters);
+  const double frame_dt = 1.0 / rate_hz;
+  double next_capture = 0.0;
+  int n = 0;
+  *captured = *found = 0;
   for (double now = 0.0; now <= duration; now += out_dt) {
-    const Eigen::Vector3d v = padVel(now - behind) + velocity_bias +
+    const Eigen::Vector3d v = pad.velocity(now - behind) + velocity_bias +
                               Eigen::Vector3d(vel_noise(rng), vel_noise(rng), vel_noise(rng));
     for (auto& f : filters) f.addVehicleVelocity(now, v);
     while (next_capture <= now + 1e-9) {
       const double t = next_capture;
-      next_capture += kFrameDt;
+      next_capture += frame_dt;
       const double roll = 3 * kDeg * std::sin(1.1 * t), pitch = 4 * kDeg * std::sin(0.7 * t);
-      const double pad_yaw = w * t;  // the pad heads along its velocity
+      const double pad_yaw = pad.yaw(t);
       // The body (world yaw 0) in the pad frame, which has turned by pad_yaw.
-      const Eigen::Vector3d d =
-          Eigen::AngleAxisd(-pad_yaw, Eigen::Vector3d::UnitZ()) * (vehiclePos(t) - padPos(t));
+      const Eigen::Vector3d d = Eigen::AngleAxisd(-pad_yaw, Eigen::Vector3d::UnitZ()) *
+                                (vehiclePos(t) - pad.position(t));
       const vpHomogeneousMatrix pMc =
           scene.cameraInPad(RenderedScene::bodyInPad(d.x(), d.y(), height, roll, pitch, -pad_yaw));
       vpImage<unsigned char> image;
       scene.render(pMc, kNoise, rng, image);
       const Eigen::Vector3d up = RenderedScene::upInCamera(pMc);
       const TrackResult r = tracker.process(t, image, cam, &up);
-      ++captured;
+      ++*captured;
       if (!r.pad_found) continue;
-      ++found;
+      ++*found;
       const Eigen::Isometry3d bsTc = toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
                                              scene.simCamera().baseToOptical());
       in_flight.push_back(levelMeasurement(t, bsTc, r.pad));  // as the nodelet measures it
@@ -380,29 +382,114 @@ void benchTurningFilter() {
       for (auto& f : filters) f.addMeasurement(in_flight.front());
       in_flight.pop_front();
     }
-    FilterState s[kFilters];
-    if (now >= 8.0 && filters[0].predict(now, &s[0]) && filters[1].predict(now, &s[1]) &&
-        filters[2].predict(now, &s[2])) {
-      const Eigen::Vector3d truth = padPos(now) - vehiclePos(now);
-      for (int k = 0; k < kFilters; ++k) {
-        sq[k] += (s[k].x.head<2>() - truth.head<2>()).squaredNorm();
-        sq_acc[k] += (filters[k].padAcceleration(s[k]).head<2>() - padAcc(now)).squaredNorm();
-      }
-      ++n;
+    if (now < settle) continue;
+    std::vector<FilterState> s(kFilters);
+    bool all = true;
+    for (std::size_t k = 0; k < kFilters; ++k) all = all && filters[k].predict(now, &s[k]);
+    if (!all) continue;
+    const Eigen::Vector3d truth = pad.position(now) - vehiclePos(now);
+    for (std::size_t k = 0; k < kFilters; ++k) {
+      sq[k].position += (s[k].x.head<2>() - truth.head<2>()).squaredNorm();
+      sq[k].velocity +=
+          (filters[k].padVelocity(s[k]).head<2>() - pad.velocity(now).head<2>()).squaredNorm();
+      sq[k].acceleration +=
+          (filters[k].padAcceleration(s[k]).head<2>() - pad.acceleration(now)).squaredNorm();
     }
+    ++n;
   }
+  for (auto& e : sq) {
+    e.position = std::sqrt(e.position / n);
+    e.velocity = std::sqrt(e.velocity / n);
+    e.acceleration = std::sqrt(e.acceleration / n);
+  }
+  return sq;
+}
+
+// launch/config/sitl/tag_servo.yaml's filter without the heading states, with them, and
+// with the steady model beside them (the SITL filter).
+FilterConfig sitlSinger() {
+  FilterConfig c;
+  c.pad_accel_std = 0.2;
+  c.pad_accel_tau_s = 5.0;
+  c.accel_noise = 0.05;
+  return c;
+}
+FilterConfig sitlHeading() {
+  FilterConfig c = sitlSinger();
+  c.pad_yaw_rate_std = 0.3;
+  c.pad_yaw_rate_tau_s = 20.0;
+  return c;
+}
+FilterConfig sitlFilter() {
+  FilterConfig c = sitlHeading();
+  c.maneuver_switch_s = 10.0;
+  return c;
+}
+
+// fast.yaml's pad (1.5 m/s on a 10 m circle, turning at 0.15 rad/s), the paper stream
+// (8 Hz, 0.37 s late): the Singer filter against the same with the heading states (the
+// heading measured from the rendered tag) and with the IMM.
+void benchTurningFilter() {
+  const double radius = 10.0, speed = 1.5, w = speed / radius, latency = 0.37;
+  PadMotion circle;
+  circle.position = [=](double t) {
+    return Eigen::Vector3d(radius * std::sin(w * t), radius * (1.0 - std::cos(w * t)), 0.0);
+  };
+  circle.velocity = [=](double t) {
+    return Eigen::Vector3d(speed * std::cos(w * t), speed * std::sin(w * t), 0.0);
+  };
+  circle.acceleration = [=](double t) {
+    return Eigen::Vector2d(-speed * w * std::sin(w * t), speed * w * std::cos(w * t));
+  };
+  circle.yaw = [=](double t) { return w * t; };  // the pad heads along its velocity
+  int captured = 0, found = 0;
+  const auto e = filterStream(circle, 1.0 / kFrameDt, latency,
+                              {sitlSinger(), sitlHeading(), sitlFilter()}, 6, &captured, &found);
   std::printf(
       "# turning stream: pad 1.5 m/s on a 10 m circle (0.225 m/s^2), 8 Hz, %.2f s latency, "
       "vehicle 0.3 s behind at 3 m, %d frames, %d poses\n",
       latency, captured, found);
   std::printf("turning_target_rms_singer: %.2f cm (baseline: SITL filter without heading)\n",
-              100.0 * std::sqrt(sq[0] / n));
-  std::printf("turning_target_rms_singer_heading: %.2f cm\n", 100.0 * std::sqrt(sq[1] / n));
-  std::printf("turning_acceleration_rms_singer: %.3f m/s^2 (baseline)\n", std::sqrt(sq_acc[0] / n));
-  std::printf("turning_acceleration_rms_singer_heading: %.3f m/s^2\n", std::sqrt(sq_acc[1] / n));
-  std::printf("turning_target_rms_singer_heading_imm: %.2f cm\n", 100.0 * std::sqrt(sq[2] / n));
-  std::printf("turning_acceleration_rms_singer_heading_imm: %.3f m/s^2\n",
-              std::sqrt(sq_acc[2] / n));
+              100.0 * e[0].position);
+  std::printf("turning_target_rms_singer_heading: %.2f cm\n", 100.0 * e[1].position);
+  std::printf("turning_acceleration_rms_singer: %.3f m/s^2 (baseline)\n", e[0].acceleration);
+  std::printf("turning_acceleration_rms_singer_heading: %.3f m/s^2\n", e[1].acceleration);
+  std::printf("turning_target_rms_singer_heading_imm: %.2f cm\n", 100.0 * e[2].position);
+  std::printf("turning_acceleration_rms_singer_heading_imm: %.3f m/s^2\n", e[2].acceleration);
+}
+
+// random_056 of eval-random seed 1 (held): a pad driving at 0.48 m/s while swaying 1.14 m
+// sideways with a 5.86 s period (1.22 m/s, 1.31 m/s^2 peak), seen at 28 Hz 0.41 s late. The
+// SITL filter's errors predicted to now, against the same filter fed the same detections
+// without latency (baseline): what the prediction over the latency adds to the filter's
+// own lag. What the vehicle can follow is this velocity and acceleration fed forward.
+void benchSwayFilter() {
+  const double speed = 0.48, amplitude = 1.14, w = 2.0 * M_PI / 5.86, rate = 28.0;
+  const double latency = 0.41;
+  PadMotion sway;  // heading east, swaying north
+  sway.position = [=](double t) {
+    return Eigen::Vector3d(speed * t, amplitude * std::sin(w * t), 0.0);
+  };
+  sway.velocity = [=](double t) {
+    return Eigen::Vector3d(speed, amplitude * w * std::cos(w * t), 0.0);
+  };
+  sway.acceleration = [=](double t) {
+    return Eigen::Vector2d(0.0, -amplitude * w * w * std::sin(w * t));
+  };
+  sway.yaw = [](double) { return 0.0; };
+  int captured = 0, found = 0;
+  const auto late = filterStream(sway, rate, latency, {sitlFilter()}, 7, &captured, &found);
+  const auto now = filterStream(sway, rate, 0.0, {sitlFilter()}, 7, &captured, &found);
+  std::printf(
+      "# sway stream: pad 0.48 m/s swaying 1.14 m every 5.86 s (1.22 m/s, 1.31 m/s^2 peak), "
+      "28 Hz, vehicle 0.3 s behind at 3 m, %d frames, %d poses, SITL filter\n",
+      captured, found);
+  std::printf("sway_target_rms_no_latency: %.2f cm (baseline)\n", 100.0 * now[0].position);
+  std::printf("sway_target_rms_latency_%.2f: %.2f cm\n", latency, 100.0 * late[0].position);
+  std::printf("sway_velocity_rms_no_latency: %.3f m/s (baseline)\n", now[0].velocity);
+  std::printf("sway_velocity_rms_latency_%.2f: %.3f m/s\n", latency, late[0].velocity);
+  std::printf("sway_acceleration_rms_no_latency: %.3f m/s^2 (baseline)\n", now[0].acceleration);
+  std::printf("sway_acceleration_rms_latency_%.2f: %.3f m/s^2\n", latency, late[0].acceleration);
 }
 
 }  // namespace
@@ -412,5 +499,6 @@ int main() {
   tag_servo::benchDetection();
   tag_servo::benchFilter();
   tag_servo::benchTurningFilter();
+  tag_servo::benchSwayFilter();
   return 0;
 }
