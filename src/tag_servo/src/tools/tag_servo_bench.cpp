@@ -363,8 +363,8 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz, dou
       const double roll = 3 * kDeg * std::sin(1.1 * t), pitch = 4 * kDeg * std::sin(0.7 * t);
       const double pad_yaw = pad.yaw(t);
       // The body (world yaw 0) in the pad frame, which has turned by pad_yaw.
-      const Eigen::Vector3d d = Eigen::AngleAxisd(-pad_yaw, Eigen::Vector3d::UnitZ()) *
-                                (vehiclePos(t) - pad.position(t));
+      const Eigen::Vector3d d =
+          Eigen::AngleAxisd(-pad_yaw, Eigen::Vector3d::UnitZ()) * (vehiclePos(t) - pad.position(t));
       const vpHomogeneousMatrix pMc =
           scene.cameraInPad(RenderedScene::bodyInPad(d.x(), d.y(), height, roll, pitch, -pad_yaw));
       vpImage<unsigned char> image;
