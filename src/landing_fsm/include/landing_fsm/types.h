@@ -109,7 +109,7 @@ struct Derived {
   bool response_identified = false;
   double vehicle_tau = 0.0;        // s, identified velocity lag (0 until identified)
   double vehicle_dead_time = 0.0;  // s
-  // s ((m/s)/(m/s)), the horizontal PID's derivative gain in force: kd_xy, raised to keep
+  // s (as kd_xy), the horizontal PID's derivative gain in force: kd_xy, raised to keep
   // tracking_damping with the identified response
   double kd_xy = 0.0;
 };
