@@ -325,12 +325,19 @@ struct StreamErrors {
   double acceleration = 0.0;  // m/s^2, the pad's own acceleration (horizontal)
 };
 
+// A filter and the latency at which the detections reach it.
+struct FilterUnderTest {
+  FilterConfig config;
+  double latency = 0.0;  // s
+};
+
 // The pad seen by the paper camera from a vehicle that follows it `behind` s late at 3 m,
-// at `rate_hz` and `latency` s late, the detections made on rendered frames and measured
-// as the nodelet measures them, the vehicle velocity input noisy and biased. Every filter
-// is fed the same detections; errors from `settle` s on.
-std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz, double latency,
-                                       const std::vector<FilterConfig>& configs, unsigned seed,
+// at `rate_hz`, the detections made on rendered frames and measured as the nodelet
+// measures them, the vehicle velocity input noisy and biased. Every filter is fed the
+// same detections, each at its own latency (one rendering for all); errors from `settle`
+// s on.
+std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz,
+                                       const std::vector<FilterUnderTest>& tested, unsigned seed,
                                        int* captured, int* found) {
   RenderedScene scene{landing_sim::Board()};
   const CameraModel cam = scene.camera();
@@ -339,7 +346,7 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz, dou
     return Eigen::Vector3d(pad.position(t - behind) + Eigen::Vector3d(0.0, 0.0, height));
   };
   std::vector<TargetFilter> filters;
-  for (const auto& c : configs) filters.emplace_back(c);
+  for (const auto& c : tested) filters.emplace_back(c.config);
   const std::size_t kFilters = filters.size();
 
   TrackerConfig config;
@@ -347,7 +354,7 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz, dou
   std::mt19937 rng(seed);
   std::normal_distribution<double> vel_noise(0.0, 0.05);
   const Eigen::Vector3d velocity_bias(0.03, -0.02, 0.0);
-  std::deque<PositionMeasurement> in_flight;
+  std::vector<std::deque<PositionMeasurement>> in_flight(kFilters);
   std::vector<StreamErrors> sq(kFilters);
   const double frame_dt = 1.0 / rate_hz;
   double next_capture = 0.0;
@@ -376,11 +383,15 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz, dou
       ++*found;
       const Eigen::Isometry3d bsTc = toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
                                              scene.simCamera().baseToOptical());
-      in_flight.push_back(levelMeasurement(t, bsTc, r.pad));  // as the nodelet measures it
+      const PositionMeasurement m = levelMeasurement(t, bsTc, r.pad);  // as the nodelet does
+      for (auto& queue : in_flight) queue.push_back(m);
     }
-    while (!in_flight.empty() && in_flight.front().stamp + latency <= now + 1e-9) {
-      for (auto& f : filters) f.addMeasurement(in_flight.front());
-      in_flight.pop_front();
+    for (std::size_t k = 0; k < kFilters; ++k) {
+      auto& queue = in_flight[k];
+      while (!queue.empty() && queue.front().stamp + tested[k].latency <= now + 1e-9) {
+        filters[k].addMeasurement(queue.front());
+        queue.pop_front();
+      }
     }
     if (now < settle) continue;
     std::vector<FilterState> s(kFilters);
@@ -443,8 +454,10 @@ void benchTurningFilter() {
   };
   circle.yaw = [=](double t) { return w * t; };  // the pad heads along its velocity
   int captured = 0, found = 0;
-  const auto e = filterStream(circle, 1.0 / kFrameDt, latency,
-                              {sitlSinger(), sitlHeading(), sitlFilter()}, 6, &captured, &found);
+  const auto e =
+      filterStream(circle, 1.0 / kFrameDt,
+                   {{sitlSinger(), latency}, {sitlHeading(), latency}, {sitlFilter(), latency}}, 6,
+                   &captured, &found);
   std::printf(
       "# turning stream: pad 1.5 m/s on a 10 m circle (0.225 m/s^2), 8 Hz, %.2f s latency, "
       "vehicle 0.3 s behind at 3 m, %d frames, %d poses\n",
@@ -478,18 +491,19 @@ void benchSwayFilter() {
   };
   sway.yaw = [](double) { return 0.0; };
   int captured = 0, found = 0;
-  const auto late = filterStream(sway, rate, latency, {sitlFilter()}, 7, &captured, &found);
-  const auto now = filterStream(sway, rate, 0.0, {sitlFilter()}, 7, &captured, &found);
+  const auto e = filterStream(sway, rate, {{sitlFilter(), latency}, {sitlFilter(), 0.0}}, 7,
+                              &captured, &found);
+  const StreamErrors &late = e[0], &now = e[1];
   std::printf(
       "# sway stream: pad 0.48 m/s swaying 1.14 m every 5.86 s (1.22 m/s, 1.31 m/s^2 peak), "
       "28 Hz, vehicle 0.3 s behind at 3 m, %d frames, %d poses, SITL filter\n",
       captured, found);
-  std::printf("sway_target_rms_no_latency: %.2f cm (baseline)\n", 100.0 * now[0].position);
-  std::printf("sway_target_rms_latency_%.2f: %.2f cm\n", latency, 100.0 * late[0].position);
-  std::printf("sway_velocity_rms_no_latency: %.3f m/s (baseline)\n", now[0].velocity);
-  std::printf("sway_velocity_rms_latency_%.2f: %.3f m/s\n", latency, late[0].velocity);
-  std::printf("sway_acceleration_rms_no_latency: %.3f m/s^2 (baseline)\n", now[0].acceleration);
-  std::printf("sway_acceleration_rms_latency_%.2f: %.3f m/s^2\n", latency, late[0].acceleration);
+  std::printf("sway_target_rms_no_latency: %.2f cm (baseline)\n", 100.0 * now.position);
+  std::printf("sway_target_rms_latency_%.2f: %.2f cm\n", latency, 100.0 * late.position);
+  std::printf("sway_velocity_rms_no_latency: %.3f m/s (baseline)\n", now.velocity);
+  std::printf("sway_velocity_rms_latency_%.2f: %.3f m/s\n", latency, late.velocity);
+  std::printf("sway_acceleration_rms_no_latency: %.3f m/s^2 (baseline)\n", now.acceleration);
+  std::printf("sway_acceleration_rms_latency_%.2f: %.3f m/s^2\n", latency, late.acceleration);
 }
 
 }  // namespace
