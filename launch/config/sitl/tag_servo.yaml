@@ -23,3 +23,15 @@ pad_yaw_rate_tau: 20.0
 # kind of motion for a while: a ship's sway or a car's straight run lasts tens of seconds,
 # longer than the ~1 s the filter needs to tell them apart; 10 s is the mean sojourn.
 maneuver_switch: 10.0
+# Pads that sway (a deck rolling, a cart weaving): the Singer state trails a sway's
+# acceleration by about a second (random_056 of seed 1, 1.14 m every 5.86 s, was held), and
+# over the 0.4 s latency that lag becomes a position error (tag_servo_bench's sway stream).
+# A bank of sway models, each a lightly damped oscillator of one period, holds the sinusoid
+# itself. The periods cover what eval-random draws and what decks do (4-20 s); five models
+# space them by a factor 1.5, so no sway is more than 22 % off its nearest model. Their
+# std, 1 m/s^2, is a 1 m sway every 6 s (the amplitude then wanders over 1.6 periods).
+sway_models: 5
+sway_period_min: 4.0
+sway_period_max: 20.0
+sway_accel_std: 1.0
+sway_damping: 0.1

@@ -94,13 +94,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   config.maneuver_switch_s =
       in.ConsumeBool() ? 0.0 : in.ConsumeFloatingPointInRange<double>(0.01, 100.0);
   config.steady_accel_noise = in.ConsumeFloatingPointInRange<double>(1e-4, 10.0);
+  config.sway_models = in.ConsumeIntegralInRange<int>(0, 6);
+  config.sway_period_min_s = in.ConsumeFloatingPointInRange<double>(0.1, 30.0);
+  config.sway_period_max_s = in.ConsumeFloatingPointInRange<double>(0.1, 60.0);
+  config.sway_accel_std = in.ConsumeFloatingPointInRange<double>(1e-3, 100.0);
+  config.sway_damping = in.ConsumeFloatingPointInRange<double>(1e-3, 0.999);
   if (!config.invalidReason().empty()) return 0;  // the nodelet refuses to start
   TRACE(
       "config accel_noise %.17g pad_accel_std %.17g tau %.17g v0 %.17g gate %.17g rej %d "
-      "history %.17g reset %.17g yaw_rate_std %.17g tau %.17g switch %.17g\n",
+      "history %.17g reset %.17g yaw_rate_std %.17g tau %.17g switch %.17g sway %d %.17g-%.17g "
+      "std %.17g zeta %.17g\n",
       config.accel_noise, config.pad_accel_std, config.pad_accel_tau_s, config.initial_velocity_std,
       config.gate_chi2, config.max_rejections, config.history_s, config.reset_timeout_s,
-      config.pad_yaw_rate_std, config.pad_yaw_rate_tau_s, config.maneuver_switch_s);
+      config.pad_yaw_rate_std, config.pad_yaw_rate_tau_s, config.maneuver_switch_s,
+      config.sway_models, config.sway_period_min_s, config.sway_period_max_s, config.sway_accel_std,
+      config.sway_damping);
   TargetFilter filter(config);
   const bool wild = in.ConsumeBool();  // also non-physical values
 

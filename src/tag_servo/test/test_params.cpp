@@ -36,6 +36,8 @@ TEST(ShippedParameterFiles, AllValidate) {
   EXPECT_EQ(error("sitl", &p), "");
   EXPECT_DOUBLE_EQ(p.filter.pad_accel_std, 0.2);  // the override took
   EXPECT_DOUBLE_EQ(p.filter.pad_yaw_rate_std, 0.3);
+  EXPECT_EQ(p.filter.sway_models, 5);
+  EXPECT_EQ(p.filter.invalidReason(), "");  // the ROS checks and the core's agree
   EXPECT_EQ(error("vehicle", &p), "");
 }
 
@@ -58,6 +60,13 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   const std::string loud = error("imm_loud_steady_model");
   EXPECT_TRUE(startsWith(loud, "~steady_accel_noise = 0.5 must be > 0, and <= ~accel_noise"))
       << loud;
+  const std::string sway = error("sway_without_imm");
+  EXPECT_TRUE(
+      startsWith(sway, "~sway_models = 3 must be 0, or in [1, 16] with ~maneuver_switch > 0"))
+      << sway;
+  const std::string periods = error("sway_periods_reversed");
+  EXPECT_TRUE(startsWith(periods, "~sway_period_max = 5 must be in [~sway_period_min, 1000] (s)"))
+      << periods;
   const std::string rate = error("slow_target");
   EXPECT_TRUE(startsWith(rate, "~target_rate = 10 must be in [30, 1000] (Hz)")) << rate;
   const std::string future = error("future_beyond_history");

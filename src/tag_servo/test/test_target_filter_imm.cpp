@@ -1,8 +1,9 @@
-// The interacting multiple model (steady + manoeuvring) form of the target filter, on
+// The interacting multiple model (steady + manoeuvring + sway bank) form of the target filter, on
 // synthetic streams: which model wins where, what each costs, and that the mixture keeps
 // the single filter's invariants (out-of-order replay, heading wrap).
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -31,6 +32,16 @@ FilterConfig imm() {
   c.maneuver_switch_s = 5.0;
   return c;
 }
+// And with the SITL sway bank: 5 periods over 4-20 s (4.0, 6.0, 8.9, 13.4, 20 s).
+FilterConfig swayImm() {
+  FilterConfig c = imm();
+  c.sway_models = 5;
+  c.sway_period_min_s = 4.0;
+  c.sway_period_max_s = 20.0;
+  c.sway_accel_std = 1.0;
+  c.sway_damping = 0.1;
+  return c;
+}
 
 using Path = std::function<Eigen::Vector3d(double)>;  // pad relative to a hovering vehicle
 
@@ -38,6 +49,8 @@ struct Flight {
   double tracking = 0.0;              // m, RMS of the latency-compensated prediction, seen
   double blind = 0.0;                 // m, error of the prediction `blind_s` after the last capture
   double maneuver_probability = 0.0;  // mean while seen (after the first seconds)
+  double sway_probability = 0.0;      // idem
+  double sway_period = 0.0;           // s, the likeliest sway model's period when last seen
 };
 
 // 15 Hz detections with 0.3 s latency and `sigma` noise for `seen_s`, the output predicted
@@ -62,6 +75,8 @@ Flight fly(const FilterConfig& config, const Path& pad, unsigned seed, double se
     if (now > 4.0 && filter.predict(now, &s)) {
       sq += (s.x.head<2>() - pad(now).head<2>()).squaredNorm();
       mu += s.maneuver_probability;
+      r.sway_probability += s.sway_probability;
+      r.sway_period = s.sway_period_s;
       ++n;
     }
   }
@@ -71,10 +86,12 @@ Flight fly(const FilterConfig& config, const Path& pad, unsigned seed, double se
   r.tracking = std::sqrt(sq / std::max(n, 1));
   r.blind = (s.x.head<2>() - pad(last + blind_s).head<2>()).norm();
   r.maneuver_probability = mu / std::max(n, 1);
+  r.sway_probability /= std::max(n, 1);
   return r;
 }
 
 // RMS over seeds of each figure.
+// (The probabilities and the period: their means.)
 Flight rmsOverSeeds(const FilterConfig& config, const Path& pad, int seeds = 20) {
   Flight rms;
   for (int k = 0; k < seeds; ++k) {
@@ -82,6 +99,8 @@ Flight rmsOverSeeds(const FilterConfig& config, const Path& pad, int seeds = 20)
     rms.tracking += r.tracking * r.tracking / seeds;
     rms.blind += r.blind * r.blind / seeds;
     rms.maneuver_probability += r.maneuver_probability / seeds;
+    rms.sway_probability += r.sway_probability / seeds;
+    rms.sway_period += r.sway_period / seeds;
   }
   rms.tracking = std::sqrt(rms.tracking);
   rms.blind = std::sqrt(rms.blind);
@@ -146,6 +165,82 @@ TEST(TargetFilterImm, AMildSwayIsNotDilutedByTheSteadyModel) {
   EXPECT_LT(two.tracking, 0.95 * none.tracking) << two.tracking << " vs " << none.tracking;
 }
 
+TEST(TargetFilterImm, AStrongSwayIsPredictedOverTheLatencyByTheSwayModels) {
+  // random_056 of eval-random seed 1 was held: a 1.14 m sway of 5.86 s, 0.41 s late, that
+  // the Singer state trailed by about a second. Here 1.14 m every 5 s (1.8 m/s^2 at the
+  // extremes), a period between two of the bank's (4.0 and 6.0 s): the sway model that is
+  // nearest holds the sinusoid, so its acceleration turns with the sway's instead of
+  // trailing it, and the 0.3 s latency is predicted over without that lag.
+  const Path strong = [](double t) {
+    return Eigen::Vector3d(0.48 * t, 1.14 * std::sin(2.0 * M_PI * t / 5.0), -2.5);
+  };
+  const Flight two = rmsOverSeeds(imm(), strong);
+  const Flight bank = rmsOverSeeds(swayImm(), strong);
+  EXPECT_GT(bank.sway_probability, 0.5);  // the sway models hold it
+  EXPECT_GE(bank.sway_period, 4.0);       // the mean over the seeds: of the two models nearest 5 s
+  EXPECT_LE(bank.sway_period, 6.0);
+  EXPECT_LT(bank.tracking, 0.5 * two.tracking) << bank.tracking << " vs " << two.tracking;
+}
+
+TEST(TargetFilterImm, TheSwayModelsLeaveASteadyPadAlone) {
+  // A pad that drives straight or stands is not taken for a sway: the steady model keeps
+  // winning, and the blind prediction (random_055's failure) is as good as without them.
+  const Path still = [](double) { return Eigen::Vector3d(0.2, -0.1, -1.5); };
+  for (const Path& pad : {Path(straight), still}) {
+    const Flight two = rmsOverSeeds(imm(), pad);
+    const Flight bank = rmsOverSeeds(swayImm(), pad);
+    EXPECT_LT(bank.maneuver_probability, 0.2);
+    EXPECT_LT(bank.sway_probability, 0.1);
+    EXPECT_LT(bank.blind, 1.2 * two.blind) << bank.blind << " vs " << two.blind;
+    EXPECT_LT(bank.tracking, 1.2 * two.tracking) << bank.tracking << " vs " << two.tracking;
+  }
+}
+
+TEST(TargetFilterImm, AMildSwayIsStillFollowed) {
+  // The Singer model's own case (1 m every 8 s, 0.62 m/s^2): the bank holds it at least
+  // as well.
+  const Flight two = rmsOverSeeds(imm(), sway);
+  const Flight bank = rmsOverSeeds(swayImm(), sway);
+  EXPECT_LT(bank.tracking, two.tracking) << bank.tracking << " vs " << two.tracking;
+}
+
+TEST(TargetFilterImm, TheSwayCovarianceStaysACovarianceOverAnyGap) {
+  // The oscillator's noise is integrated by quadrature: positive semi-definite however long
+  // the prediction, up to many periods.
+  TargetFilter filter{swayImm()};
+  for (int k = 0; k < 60; ++k) filter.addMeasurement(measure(0.1 * k, sway(0.1 * k), 0.01));
+  for (double dt : {0.01, 0.37, 2.0, 7.0, 30.0, 200.0}) {
+    FilterState s;
+    ASSERT_TRUE(filter.predict(5.9 + dt, &s));
+    ASSERT_TRUE(s.P.allFinite()) << dt;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, kStates, kStates>> eig(s.P);
+    EXPECT_GE(eig.eigenvalues().minCoeff(), -1e-9 * eig.eigenvalues().maxCoeff()) << "dt " << dt;
+  }
+}
+
+TEST(TargetFilterImm, TheSwayBankNeedsTheImmAndSaneValues) {
+  FilterConfig c = swayImm();
+  EXPECT_EQ(c.invalidReason(), "");
+  EXPECT_NEAR(c.swayPeriod(0), 4.0, 1e-12);
+  EXPECT_NEAR(c.swayPeriod(4), 20.0, 1e-9);
+  EXPECT_NEAR(c.swayPeriod(2), std::sqrt(80.0), 1e-9);  // geometric spacing
+  c.maneuver_switch_s = 0.0;
+  EXPECT_NE(c.invalidReason().find("sway_models > 0 needs maneuver_switch_s > 0"),
+            std::string::npos);
+  c = swayImm();
+  c.sway_period_max_s = 3.0;  // below the minimum
+  EXPECT_NE(c.invalidReason().find("sway_period"), std::string::npos);
+  c = swayImm();
+  c.sway_damping = 1.0;
+  EXPECT_NE(c.invalidReason().find("sway_damping"), std::string::npos);
+  c = swayImm();
+  c.sway_accel_std = 0.0;
+  EXPECT_NE(c.invalidReason().find("sway_accel_std"), std::string::npos);
+  c = swayImm();
+  c.sway_models = -1;
+  EXPECT_NE(c.invalidReason().find("sway_models"), std::string::npos);
+}
+
 TEST(TargetFilterImm, OneModelWhenTheSwitchTimeIsZero) {
   TargetFilter filter{singer()};
   EXPECT_FALSE(filter.mixesModels());
@@ -181,17 +276,20 @@ TEST(TargetFilterImm, OutOfOrderMeasurementsGiveTheInOrderResult) {
     const double t = k * 0.1;
     ms.push_back(measure(t, sway(t) + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)), 0.01));
   }
-  TargetFilter in_order{imm()}, shuffled{imm()};
-  for (const auto& m : ms) in_order.addMeasurement(m);
-  std::vector<PositionMeasurement> late = ms;  // each second one arrives a frame late
-  for (std::size_t k = 1; k + 1 < late.size(); k += 2) std::swap(late[k], late[k + 1]);
-  for (const auto& m : late) shuffled.addMeasurement(m);
-  FilterState a, b;
-  ASSERT_TRUE(in_order.predict(6.5, &a));
-  ASSERT_TRUE(shuffled.predict(6.5, &b));
-  EXPECT_LT((a.x - b.x).norm(), 1e-9);
-  EXPECT_LT((a.P - b.P).norm(), 1e-12);
-  EXPECT_NEAR(a.maneuver_probability, b.maneuver_probability, 1e-12);
+  for (const FilterConfig& config : {imm(), swayImm()}) {
+    TargetFilter in_order{config}, shuffled{config};
+    for (const auto& m : ms) in_order.addMeasurement(m);
+    std::vector<PositionMeasurement> late = ms;  // each second one arrives a frame late
+    for (std::size_t k = 1; k + 1 < late.size(); k += 2) std::swap(late[k], late[k + 1]);
+    for (const auto& m : late) shuffled.addMeasurement(m);
+    FilterState a, b;
+    ASSERT_TRUE(in_order.predict(6.5, &a));
+    ASSERT_TRUE(shuffled.predict(6.5, &b));
+    EXPECT_LT((a.x - b.x).norm(), 1e-9);
+    EXPECT_LT((a.P - b.P).norm(), 1e-12);
+    EXPECT_NEAR(a.maneuver_probability, b.maneuver_probability, 1e-12);
+    EXPECT_NEAR(a.sway_probability, b.sway_probability, 1e-12);
+  }
 }
 
 TEST(TargetFilterImm, HeadingWrapsThroughPiWithoutAJump) {

@@ -30,15 +30,27 @@
 // estimate is their mixture, and the pad switches model with a mean sojourn time of
 // maneuver_switch_s.
 //
+// Swaying pads (sway_models > 0, with the IMM): a pad that sways (a ship's roll, a cart
+// weaving, random_056 of eval-random seed 1: 1.14 m every 5.86 s) accelerates as a
+// sinusoid. The Singer state follows it only with a lag (it assumes the acceleration
+// decays, where a sway's turns round), and over the detections' latency the lag grows
+// into the predicted position (the sway stream of tag_servo_bench: 8 cm behind at 0.41 s).
+// A filter tracks a sinusoid without lag only when its model holds the sinusoid (the
+// internal model principle), so each sway model makes the acceleration a lightly damped
+// oscillator, a'' + 2 zeta w a' + w^2 a = noise, with its jerk a' a state: a narrowband
+// process of std sway_accel_std around the period 2 pi / w. The period is not known: the
+// models form a bank of periods spaced geometrically over [sway_period_min_s,
+// sway_period_max_s], and the IMM weighs them as it weighs the steady and Singer ones.
+//
 // Measurements arrive late and possibly out of order: each is fused at its capture time and the
 // later ones are replayed (the history is short), so the state predicted to the
 // present is what a zero-latency filter would give.
 #pragma once
 
 #include <Eigen/Core>
-#include <array>
 #include <deque>
 #include <string>
+#include <vector>
 
 namespace tag_servo {
 
@@ -56,6 +68,13 @@ struct FilterConfig {
                                       // density, <= accel_noise: a model as free as the
                                       // manoeuvring one would follow a mild sway as well, so
                                       // neither would win and its acceleration would be diluted
+  int sway_models = 0;                // sway models in the IMM (a bank of periods); 0 = none.
+                                      // > 0 needs maneuver_switch_s > 0
+  double sway_period_min_s = 4.0;     // s, shortest period of the bank
+  double sway_period_max_s = 20.0;    // s, longest (unused with one model)
+  double sway_accel_std = 1.0;        // m/s^2, steady-state std of a sway's acceleration
+  double sway_damping = 0.1;          // damping ratio zeta of the sway oscillator, in (0, 1):
+                                      // its amplitude and phase wander over 1 / (zeta w)
   double initial_velocity_std = 1.0;  // m/s, relative velocity uncertainty at (re)start
   double gate_chi2 = 16.27;           // Mahalanobis gate on the 3-D innovation (99.9 %)
   int max_rejections = 4;             // consecutive gated measurements, consistent with one
@@ -63,6 +82,8 @@ struct FilterConfig {
   double history_s = 1.5;             // s: oldest capture time still fused (max latency)
   double reset_timeout_s = 2.0;       // s without a fused detection: forget the estimate
   std::string invalidReason() const;
+  // Period of sway model k in [0, sway_models), s.
+  double swayPeriod(int k) const;
 };
 
 struct PositionMeasurement {
@@ -76,16 +97,21 @@ struct PositionMeasurement {
 };
 
 // Indices into FilterState::x.
-enum StateIndex { kPos = 0, kVel = 3, kAcc = 6, kYaw = 9, kYawRate = 10, kStates = 11 };
+// kJerk: the pad's jerk, a state of the sway models only (zero and fixed in the others).
+enum StateIndex { kPos = 0, kVel = 3, kAcc = 6, kYaw = 9, kYawRate = 10, kJerk = 11, kStates = 14 };
 
 struct FilterState {
   double stamp = 0.0;
-  // position, relative velocity, pad acceleration, pad heading (unwrapped), yaw rate
+  // position, relative velocity, pad acceleration, pad heading (unwrapped), yaw rate, jerk
   Eigen::Matrix<double, kStates, 1> x = Eigen::Matrix<double, kStates, 1>::Zero();
   Eigen::Matrix<double, kStates, kStates> P = Eigen::Matrix<double, kStates, kStates>::Zero();
   bool heading_observed = false;  // a heading was fused: yaw and yaw_rate are estimates
-  // Probability that the pad manoeuvres (the configured model): 1 with one model.
+  // Probability that the pad manoeuvres (any model but the steady one): 1 with one model.
   double maneuver_probability = 1.0;
+  // Probability that it sways (the sway models together), and the period of the likeliest
+  // sway model (s; 0 without sway models).
+  double sway_probability = 0.0;
+  double sway_period_s = 0.0;
 };
 
 class TargetFilter {
@@ -134,21 +160,24 @@ class TargetFilter {
   bool estimatesAcceleration() const { return config_.pad_accel_std > 0.0 || estimatesHeading(); }
   // The pad's heading and yaw rate are states (pad_yaw_rate_std > 0).
   bool estimatesHeading() const { return config_.pad_yaw_rate_std > 0.0; }
-  // Two models (steady and manoeuvring) are mixed (maneuver_switch_s > 0).
+  // Two models (steady and manoeuvring), and the sway models, are mixed
+  // (maneuver_switch_s > 0).
   bool mixesModels() const { return config_.maneuver_switch_s > 0.0; }
 
   double lastFusedStamp() const;
 
  private:
   // The models, in the order of Mixture::model: the pad keeps its velocity (turning with
-  // its yaw rate) or it also accelerates (the Singer state).
-  enum Model { kSteady = 0, kManeuvering = 1, kModels = 2 };
+  // its yaw rate), it also accelerates (the Singer state), or it sways (kFirstSway + k, the
+  // sway bank's period k).
+  enum Model { kSteady = 0, kManeuvering = 1, kFirstSway = 2 };
   // Each model's estimate and its probability. With one model only kManeuvering is used,
   // at probability 1.
   struct Mixture {
-    std::array<FilterState, kModels> model;
-    std::array<double, kModels> probability{{0.0, 1.0}};
+    std::vector<FilterState> model;
+    std::vector<double> probability;
   };
+  int models() const { return mixesModels() ? kFirstSway + config_.sway_models : kFirstSway; }
   struct Entry {
     PositionMeasurement m;
     Mixture posterior;  // after this measurement (or the prediction if it was gated)
@@ -156,7 +185,7 @@ class TargetFilter {
   };
   FilterState start(const PositionMeasurement& m) const;
   Mixture startMixture(const FilterState& s) const;
-  FilterState propagate(const FilterState& s, double t, Model model = kManeuvering) const;
+  FilterState propagate(const FilterState& s, double t, int model = kManeuvering) const;
   // The IMM's interaction and prediction: each model starts the step from its own mix of
   // the models' estimates (weighted by the chance that the pad switched) and is predicted
   // to t; the probabilities become the predicted ones.
@@ -180,7 +209,8 @@ class TargetFilter {
   void prune();
 
   FilterConfig config_;
-  std::deque<Entry> history_;  // sorted by capture time
+  Eigen::MatrixXd switch_rates_;  // generator of the model switches (per s; see the constructor)
+  std::deque<Entry> history_;     // sorted by capture time
   std::deque<std::pair<double, Eigen::Vector3d>> velocity_;
   FilterState candidate_;    // restart hypothesis built from the gated detections
   int candidate_count_ = 0;  // consecutive gated detections that fit it (0: none)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace tag_servo {
 namespace {
@@ -82,32 +83,92 @@ Turn turn(double theta, double dt) {
   return r;
 }
 
-// Covariance that the Singer acceleration's driving noise (spectral density j: da = -a/tau
-// dt + dw) adds to one axis' [p v a] over dt: j * integral over s in [0, dt] of g(s) g(s)^T,
-// g(s) the response of [p v a] at the end of the step to a unit impulse into a, s before it.
-// Gauss-Legendre quadrature on sub-intervals of at most tau / 2 (at most 64 of them; beyond
-// a few tau the integrand is a low-degree polynomial, integrated exactly): a sum of outer
-// products with positive weights, so positive semi-definite for every dt. The white-jerk
-// closed form used before is accurate only for dt well below tau and indefinite from about
-// dt = tau / 2: after a gap in the detections it made the state's variances negative.
-Eigen::Matrix3d singerNoise(double dt, double tau, double j) {
+// How one axis' pad acceleration a and jerk j, over dt, move themselves and the position
+// and velocity: [a j] -> M [a j], p += cp . [a j], v += cv . [a j]. The steady model has
+// none (all zero), the Singer one a decaying acceleration and no jerk, a sway model the
+// oscillator a' = j, j' = -w^2 a - 2 zeta w j.
+struct AccelerationChain {
+  Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
+  Eigen::RowVector2d cp = Eigen::RowVector2d::Zero(), cv = Eigen::RowVector2d::Zero();
+};
+
+// The continuous model of one axis' acceleration chain: what drives it and how strongly.
+struct AccelerationModel {
+  enum Kind { kNone, kSinger, kSway } kind = kNone;
+  double tau = 1.0;      // Singer: correlation time, s
+  double w = 1.0;        // sway: natural angular frequency, rad/s
+  double zeta = 0.1;     // sway: damping ratio
+  double density = 0.0;  // spectral density of the noise driving a (Singer) or j (sway)
+  // Longest quadrature sub-interval: the integrand must be smooth over it.
+  double smoothTime() const {
+    return kind == kSway ? std::min(2.0 * M_PI / w / 8.0, 0.5 / (zeta * w)) : 0.5 * tau;
+  }
+};
+
+AccelerationChain chain(const AccelerationModel& m, double dt) {
+  AccelerationChain c;
+  if (m.kind == AccelerationModel::kSinger) {
+    const double e = std::expm1(-dt / m.tau);  // e^(-dt/tau) - 1, exact for small dt
+    c.M(0, 0) = 1.0 + e;
+    c.cp(0) = m.tau * (dt + m.tau * e);
+    c.cv(0) = -m.tau * e;
+  } else if (m.kind == AccelerationModel::kSway) {
+    // [p v a j]' = F [p v a j]; its transition exp(F dt) holds every coefficient.
+    Eigen::Matrix4d F = Eigen::Matrix4d::Zero();
+    F(0, 1) = 1.0;
+    F(1, 2) = 1.0;
+    F(2, 3) = 1.0;
+    F(3, 2) = -m.w * m.w;
+    F(3, 3) = -2.0 * m.zeta * m.w;
+    const Eigen::Matrix4d E = (F * dt).exp();
+    c.M = E.bottomRightCorner<2, 2>();
+    c.cp = E.block<1, 2>(0, 2);
+    c.cv = E.block<1, 2>(1, 2);
+  }
+  return c;
+}
+
+// Covariance that the acceleration chain's driving noise (density q into a for the Singer
+// model, into j for a sway) adds to one axis' [p v a j] over dt: q * integral over s in
+// [0, dt] of g(s) g(s)^T, g(s) the response of [p v a j] at the end of the step to a unit
+// impulse s before it (the chain's coefficients over s, applied to the impulse).
+// Gauss-Legendre quadrature on sub-intervals over which g is smooth (at most 64 of them;
+// beyond that the Singer integrand is a low-degree polynomial, integrated exactly): a sum
+// of outer products with positive weights, so positive semi-definite for every dt. The
+// white-jerk closed form used before is accurate only for dt well below tau and indefinite
+// from about dt = tau / 2: after a gap in the detections it made the state's variances
+// negative.
+Eigen::Matrix4d drivenNoise(const AccelerationModel& m, double dt) {
   static constexpr double kNode[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
                                       0.5384693101056831, 0.9061798459386640};
   static constexpr double kWeight[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
                                         0.4786286704993665, 0.2369268850561891};
-  Eigen::Matrix3d q = Eigen::Matrix3d::Zero();
-  if (!(dt > 0.0) || !(j > 0.0)) return q;
-  const int intervals = static_cast<int>(std::clamp(std::ceil(2.0 * dt / tau), 1.0, 64.0));
+  Eigen::Matrix4d q = Eigen::Matrix4d::Zero();
+  if (!(dt > 0.0) || !(m.density > 0.0) || m.kind == AccelerationModel::kNone) return q;
+  const Eigen::Vector2d impulse =
+      m.kind == AccelerationModel::kSinger ? Eigen::Vector2d(1.0, 0.0) : Eigen::Vector2d(0.0, 1.0);
+  const int intervals = static_cast<int>(std::clamp(std::ceil(dt / m.smoothTime()), 1.0, 64.0));
   const double h = dt / intervals;
   for (int k = 0; k < intervals; ++k) {
     for (int i = 0; i < 5; ++i) {
       const double s = h * (k + 0.5 * (kNode[i] + 1.0));
-      const double e = std::expm1(-s / tau);  // e^(-s/tau) - 1, exact for small s
-      const Eigen::Vector3d g(tau * (s + tau * e), -tau * e, 1.0 + e);
-      q.noalias() += (0.5 * h * kWeight[i] * j) * g * g.transpose();
+      const AccelerationChain c = chain(m, s);
+      Eigen::Vector4d g;
+      g << c.cp.dot(impulse), c.cv.dot(impulse), c.M * impulse;
+      q.noalias() += (0.5 * h * kWeight[i] * m.density) * g * g.transpose();
     }
   }
   return q;
+}
+
+// Covariance of a Gauss-Markov process of correlation time tau and driving density j, and
+// its integral, over dt ([integral, value]): the heading and yaw rate.
+Eigen::Matrix2d gaussMarkovNoise(double dt, double tau, double j) {
+  AccelerationModel m;
+  m.kind = AccelerationModel::kSinger;
+  m.tau = tau;
+  m.density = j;
+  return drivenNoise(m, dt).block<2, 2>(1, 1);
 }
 
 // x with its heading taken within pi of `reference`'s: the models keep their headings
@@ -120,18 +181,17 @@ VecX headingAligned(const VecX& x, const VecX& reference) {
 
 // Mean and covariance (spread included) of the states weighted by `weights` (summing to 1);
 // the flags and stamp are the first's.
-template <std::size_t N>
-FilterState mixed(const std::array<const FilterState*, N>& states,
-                  const std::array<double, N>& weights, const VecX& reference) {
-  FilterState out = *states[0];
+FilterState mixed(const std::vector<FilterState>& states, const std::vector<double>& weights,
+                  const VecX& reference) {
+  FilterState out = states[0];
   out.x.setZero();
-  for (std::size_t i = 0; i < N; ++i) {
-    out.x += weights[i] * headingAligned(states[i]->x, reference);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    out.x += weights[i] * headingAligned(states[i].x, reference);
   }
   out.P.setZero();
-  for (std::size_t i = 0; i < N; ++i) {
-    const VecX d = headingAligned(states[i]->x, reference) - out.x;
-    out.P += weights[i] * (states[i]->P + d * d.transpose());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const VecX d = headingAligned(states[i].x, reference) - out.x;
+    out.P += weights[i] * (states[i].P + d * d.transpose());
   }
   return out;
 }
@@ -156,12 +216,32 @@ std::string FilterConfig::invalidReason() const {
     return "maneuver_switch_s > 0 needs pad_accel_std > 0 (the steady model is the other one "
            "without its acceleration)";
   }
+  if (!(sway_models >= 0 && sway_models <= 16)) return "sway_models must be in [0, 16]";
+  if (sway_models > 0) {
+    if (!(maneuver_switch_s > 0.0)) {
+      return "sway_models > 0 needs maneuver_switch_s > 0 (the sway models are mixed by the IMM)";
+    }
+    if (!(sway_period_min_s > 0.0 && sway_period_max_s >= sway_period_min_s &&
+          sway_period_max_s <= 1e3)) {
+      return "sway_period_min_s and sway_period_max_s must satisfy 0 < min <= max <= 1000 s";
+    }
+    if (!(sway_accel_std > 0.0 && sway_accel_std <= 100.0)) {
+      return "sway_accel_std must be in (0, 100] m/s^2";
+    }
+    if (!(sway_damping > 0.0 && sway_damping < 1.0)) return "sway_damping must be in (0, 1)";
+  }
   if (!(initial_velocity_std > 0.0)) return "initial_velocity_std must be > 0";
   if (!(gate_chi2 > 0.0)) return "gate_chi2 must be > 0";
   if (max_rejections < 1) return "max_rejections must be >= 1";
   if (!(history_s > 0.0)) return "history_s must be > 0";
   if (!(reset_timeout_s > 0.0)) return "reset_timeout_s must be > 0";
   return "";
+}
+
+double FilterConfig::swayPeriod(int k) const {
+  if (sway_models <= 1) return sway_period_min_s;
+  return sway_period_min_s * std::pow(sway_period_max_s / sway_period_min_s,
+                                      static_cast<double>(k) / (sway_models - 1));
 }
 
 const char* TargetFilter::name(Result r) {
@@ -185,7 +265,31 @@ const char* TargetFilter::name(Result r) {
   return "?";
 }
 
-TargetFilter::TargetFilter(const FilterConfig& config) : config_(config) {}
+TargetFilter::TargetFilter(const FilterConfig& config) : config_(config) {
+  // The generator of the model switches. The pad leaves steady motion at rate
+  // 1 / maneuver_switch_s, into any of the moving models alike, and leaves each moving model
+  // at that rate back to steady motion, and at that rate again into another moving one (a
+  // sway of another period, or a Singer manoeuvre): however many sway models there are,
+  // the pad moves or stands as often as with two models, and with two the chain is theirs
+  // (a symmetric switch at 1 / maneuver_switch_s).
+  const int n = models();
+  switch_rates_ = Eigen::MatrixXd::Zero(n, n);
+  if (!mixesModels()) return;
+  const double rate = 1.0 / config_.maneuver_switch_s;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      if (i == j) continue;
+      if (i == kSteady) {
+        switch_rates_(i, j) = rate / (n - 1);
+      } else if (j == kSteady) {
+        switch_rates_(i, j) = rate;
+      } else {
+        switch_rates_(i, j) = rate / (n - 2);
+      }
+    }
+    switch_rates_(i, i) = -switch_rates_.row(i).sum();
+  }
+}
 
 void TargetFilter::reset() {
   history_.clear();
@@ -274,62 +378,79 @@ FilterState TargetFilter::start(const PositionMeasurement& m) const {
 
 TargetFilter::Mixture TargetFilter::startMixture(const FilterState& s) const {
   Mixture m;
-  m.model[kManeuvering] = s;
+  m.model.assign(models(), s);
+  m.probability.assign(models(), 0.0);
+  m.probability[kManeuvering] = 1.0;
   if (!mixesModels()) return m;
   FilterState& steady = m.model[kSteady];
-  steady = s;
   steady.x.segment<3>(kAcc).setZero();
   steady.P.middleRows<3>(kAcc).setZero();
   steady.P.middleCols<3>(kAcc).setZero();
-  m.probability = {{0.5, 0.5}};  // nothing yet says which
+  for (int k = 0; k < config_.sway_models; ++k) {
+    // The sway's acceleration and jerk at their steady-state spread (var j = w^2 var a).
+    FilterState& sway = m.model[kFirstSway + k];
+    const double w = 2.0 * M_PI / config_.swayPeriod(k), var = std::pow(config_.sway_accel_std, 2);
+    sway.P.block<3, 3>(kAcc, kAcc) = Eigen::Matrix3d::Identity() * var;
+    sway.P.block<3, 3>(kJerk, kJerk) = Eigen::Matrix3d::Identity() * w * w * var;
+  }
+  m.probability.assign(models(), 1.0 / models());  // nothing yet says which
   return m;
 }
 
-FilterState TargetFilter::propagate(const FilterState& s, double t, Model model) const {
+FilterState TargetFilter::propagate(const FilterState& s, double t, int model) const {
   const double dt = t - s.stamp;
   FilterState o = s;
   o.stamp = t;
   if (dt <= 0.0) return o;
   // Eq. 18: X_k = A X_{k-1} + U_k. The pad keeps its velocity (eq. 11-12), turned by its
-  // yaw rate, up to its Singer acceleration a (decaying as e^(-t/tau)), so the relative
-  // velocity changes by the pad's velocity change minus the vehicle's (eq. 13) and the
-  // relative position by the pad's motion minus the vehicle's actual displacement
-  // (eq. 14). Over the step the yaw rate decays as a Gauss-Markov process does; the turn
-  // is taken at its mean rate (theta / dt), the Singer part unturned (their product,
-  // theta * a * dt, is second order).
+  // yaw rate, up to its own acceleration a (the model's: none, a Singer acceleration
+  // decaying as e^(-t/tau), or a sway's oscillating one), so the relative velocity changes
+  // by the pad's velocity change minus the vehicle's (eq. 13) and the relative position by
+  // the pad's motion minus the vehicle's actual displacement (eq. 14). Over the step the
+  // yaw rate decays as a Gauss-Markov process does; the turn is taken at its mean rate
+  // (theta / dt), the acceleration unturned (their product, theta * a * dt, is second order).
   const Eigen::Vector3d v0 = velocityAt(s.stamp), v1 = velocityAt(t);
   const Eigen::Vector3d moved = displacement(s.stamp, t);
-  const double tau = config_.pad_accel_tau_s, decay = std::exp(-dt / tau);
-  const double cp = tau * (dt - tau * (1.0 - decay)), cv = tau * (1.0 - decay);
+  AccelerationModel am;  // the steady model's pad has no acceleration but its turn
+  if (model == kManeuvering) {
+    am.kind = AccelerationModel::kSinger;
+    am.tau = config_.pad_accel_tau_s;
+    am.density = 2.0 * config_.pad_accel_std * config_.pad_accel_std / am.tau;
+  } else if (model >= kFirstSway) {
+    // A damped oscillator x'' + 2 zeta w x' + w^2 x = n of density q has var x =
+    // q / (4 zeta w^3).
+    am.kind = AccelerationModel::kSway;
+    am.w = 2.0 * M_PI / config_.swayPeriod(model - kFirstSway);
+    am.zeta = config_.sway_damping;
+    am.density = 4.0 * am.zeta * std::pow(am.w, 3) * std::pow(config_.sway_accel_std, 2);
+  }
+  const AccelerationChain c = chain(am, dt);
   const double tau_w = config_.pad_yaw_rate_tau_s, decay_w = std::exp(-dt / tau_w);
   const double cw = tau_w * (1.0 - decay_w);  // heading change per unit yaw rate
   const double theta = estimatesHeading() ? cw * s.x(kYawRate) : 0.0;
   const Turn r = turn(theta, dt);
   const Eigen::Vector3d u = s.x.segment<3>(kVel) + v0;  // the pad's own velocity
-  // The steady model's pad has no acceleration but its turn: its state holds zero.
-  const bool accelerates = model == kManeuvering;
-  const Eigen::Vector3d a =
-      accelerates ? Eigen::Vector3d(s.x.segment<3>(kAcc)) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d a = s.x.segment<3>(kAcc), jerk = s.x.segment<3>(kJerk);
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d R = I, Phi = I * dt;
   R.topLeftCorner<2, 2>() = r.R;
   Phi.topLeftCorner<2, 2>() = r.Phi;
 
-  o.x.segment<3>(kPos) = s.x.segment<3>(kPos) + Phi * u + cp * a - moved;
-  o.x.segment<3>(kVel) = R * u + cv * a - v1;
-  o.x.segment<3>(kAcc) = decay * a;
+  o.x.segment<3>(kPos) = s.x.segment<3>(kPos) + Phi * u + c.cp(0) * a + c.cp(1) * jerk - moved;
+  o.x.segment<3>(kVel) = R * u + c.cv(0) * a + c.cv(1) * jerk - v1;
+  o.x.segment<3>(kAcc) = c.M(0, 0) * a + c.M(0, 1) * jerk;
+  o.x.segment<3>(kJerk) = c.M(1, 0) * a + c.M(1, 1) * jerk;
   o.x(kYaw) = s.x(kYaw) + theta;
   o.x(kYawRate) = decay_w * s.x(kYawRate);
 
   MatX A = MatX::Identity();
   A.block<3, 3>(kPos, kVel) = Phi;
   A.block<3, 3>(kVel, kVel) = R;
-  if (accelerates) {
-    A.block<3, 3>(kPos, kAcc) = I * cp;
-    A.block<3, 3>(kVel, kAcc) = I * cv;
-    A.block<3, 3>(kAcc, kAcc) = I * decay;
-  } else {
-    A.block<3, 3>(kAcc, kAcc).setZero();
+  const int chain_index[2] = {kAcc, kJerk};
+  for (int k = 0; k < 2; ++k) {
+    A.block<3, 3>(kPos, chain_index[k]) = I * c.cp(k);
+    A.block<3, 3>(kVel, chain_index[k]) = I * c.cv(k);
+    for (int l = 0; l < 2; ++l) A.block<3, 3>(chain_index[l], chain_index[k]) = I * c.M(l, k);
   }
   if (estimatesHeading()) {
     // The position and velocity through the turn they took: d/d(yaw_rate) = d/d(theta) * cw.
@@ -338,26 +459,28 @@ FilterState TargetFilter::propagate(const FilterState& s, double t, Model model)
     A(kYaw, kYawRate) = cw;
     A(kYawRate, kYawRate) = decay_w;
   }
-  // Discrete white-acceleration noise on [p v] (the paper's model), plus the Singer
-  // acceleration's driving noise (spectral density 2 sigma^2 / tau), exact for any dt.
-  const double white = accelerates ? config_.accel_noise : config_.steady_accel_noise;
+  // Discrete white-acceleration noise on [p v] (the paper's model), plus the acceleration
+  // chain's driving noise, exact for any dt.
+  const double white = model == kSteady ? config_.steady_accel_noise : config_.accel_noise;
   const double q = white * white;
-  const double j = accelerates ? 2.0 * config_.pad_accel_std * config_.pad_accel_std / tau : 0.0;
   const double dt2 = dt * dt, dt3 = dt2 * dt;
-  Eigen::Matrix3d axis = singerNoise(dt, tau, j);  // [p v a] of one axis
+  Eigen::Matrix4d axis = drivenNoise(am, dt);  // [p v a j] of one axis
   axis(0, 0) += q * dt3 / 3.0;
   axis(0, 1) += q * dt2 / 2.0;
   axis(1, 0) += q * dt2 / 2.0;
   axis(1, 1) += q * dt;
+  const int axis_index[4] = {kPos, kVel, kAcc, kJerk};
   MatX Q = MatX::Zero();
-  for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col) Q.block<3, 3>(3 * row, 3 * col) = I * axis(row, col);
+  for (int row = 0; row < 4; ++row) {
+    for (int col = 0; col < 4; ++col) {
+      Q.block<3, 3>(axis_index[row], axis_index[col]) = I * axis(row, col);
+    }
   }
   if (estimatesHeading()) {
     // The yaw rate is Gauss-Markov like the Singer acceleration, and the heading is its
-    // integral as the velocity is the acceleration's: the [v a] block of the same noise.
+    // integral as the velocity is the acceleration's.
     const double jw = 2.0 * config_.pad_yaw_rate_std * config_.pad_yaw_rate_std / tau_w;
-    Q.block<2, 2>(kYaw, kYaw) = singerNoise(dt, tau_w, jw).bottomRightCorner<2, 2>();
+    Q.block<2, 2>(kYaw, kYaw) = gaussMarkovNoise(dt, tau_w, jw);
   }
   o.P = A * s.P * A.transpose() + Q;
   return o;
@@ -369,23 +492,23 @@ TargetFilter::Mixture TargetFilter::propagate(const Mixture& s, double t) const 
     o.model[kManeuvering] = propagate(s.model[kManeuvering], t);
     return o;
   }
-  // A symmetric two-state Markov chain switching at rate 1 / maneuver_switch_s each way
-  // switches over dt with probability (1 - e^(-2 dt / T)) / 2.
+  // The pad switches model as a continuous-time Markov chain (switchRates()); over dt it
+  // moves from model i to j with probability exp(G dt)(i, j).
+  const int n = models();
   const double dt = std::max(t - s.model[kSteady].stamp, 0.0);
-  const double p = -0.5 * std::expm1(-2.0 * dt / config_.maneuver_switch_s);
-  for (int j = 0; j < kModels; ++j) {
+  const Eigen::MatrixXd switched = (switch_rates_ * dt).exp();
+  std::vector<double> w(n);
+  for (int j = 0; j < n; ++j) {
     // Interaction: model j starts from the models weighted by the chance that the pad is
     // in j now having been in i.
-    std::array<double, kModels> w;
     double c = 0.0;
-    for (int i = 0; i < kModels; ++i) {
-      w[i] = (i == j ? 1.0 - p : p) * s.probability[i];
+    for (int i = 0; i < n; ++i) {
+      w[i] = switched(i, j) * s.probability[i];
       c += w[i];
     }
     for (double& wi : w) wi = c > 0.0 ? wi / c : 0.0;
     if (!(c > 0.0)) w[j] = 1.0;
-    const FilterState start = mixed<kModels>({{&s.model[0], &s.model[1]}}, w, s.model[j].x);
-    o.model[j] = propagate(start, t, static_cast<Model>(j));
+    o.model[j] = propagate(mixed(s.model, w, s.model[j].x), t, j);
     o.probability[j] = c;
   }
   return o;
@@ -393,11 +516,22 @@ TargetFilter::Mixture TargetFilter::propagate(const Mixture& s, double t) const 
 
 FilterState TargetFilter::combine(const Mixture& s) const {
   if (!mixesModels()) return s.model[kManeuvering];
-  const int likelier = s.probability[kManeuvering] > s.probability[kSteady] ? 1 : 0;
-  FilterState out =
-      mixed<kModels>({{&s.model[0], &s.model[1]}}, s.probability, s.model[likelier].x);
+  const int likeliest = static_cast<int>(
+      std::max_element(s.probability.begin(), s.probability.end()) - s.probability.begin());
+  FilterState out = mixed(s.model, s.probability, s.model[likeliest].x);
   out.x(kYaw) = std::remainder(out.x(kYaw), 2.0 * M_PI);
-  out.maneuver_probability = s.probability[kManeuvering];
+  out.maneuver_probability = 1.0 - s.probability[kSteady];
+  out.sway_probability = 0.0;
+  out.sway_period_s = 0.0;
+  double likeliest_sway = 0.0;
+  for (int k = 0; k < config_.sway_models; ++k) {
+    const double p = s.probability[kFirstSway + k];
+    out.sway_probability += p;
+    if (p > likeliest_sway) {
+      likeliest_sway = p;
+      out.sway_period_s = config_.swayPeriod(k);
+    }
+  }
   return out;
 }
 
@@ -406,29 +540,30 @@ bool TargetFilter::update(const Mixture& prior, const PositionMeasurement& m, Mi
   if (!mixesModels()) {
     return update(prior.model[kManeuvering], m, &out->model[kManeuvering]);
   }
-  // Fused when either model accepts it; then both take it (the one that would have gated it
-  // loses its weight instead), and each is reweighted by its likelihood.
-  std::array<double, kModels> log_likelihood;
+  // Fused when any model accepts it; then all take it (one that would have gated it loses
+  // its weight instead), and each is reweighted by its likelihood.
+  const int n = models();
+  std::vector<double> log_likelihood(n, -std::numeric_limits<double>::infinity());
   bool inside = false;
-  for (int j = 0; j < kModels; ++j) {
-    log_likelihood[j] = -std::numeric_limits<double>::infinity();
+  for (int j = 0; j < n; ++j) {
     inside |= update(prior.model[j], m, &out->model[j], &log_likelihood[j]);
   }
   if (!inside) {
     *out = prior;
     return false;
   }
-  const double best = std::max(log_likelihood[0], log_likelihood[1]);
+  const double best = *std::max_element(log_likelihood.begin(), log_likelihood.end());
   double sum = 0.0;
-  for (int j = 0; j < kModels; ++j) {
+  for (int j = 0; j < n; ++j) {
     out->probability[j] = prior.probability[j] * std::exp(log_likelihood[j] - best);
     sum += out->probability[j];
   }
-  for (int j = 0; j < kModels; ++j) {
+  for (int j = 0; j < n; ++j) {
     out->probability[j] = std::max(sum > 0.0 ? out->probability[j] / sum : prior.probability[j],
                                    kMinModelProbability);
   }
-  sum = out->probability[0] + out->probability[1];
+  sum = 0.0;
+  for (double pj : out->probability) sum += pj;
   for (double& pj : out->probability) pj /= sum;
   return true;
 }

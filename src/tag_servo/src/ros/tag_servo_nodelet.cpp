@@ -136,6 +136,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     board_ = p.board;
     tracker_ = std::make_unique<PadTracker>(board_, p.tracker);
     filter_ = std::make_unique<TargetFilter>(p.filter);
+    sway_models_ = p.filter.sway_models;
     history_s_ = p.filter.history_s;
     visibility_timeout_ = p.visibility_timeout_s;
     target_rate_hz_ = p.target_rate_hz;
@@ -504,6 +505,8 @@ class TagServoNodelet : public nodelet::Nodelet {
       acceleration_estimated = filter_->estimatesAcceleration();
       heading_estimated = s.heading_observed;  // only ever set when the filter estimates it
       maneuver_probability_ = s.maneuver_probability;
+      sway_probability_ = s.sway_probability;
+      sway_period_s_ = s.sway_period_s;
     }
     // Level frame -> base_stabilized (the heading now).
     const Eigen::Matrix3d R = yawRotation(yaw).transpose();
@@ -564,6 +567,10 @@ class TagServoNodelet : public nodelet::Nodelet {
     if (filter_->mixesModels()) {
       stat.add("manoeuvring model probability", maneuver_probability_);
     }
+    if (sway_models_ > 0) {
+      stat.add("sway model probability", sway_probability_);
+      stat.add("sway period (s, the likeliest sway model's)", sway_period_s_);
+    }
     stat.add("IMU messages refused (stamp)", refused_imu_);
     stat.add("velocity messages refused (stamp)", refused_velocity_);
     stat.add("clock went back (histories reset)", clock_resets_);
@@ -573,6 +580,9 @@ class TagServoNodelet : public nodelet::Nodelet {
 
   static constexpr int kResults = 7;
   double maneuver_probability_ = 1.0;  // of the last published estimate (mutex_)
+  double sway_probability_ = 0.0;      // idem
+  double sway_period_s_ = 0.0;         // idem
+  int sway_models_ = 0;                // configured
 
   // Parameters and core objects.
   PadBoard board_;

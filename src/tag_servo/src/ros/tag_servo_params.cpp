@@ -140,6 +140,22 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
       pnh, "steady_accel_noise", &fc.steady_accel_noise,
       [accel_noise, mixes](const double& v) { return v > 0.0 && (!mixes || v <= accel_noise); },
       "must be > 0, and <= ~accel_noise with ~maneuver_switch > 0 (m/s^2/sqrt(Hz))");
+  read<int>(
+      pnh, "sway_models", &fc.sway_models,
+      [mixes](const int& v) { return v == 0 || (v > 0 && v <= 16 && mixes); },
+      "must be 0, or in [1, 16] with ~maneuver_switch > 0");
+  read(pnh, "sway_period_min", &fc.sway_period_min_s, inRange(0.1, 1000.0),
+       "must be in [0.1, 1000] (s)");
+  const double period_min = fc.sway_period_min_s;
+  read<double>(
+      pnh, "sway_period_max", &fc.sway_period_max_s,
+      [period_min](const double& v) { return v >= period_min && v <= 1000.0; },
+      "must be in [~sway_period_min, 1000] (s)");
+  read(pnh, "sway_accel_std", &fc.sway_accel_std, inRange(1e-3, 100.0),
+       "must be in [0.001, 100] (m/s^2)");
+  read<double>(
+      pnh, "sway_damping", &fc.sway_damping, [](const double& v) { return v > 0.0 && v < 1.0; },
+      "must be in (0, 1)");
   read(pnh, "initial_velocity_std", &fc.initial_velocity_std, kPositive, "must be > 0 (m/s)");
   read(pnh, "gate_chi2", &fc.gate_chi2, kPositive, "must be > 0");
   read<int>(

@@ -416,8 +416,8 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz,
   return sq;
 }
 
-// launch/config/sitl/tag_servo.yaml's filter without the heading states, with them, and
-// with the steady model beside them (the SITL filter).
+// launch/config/sitl/tag_servo.yaml's filter without the heading states, with them, with
+// the steady model beside them, and with the sway models too (the SITL filter).
 FilterConfig sitlSinger() {
   FilterConfig c;
   c.pad_accel_std = 0.2;
@@ -431,9 +431,18 @@ FilterConfig sitlHeading() {
   c.pad_yaw_rate_tau_s = 20.0;
   return c;
 }
-FilterConfig sitlFilter() {
+FilterConfig sitlImm() {
   FilterConfig c = sitlHeading();
   c.maneuver_switch_s = 10.0;
+  return c;
+}
+FilterConfig sitlFilter() {
+  FilterConfig c = sitlImm();
+  c.sway_models = 5;
+  c.sway_period_min_s = 4.0;
+  c.sway_period_max_s = 20.0;
+  c.sway_accel_std = 1.0;
+  c.sway_damping = 0.1;
   return c;
 }
 
@@ -454,10 +463,12 @@ void benchTurningFilter() {
   };
   circle.yaw = [=](double t) { return w * t; };  // the pad heads along its velocity
   int captured = 0, found = 0;
-  const auto e =
-      filterStream(circle, 1.0 / kFrameDt,
-                   {{sitlSinger(), latency}, {sitlHeading(), latency}, {sitlFilter(), latency}}, 6,
-                   &captured, &found);
+  const auto e = filterStream(circle, 1.0 / kFrameDt,
+                              {{sitlSinger(), latency},
+                               {sitlHeading(), latency},
+                               {sitlImm(), latency},
+                               {sitlFilter(), latency}},
+                              6, &captured, &found);
   std::printf(
       "# turning stream: pad 1.5 m/s on a 10 m circle (0.225 m/s^2), 8 Hz, %.2f s latency, "
       "vehicle 0.3 s behind at 3 m, %d frames, %d poses\n",
@@ -469,6 +480,8 @@ void benchTurningFilter() {
   std::printf("turning_acceleration_rms_singer_heading: %.3f m/s^2\n", e[1].acceleration);
   std::printf("turning_target_rms_singer_heading_imm: %.2f cm\n", 100.0 * e[2].position);
   std::printf("turning_acceleration_rms_singer_heading_imm: %.3f m/s^2\n", e[2].acceleration);
+  std::printf("turning_target_rms_sitl_sway_models: %.2f cm\n", 100.0 * e[3].position);
+  std::printf("turning_acceleration_rms_sitl_sway_models: %.3f m/s^2\n", e[3].acceleration);
 }
 
 // random_056 of eval-random seed 1 (held): a pad driving at 0.48 m/s while swaying 1.14 m
@@ -491,19 +504,31 @@ void benchSwayFilter() {
   };
   sway.yaw = [](double) { return 0.0; };
   int captured = 0, found = 0;
-  const auto e = filterStream(sway, rate, {{sitlFilter(), latency}, {sitlFilter(), 0.0}}, 7,
-                              &captured, &found);
-  const StreamErrors &late = e[0], &now = e[1];
+  const auto e = filterStream(
+      sway, rate,
+      {{sitlImm(), latency}, {sitlImm(), 0.0}, {sitlFilter(), latency}, {sitlFilter(), 0.0}}, 7,
+      &captured, &found);
   std::printf(
       "# sway stream: pad 0.48 m/s swaying 1.14 m every 5.86 s (1.22 m/s, 1.31 m/s^2 peak), "
-      "28 Hz, vehicle 0.3 s behind at 3 m, %d frames, %d poses, SITL filter\n",
+      "28 Hz, vehicle 0.3 s behind at 3 m, %d frames, %d poses; the SITL filter without its "
+      "sway models (baseline) and with them\n",
       captured, found);
-  std::printf("sway_target_rms_no_latency: %.2f cm (baseline)\n", 100.0 * now.position);
-  std::printf("sway_target_rms_latency_%.2f: %.2f cm\n", latency, 100.0 * late.position);
-  std::printf("sway_velocity_rms_no_latency: %.3f m/s (baseline)\n", now.velocity);
-  std::printf("sway_velocity_rms_latency_%.2f: %.3f m/s\n", latency, late.velocity);
-  std::printf("sway_acceleration_rms_no_latency: %.3f m/s^2 (baseline)\n", now.acceleration);
-  std::printf("sway_acceleration_rms_latency_%.2f: %.3f m/s^2\n", latency, late.acceleration);
+  const char* names[2] = {"", "_sway_models"};
+  for (int k = 0; k < 2; ++k) {
+    const StreamErrors &late = e[2 * k], &now = e[2 * k + 1];
+    const char* baseline = k == 0 ? " (baseline)" : "";
+    std::printf("sway_target_rms%s_no_latency: %.2f cm%s\n", names[k], 100.0 * now.position,
+                baseline);
+    std::printf("sway_target_rms%s_latency_%.2f: %.2f cm%s\n", names[k], latency,
+                100.0 * late.position, baseline);
+    std::printf("sway_velocity_rms%s_no_latency: %.3f m/s%s\n", names[k], now.velocity, baseline);
+    std::printf("sway_velocity_rms%s_latency_%.2f: %.3f m/s%s\n", names[k], latency, late.velocity,
+                baseline);
+    std::printf("sway_acceleration_rms%s_no_latency: %.3f m/s^2%s\n", names[k], now.acceleration,
+                baseline);
+    std::printf("sway_acceleration_rms%s_latency_%.2f: %.3f m/s^2%s\n", names[k], latency,
+                late.acceleration, baseline);
+  }
 }
 
 }  // namespace
