@@ -27,11 +27,16 @@ maneuver_switch: 10.0
 # acceleration by about a second (random_056 of seed 1, 1.14 m every 5.86 s, was held), and
 # over the 0.4 s latency that lag becomes a position error (tag_servo_bench's sway stream).
 # A bank of sway models, each a lightly damped oscillator of one period, holds the sinusoid
-# itself. The periods cover what eval-random draws and what decks do (4-20 s); five models
-# space them by a factor 1.5, so no sway is more than 22 % off its nearest model. Their
-# std, 1 m/s^2, is a 1 m sway every 6 s (the amplitude then wanders over 1.6 periods).
-sway_models: 5
+# itself. The periods cover what eval-random draws and what decks do (4-20 s). The IMM can
+# tell the periods apart only when each model is too stiff to follow a sway of another
+# period: a damping of 0.05 lets a sway's amplitude and phase wander over 1 / (zeta w), about
+# three periods, and a std of 0.5 m/s^2 is a 0.8 m sway every 8 s. So stiff, a model holds
+# a sway of a period within about 10 % of its own, and nine models spaced by a factor
+# 5^(1/8) = 1.22 leave no period further than 11 % from one. (Five models of std 1 m/s^2
+# and damping 0.1 followed a 5.86 s sway with the 8.9 s model: 3.17 cm at 0.41 s latency in
+# the bench's sway stream, where this bank gives 1.93 cm.)
+sway_models: 9
 sway_period_min: 4.0
 sway_period_max: 20.0
-sway_accel_std: 1.0
-sway_damping: 0.1
+sway_accel_std: 0.5
+sway_damping: 0.05

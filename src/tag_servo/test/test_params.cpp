@@ -36,7 +36,7 @@ TEST(ShippedParameterFiles, AllValidate) {
   EXPECT_EQ(error("sitl", &p), "");
   EXPECT_DOUBLE_EQ(p.filter.pad_accel_std, 0.2);  // the override took
   EXPECT_DOUBLE_EQ(p.filter.pad_yaw_rate_std, 0.3);
-  EXPECT_EQ(p.filter.sway_models, 5);
+  EXPECT_EQ(p.filter.sway_models, 9);
   EXPECT_EQ(p.filter.invalidReason(), "");  // the ROS checks and the core's agree
   EXPECT_EQ(error("vehicle", &p), "");
 }

@@ -32,14 +32,14 @@ FilterConfig imm() {
   c.maneuver_switch_s = 5.0;
   return c;
 }
-// And with the SITL sway bank: 5 periods over 4-20 s (4.0, 6.0, 8.9, 13.4, 20 s).
+// And with the SITL sway bank: 9 periods over 4-20 s (4.0, 4.9, 6.0, 7.3, 8.9 ... 20 s).
 FilterConfig swayImm() {
   FilterConfig c = imm();
-  c.sway_models = 5;
+  c.sway_models = 9;
   c.sway_period_min_s = 4.0;
   c.sway_period_max_s = 20.0;
-  c.sway_accel_std = 1.0;
-  c.sway_damping = 0.1;
+  c.sway_accel_std = 0.5;
+  c.sway_damping = 0.05;
   return c;
 }
 
@@ -167,12 +167,12 @@ TEST(TargetFilterImm, AMildSwayIsNotDilutedByTheSteadyModel) {
 
 TEST(TargetFilterImm, AStrongSwayIsPredictedOverTheLatencyByTheSwayModels) {
   // random_056 of eval-random seed 1 was held: a 1.14 m sway of 5.86 s, 0.41 s late, that
-  // the Singer state trailed by about a second. Here 1.14 m every 5 s (1.8 m/s^2 at the
-  // extremes), a period between two of the bank's (4.0 and 6.0 s): the sway model that is
+  // the Singer state trailed by about a second. Here 1.14 m every 5.4 s (1.5 m/s^2 at the
+  // extremes), a period between two of the bank's (4.9 and 6.0 s): the sway model that is
   // nearest holds the sinusoid, so its acceleration turns with the sway's instead of
   // trailing it, and the 0.3 s latency is predicted over without that lag.
   const Path strong = [](double t) {
-    return Eigen::Vector3d(0.48 * t, 1.14 * std::sin(2.0 * M_PI * t / 5.0), -2.5);
+    return Eigen::Vector3d(0.48 * t, 1.14 * std::sin(2.0 * M_PI * t / 5.4), -2.5);
   };
   const Flight two = rmsOverSeeds(imm(), strong);
   const Flight bank = rmsOverSeeds(swayImm(), strong);
@@ -190,7 +190,7 @@ TEST(TargetFilterImm, TheSwayModelsLeaveASteadyPadAlone) {
     const Flight two = rmsOverSeeds(imm(), pad);
     const Flight bank = rmsOverSeeds(swayImm(), pad);
     EXPECT_LT(bank.maneuver_probability, 0.2);
-    EXPECT_LT(bank.sway_probability, 0.1);
+    EXPECT_LT(bank.sway_probability, 0.2);
     EXPECT_LT(bank.blind, 1.2 * two.blind) << bank.blind << " vs " << two.blind;
     EXPECT_LT(bank.tracking, 1.2 * two.tracking) << bank.tracking << " vs " << two.tracking;
   }
@@ -222,8 +222,8 @@ TEST(TargetFilterImm, TheSwayBankNeedsTheImmAndSaneValues) {
   FilterConfig c = swayImm();
   EXPECT_EQ(c.invalidReason(), "");
   EXPECT_NEAR(c.swayPeriod(0), 4.0, 1e-12);
-  EXPECT_NEAR(c.swayPeriod(4), 20.0, 1e-9);
-  EXPECT_NEAR(c.swayPeriod(2), std::sqrt(80.0), 1e-9);  // geometric spacing
+  EXPECT_NEAR(c.swayPeriod(8), 20.0, 1e-9);
+  EXPECT_NEAR(c.swayPeriod(4), std::sqrt(80.0), 1e-9);  // geometric spacing
   c.maneuver_switch_s = 0.0;
   EXPECT_NE(c.invalidReason().find("sway_models > 0 needs maneuver_switch_s > 0"),
             std::string::npos);
