@@ -62,9 +62,11 @@ sway_models: 0            # int in [0, 16], sway models in the IMM (needs maneuv
                           # [sway_period_min, sway_period_max] and the IMM weighs them
 sway_period_min: 4.0      # s in [0.1, 1000], shortest sway period of the bank
 sway_period_max: 20.0     # s in [sway_period_min, 1000], longest (one model: sway_period_min)
-sway_accel_std: 1.0       # m/s^2 in [0.001, 100], std of a sway's acceleration (1.14 m every 5.86 s: 0.93)
-sway_damping: 0.1         # in (0, 1), the oscillator's damping ratio: a sway's amplitude and phase
-                          # may change over 1 / (damping w), 1.6 periods at 0.1
+sway_accel_std: 0.5       # m/s^2 in [0.001, 100], std of a sway's acceleration (0.8 m every 8 s: 0.35)
+sway_damping: 0.05        # in (0, 1), the oscillator's damping ratio: a sway's amplitude and phase
+                          # may change over 1 / (damping w), 3.2 periods at 0.05. Stiff models
+                          # (low std and damping) let the IMM tell the periods apart; then space
+                          # them finely (SITL: 9 over 4-20 s, within 11 % of any period)
 initial_velocity_std: 1.0 # m/s, relative velocity uncertainty when the filter (re)starts
 gate_chi2: 16.27          # Mahalanobis gate on the 3-D innovation (chi-square, 3 dof, 99.9 %)
 max_rejections: 4         # consecutive gated detections, consistent with one another, that restart the filter on them

@@ -72,8 +72,8 @@ struct FilterConfig {
                                       // > 0 needs maneuver_switch_s > 0
   double sway_period_min_s = 4.0;     // s, shortest period of the bank
   double sway_period_max_s = 20.0;    // s, longest (unused with one model)
-  double sway_accel_std = 1.0;        // m/s^2, steady-state std of a sway's acceleration
-  double sway_damping = 0.1;          // damping ratio zeta of the sway oscillator, in (0, 1):
+  double sway_accel_std = 0.5;        // m/s^2, steady-state std of a sway's acceleration
+  double sway_damping = 0.05;         // damping ratio zeta of the sway oscillator, in (0, 1):
                                       // its amplitude and phase wander over 1 / (zeta w)
   double initial_velocity_std = 1.0;  // m/s, relative velocity uncertainty at (re)start
   double gate_chi2 = 16.27;           // Mahalanobis gate on the 3-D innovation (99.9 %)
