@@ -118,6 +118,13 @@ disturbance_observer_tau_s: 0.3 # [0, 5] s, low-pass of the velocity-disturbance
                                #   why: 0 is off; gusts correlate over ~2 s, an observer slower than 5 s rejects none of them
 disturbance_limit: 0.5         # [0, 2] m/s, bound of the disturbance taken off
                                #   why: the autopilot rejects steady wind itself: a residue above 2 m/s is a wrong model
+disturbance_accel_tau_s: 0.1   # [0, 5] s, low-pass of the observer while mavros/imu/data is fresh: the velocity's
+                               #   derivative is the accelerometer's (rotated to ENU), not a difference of noisy
+                               #   velocities, so the observer runs faster (0 = velocity only, as before)
+                               #   why: 0 is velocity only; as disturbance_observer_tau_s, slower than 5 s rejects no gust
+disturbance_accel_crossover_s: 1.0 # [0.05, 20] s, complementary filter of the velocity and the accelerometer: the
+                               #   velocity below 1/this, the accelerometer above it, its bias (attitude error) removed
+                               #   why: below 0.05 s the velocity's noise passes at the control rate; an attitude bias drifts over tens of seconds, a crossover beyond 20 s no longer follows it
 tracking_damping: 0.8          # [0, 2], damping ratio the horizontal PID keeps once the response is identified:
                                #   kd_xy is raised to 2 zeta sqrt(kp_xy (tau + dead time)) - 1, at most 0.8, never
                                #   lowered (0 = off, kd_xy as configured); the gain in force is in landing_fsm/status

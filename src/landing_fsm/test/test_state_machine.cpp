@@ -39,6 +39,7 @@ struct World {
   bool detections = true;
   double last_capture = 0.0;
   bool uwb_alive = true, pad_alive = true, pose_alive = true, velocity_alive = true;
+  bool imu_alive = false;  // mavros/imu/data: off unless a test feeds the acceleration
   bool autopilot_alive = true;
 
   World() {
@@ -60,6 +61,7 @@ struct World {
     stamp(autopilot_alive, &in.autopilot.received, &in.autopilot.stamp);
     stamp(pose_alive, &in.pose.received, &in.pose.stamp);
     stamp(velocity_alive, &in.velocity.received, &in.velocity.stamp);
+    stamp(imu_alive, &in.acceleration.received, &in.acceleration.stamp);
     stamp(uwb_alive, &in.vehicle_uwb.received, &in.vehicle_uwb.stamp);
     stamp(pad_alive, &in.pad_uwb.received, &in.pad_uwb.stamp);
     in.vehicle_uwb.position =
@@ -1063,7 +1065,13 @@ TEST_F(StateMachineTest, TrackingLeadsACurvingPadByItsAcceleration) {
   EXPECT_NEAR(out.velocity_enu.x(), 1.0, 0.02);
 }
 
-TEST_F(StateMachineTest, TrackingTakesTheVehiclesVelocityDisturbanceOffTheCommand) {
+// Without the IMU the observer differentiates the velocity; with it (the acceleration of
+// the last tick), it reads the acceleration: both find the gust.
+class DisturbanceSourceTest : public StateMachineTest, public testing::WithParamInterface<bool> {};
+
+TEST_P(DisturbanceSourceTest, TrackingTakesTheVehiclesVelocityDisturbanceOffTheCommand) {
+  const bool imu = GetParam();
+  world.imu_alive = imu;
   Params p = machine.params();
   p.track_tolerance = 0.01;          // never aligned: TRACKING throughout ...
   p.align_settle_responses = 200.0;  // ... within its budget
@@ -1074,6 +1082,9 @@ TEST_F(StateMachineTest, TrackingTakesTheVehiclesVelocityDisturbanceOffTheComman
   // not reject adds d = 0.2 m/s east.
   const double tau = 0.5;
   Eigen::Vector2d vehicle = Eigen::Vector2d(-0.5, 0.0), v = Eigen::Vector2d::Zero();
+  Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();
+  Eigen::Vector2d disturbance_sum = Eigen::Vector2d::Zero();
+  int disturbance_ticks = 0;
   Output out;
   for (int k = 0; k < 25 * 30; ++k) {
     const double t = k * kDt, w = 2.0 * M_PI / 4.0;
@@ -1082,19 +1093,34 @@ TEST_F(StateMachineTest, TrackingTakesTheVehiclesVelocityDisturbanceOffTheComman
     world.relative = pad - vehicle;
     world.in.target.velocity = pad_velocity - v;
     world.in.velocity.velocity.head<2>() = v;
+    world.in.acceleration.acceleration = acceleration;
     out = step();
     ASSERT_EQ(out.state, State::kTracking) << "at " << t << " s: " << out.reason;
     const Eigen::Vector2d d = t >= 15.0 ? Eigen::Vector2d(0.2, 0.0) : Eigen::Vector2d::Zero();
     const Eigen::Vector2d u = out.velocity_enu.head<2>() + d;
     const Eigen::Vector2d v_next = u + std::exp(-kDt / tau) * (v - u);
     vehicle += 0.5 * (v + v_next) * kDt;
+    acceleration = (v_next - v) / kDt;
     v = v_next;
+    if (t >= 21.0) {
+      disturbance_sum += out.velocity_disturbance;
+      ++disturbance_ticks;
+    }
   }
   ASSERT_TRUE(out.derived.response_identified);
   EXPECT_NEAR(out.derived.vehicle_tau, tau, 0.06);
-  EXPECT_NEAR(out.velocity_disturbance.x(), 0.2, 0.02);
-  EXPECT_NEAR(out.velocity_disturbance.y(), 0.0, 0.02);
+  EXPECT_EQ(out.disturbance_from_acceleration, imu);
+  // Over the sway's last period: the identified model is 10 % off (tau 0.45 s), and what
+  // it misses of the swaying vehicle's acceleration is in the estimate too (the
+  // observer makes the vehicle answer as the model does), periodic and of zero mean.
+  // Within 15 % of the gust (0.214 from the velocity, 0.225 from the acceleration when
+  // written): what the model misses does not all cancel over the period.
+  const Eigen::Vector2d mean = disturbance_sum / disturbance_ticks;
+  EXPECT_NEAR(mean.x(), 0.2, 0.03);
+  EXPECT_NEAR(mean.y(), 0.0, 0.02);
 }
+
+INSTANTIATE_TEST_SUITE_P(VelocityOrImu, DisturbanceSourceTest, testing::Bool());
 
 // A vehicle of velocity lag `tau` tracks a pad swaying +-0.6 m (period 4 s, its
 // acceleration fed forward as tag_servo's filter would), long enough for its response to

@@ -95,7 +95,14 @@ struct Params {
   // rejects more of a gust but feeds back what the first-order model misses (at 0.2 s,
   // an unmodelled tilt lag doubled paper.yaml's landing error; docs/results.md)
   double disturbance_observer_tau_s = 0.3;
-  double disturbance_limit = 0.5;       // m/s, bound of the disturbance taken off
+  double disturbance_limit = 0.5;  // m/s, bound of the disturbance taken off
+  // s, low-pass T of the observer when the IMU's acceleration is fresh: the derivative
+  // is measured, not taken from the noisy velocity, so it can be faster (0 = velocity
+  // only). Used only while disturbance_observer_tau_s > 0.
+  double disturbance_accel_tau_s = 0.1;
+  // s, 1 / crossover of the velocity-accelerometer complementary filter: the velocity
+  // estimate below it, the accelerometer above it, whose bias (attitude error) it removes.
+  double disturbance_accel_crossover_s = 1.0;
   double hover_height = 2.0;            // m, h of eq. 20
   double track_tolerance = 0.15;        // m, |e_xy| to start descending
   double track_height_tolerance = 0.3;  // m, |height - hover| to start descending

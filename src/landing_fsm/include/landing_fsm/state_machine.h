@@ -73,8 +73,9 @@ class LandingStateMachine {
   // `target_current`: its state is recent enough to be predicted to now (older but
   // still seen targets leave the pad track to dead reckoning).
   struct Freshness {
-    bool autopilot = false, pose = false, velocity = false, vehicle_uwb = false, pad = false,
-         rangefinder = false, target = false, target_current = false;
+    bool autopilot = false, pose = false, velocity = false, acceleration = false,
+         vehicle_uwb = false, pad = false, rangefinder = false, target = false,
+         target_current = false;
     // target, and a detection is coming in: the error is measured, not only predicted.
     bool target_seen = false;
     bool target_rejected = false;      // visible, but inconsistent with UWB (see freshness)

@@ -69,6 +69,15 @@ struct VelocityInput {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s
 };
 
+// mavros/imu/data: the accelerometer's specific force rotated into map (ENU) by the IMU's
+// attitude, horizontal part (gravity is vertical): the vehicle's acceleration, its drag
+// included, plus what the attitude error reads as (velocity_disturbance.h).
+struct AccelerationInput {
+  bool received = false;
+  double stamp = 0.0;
+  Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();  // m/s^2
+};
+
 // Downward rangefinder (sensor_msgs/Range); `range` is only used when in_range.
 struct RangeInput {
   bool received = false;
@@ -93,6 +102,7 @@ struct Inputs {
   FixInput pad_uwb;  // the pad's own UWB tag, or the static pad position (see Params)
   PoseInput pose;
   VelocityInput velocity;
+  AccelerationInput acceleration;
   RangeInput rangefinder;
   AutopilotInput autopilot;
   BoardInput board;
@@ -122,6 +132,10 @@ struct Output {
   // m/s ENU, velocity disturbance taken off the law's command (velocity_disturbance.h;
   // zero outside TRACKING / DESCENDING / TOUCHDOWN)
   Eigen::Vector2d velocity_disturbance = Eigen::Vector2d::Zero();
+  // The observer used the IMU's acceleration on this tick (else the velocity alone), and
+  // the accelerometer bias it removes (m/s^2, ENU).
+  bool disturbance_from_acceleration = false;
+  Eigen::Vector2d acceleration_bias = Eigen::Vector2d::Zero();
   double yaw_rate = 0.0;          // rad/s
   bool request_offboard = false;  // call mavros/set_mode now
   bool request_arm = false;       // call mavros/cmd/arming(true) now

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace landing_fsm {
 
@@ -115,7 +116,8 @@ void LandingStateMachine::setParams(const Params& params) {
     law_->setParams(params_);
   }
   limiter_.setParams(params_);
-  disturbance_.setConfig({params_.disturbance_observer_tau_s, params_.disturbance_limit});
+  disturbance_.setConfig({params_.disturbance_observer_tau_s, params_.disturbance_limit,
+                          params_.disturbance_accel_tau_s, params_.disturbance_accel_crossover_s});
 }
 
 bool LandingStateMachine::start(double now, std::string* why) {
@@ -213,6 +215,9 @@ LandingStateMachine::Freshness LandingStateMachine::freshness(const Inputs& in) 
   f.autopilot = fresh(in.autopilot.received, in.autopilot.stamp, now, params_.state_timeout_s);
   f.pose = fresh(in.pose.received, in.pose.stamp, now, params_.pose_timeout_s);
   f.velocity = fresh(in.velocity.received, in.velocity.stamp, now, params_.velocity_timeout_s);
+  // The IMU comes faster than the velocity; its age is bounded as the velocity's is.
+  f.acceleration =
+      fresh(in.acceleration.received, in.acceleration.stamp, now, params_.velocity_timeout_s);
   f.vehicle_uwb = fresh(in.vehicle_uwb.received, in.vehicle_uwb.stamp, now, params_.uwb_timeout_s);
   f.pad = params_.pad_static
               ? in.pad_uwb.received
@@ -870,6 +875,8 @@ Output LandingStateMachine::update(const Inputs& in) {
   // before it becomes a position error (velocity_disturbance.h).
   if (flying && tracksPad(state_)) {
     out.velocity_disturbance = disturbance_.estimate();
+    out.disturbance_from_acceleration = disturbance_.fromAcceleration();
+    out.acceleration_bias = disturbance_.accelerationBias();
     desired.head<2>() -= out.velocity_disturbance;
   }
   out.velocity_enu = limiter_.limit(desired, dt);
@@ -880,7 +887,10 @@ Output LandingStateMachine::update(const Inputs& in) {
     response_.add(now, sent, measured);
     const VelocityResponseEstimate& r = response_.estimate();
     if (derived_.response_identified) {
-      disturbance_.add(now, sent, measured, r.tau, r.dead_time);
+      const std::optional<Eigen::Vector2d> acceleration =
+          f.acceleration ? std::optional<Eigen::Vector2d>(in.acceleration.acceleration)
+                         : std::nullopt;
+      disturbance_.add(now, sent, measured, r.tau, r.dead_time, acceleration);
     } else {
       disturbance_.reset();
     }

@@ -16,7 +16,35 @@ void VelocityDisturbance::reset() {
   model_.setZero();
   residual_filtered_.setZero();
   estimate_.setZero();
+  velocity_only_.setZero();
+  accel_velocity_.setZero();
+  accel_bias_.setZero();
+  accel_estimate_.setZero();
   started_ = false;
+  accel_started_ = false;
+  accel_fresh_ = false;
+}
+
+void VelocityDisturbance::addAcceleration(double dt, const Eigen::Vector2d& u_delayed,
+                                          const Eigen::Vector2d& measured,
+                                          const Eigen::Vector2d& acceleration, double tau) {
+  if (!accel_started_) {
+    accel_velocity_ = measured;
+    accel_bias_.setZero();
+    // Start from the velocity-only estimate: switching sources does not jump.
+    accel_estimate_ = velocity_only_;
+    accel_started_ = true;
+    return;
+  }
+  // Second-order complementary filter, critically damped at w = 1 / crossover:
+  // v_f' = a - b + 2 w (v - v_f), b' = -w^2 (v - v_f).
+  const double w = 1.0 / config_.accel_crossover_s;
+  const Eigen::Vector2d innovation = measured - accel_velocity_;
+  accel_velocity_ += (acceleration - accel_bias_ + 2.0 * w * innovation) * dt;
+  accel_bias_ -= w * w * innovation * dt;
+  // tau dv/dt + v = u(t - L) + d, with dv/dt measured.
+  const Eigen::Vector2d raw = tau * (acceleration - accel_bias_) + accel_velocity_ - u_delayed;
+  accel_estimate_ += (1.0 - std::exp(-dt / config_.accel_filter_tau_s)) * (raw - accel_estimate_);
 }
 
 Eigen::Vector2d VelocityDisturbance::commandAt(double t) const {
@@ -30,7 +58,8 @@ Eigen::Vector2d VelocityDisturbance::commandAt(double t) const {
 }
 
 void VelocityDisturbance::add(double now, const Eigen::Vector2d& command,
-                              const Eigen::Vector2d& measured, double tau, double dead_time) {
+                              const Eigen::Vector2d& measured, double tau, double dead_time,
+                              const std::optional<Eigen::Vector2d>& acceleration) {
   if (!(config_.filter_tau_s > 0.0) || !std::isfinite(now) || !command.allFinite() ||
       !measured.allFinite() || !(tau > 0.0) || !std::isfinite(tau) || !(dead_time >= 0.0) ||
       !std::isfinite(dead_time)) {
@@ -54,7 +83,17 @@ void VelocityDisturbance::add(double now, const Eigen::Vector2d& command,
     const Eigen::Vector2d residual = measured - model_;
     residual_filtered_ +=
         (1.0 - std::exp(-dt / config_.filter_tau_s)) * (residual - residual_filtered_);
-    estimate_ = residual_filtered_ + (tau / config_.filter_tau_s) * (residual - residual_filtered_);
+    velocity_only_ =
+        residual_filtered_ + (tau / config_.filter_tau_s) * (residual - residual_filtered_);
+    accel_fresh_ = config_.accel_filter_tau_s > 0.0 && config_.accel_crossover_s > 0.0 &&
+                   acceleration && acceleration->allFinite();
+    if (accel_fresh_) {
+      // The setpoint in force L before now: tau v'(now) + v(now) = u(now - L) + d.
+      addAcceleration(dt, commandAt(now - dead_time), measured, *acceleration, tau);
+    } else {
+      accel_started_ = false;
+    }
+    estimate_ = fromAcceleration() ? accel_estimate_ : velocity_only_;
     const double norm = estimate_.norm();
     if (norm > config_.limit) estimate_ *= config_.limit / norm;
   }

@@ -4,6 +4,7 @@
 #include <mavros_msgs/CommandBool.h>
 #include <mavros_msgs/SetMode.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -96,6 +97,8 @@ void LandingFsmNodelet::onInit() {
       nh.subscribe("mavros/local_position/pose", 5, &LandingFsmNodelet::onPose, this, hints);
   velocity_sub_ = nh.subscribe("mavros/local_position/velocity_local", 5,
                                &LandingFsmNodelet::onVelocity, this, hints);
+  // Only the disturbance observer reads it (velocity_disturbance.h).
+  imu_sub_ = nh.subscribe("mavros/imu/data", 10, &LandingFsmNodelet::onImu, this, hints);
   range_sub_ = nh.subscribe("mavros/distance_sensor/rangefinder", 5, &LandingFsmNodelet::onRange,
                             this, hints);
   board_sub_ = nh.subscribe("tag_servo/board_visibility", 1, &LandingFsmNodelet::onBoardVisibility,
@@ -288,6 +291,29 @@ void LandingFsmNodelet::onVelocity(const geometry_msgs::TwistStamped::ConstPtr& 
   v.received = true;
   v.stamp = stamp;
   v.velocity = Eigen::Vector3d(msg->twist.linear.x, msg->twist.linear.y, msg->twist.linear.z);
+}
+
+void LandingFsmNodelet::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  AccelerationInput& a = inputs_.acceleration;
+  const geometry_msgs::Quaternion& q = msg->orientation;
+  const Eigen::Quaterniond attitude(q.w, q.x, q.y, q.z);
+  // As onPose: any non-degenerate quaternion is normalised (an all-zero one is "no
+  // orientation" in sensor_msgs/Imu).
+  const double norm = attitude.norm();
+  if (!finite(msg->linear_acceleration) || !std::isfinite(norm) || norm < 1e-6) {
+    return reject("mavros/imu/data", "non-finite",
+                  "non-finite acceleration or degenerate quaternion");
+  }
+  double stamp = 0.0;
+  if (!acceptStamp("mavros/imu/data", msg->header.stamp, a.stamp, a.received, &stamp)) return;
+  const Eigen::Vector3d body(msg->linear_acceleration.x, msg->linear_acceleration.y,
+                             msg->linear_acceleration.z);
+  // base_link (FLU) to map (ENU); gravity is vertical, so the horizontal part of the
+  // specific force is the vehicle's horizontal acceleration.
+  a.received = true;
+  a.stamp = stamp;
+  a.acceleration = (attitude.normalized() * body).head<2>();
 }
 
 void LandingFsmNodelet::onRange(const sensor_msgs::Range::ConstPtr& msg) {
@@ -551,6 +577,8 @@ void LandingFsmNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
        active},
       {"mavros/local_position/velocity_local", inputs_.velocity.received, inputs_.velocity.stamp,
        p.velocity_timeout_s, active},
+      {"mavros/imu/data", inputs_.acceleration.received, inputs_.acceleration.stamp,
+       p.velocity_timeout_s, false},
       {"mavros/distance_sensor/rangefinder", inputs_.rangefinder.received,
        inputs_.rangefinder.stamp, p.rangefinder_timeout_s, false},
   };
@@ -570,6 +598,9 @@ void LandingFsmNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   status.add("log lines suppressed", logs_.totalSuppressed());
   status.add("targets rejected (inconsistent with UWB)", targets_rejected_);
   status.add("vision - UWB distance (m)", last_output_.vision_uwb_distance);
+  status.add("velocity disturbance source",
+             last_output_.disturbance_from_acceleration ? "IMU acceleration" : "velocity");
+  status.add("accelerometer bias (m/s^2)", last_output_.acceleration_bias.norm());
   status.add("reconfigure_lock", reconfigureLockName(options_.reconfigure_lock));
   status.add("state", stateName(last_output_.state));
   status.add("reason", last_output_.reason);

@@ -74,6 +74,8 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
   ok &= read(pnh, "align_settle_responses", &p->align_settle_responses, error);
   ok &= read(pnh, "disturbance_observer_tau_s", &p->disturbance_observer_tau_s, error);
   ok &= read(pnh, "disturbance_limit", &p->disturbance_limit, error);
+  ok &= read(pnh, "disturbance_accel_tau_s", &p->disturbance_accel_tau_s, error);
+  ok &= read(pnh, "disturbance_accel_crossover_s", &p->disturbance_accel_crossover_s, error);
   ok &= read(pnh, "tracking_damping", &p->tracking_damping, error);
   ok &= read(pnh, "pad_edge_drop", &p->pad_edge_drop, error);
 

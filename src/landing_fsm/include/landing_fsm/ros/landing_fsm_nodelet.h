@@ -13,6 +13,7 @@
 #include <mavros_msgs/State.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
 #include <std_srvs/Trigger.h>
 
@@ -43,6 +44,7 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   void onState(const mavros_msgs::State::ConstPtr& msg);
   void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void onVelocity(const geometry_msgs::TwistStamped::ConstPtr& msg);
+  void onImu(const sensor_msgs::Imu::ConstPtr& msg);
   void onRange(const sensor_msgs::Range::ConstPtr& msg);
   void onBoardVisibility(const landing_msgs::BoardVisibility::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& event);
@@ -90,7 +92,7 @@ class LandingFsmNodelet : public nodelet::Nodelet {
 
   ros::Publisher cmd_pub_, status_pub_;
   ros::Subscriber target_sub_, uwb_sub_, pad_uwb_sub_, state_sub_, pose_sub_, velocity_sub_,
-      range_sub_, board_sub_;
+      imu_sub_, range_sub_, board_sub_;
   ros::ServiceServer start_srv_, abort_srv_;
   ros::ServiceClient set_mode_client_, arming_client_;
   ros::Timer timer_;
