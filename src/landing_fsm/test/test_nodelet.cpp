@@ -411,6 +411,9 @@ class SimWorld {
       target.position.z = -h;
       target.velocity.x = rel_vel.x();
       target.velocity.y = rel_vel.y();
+      const Eigen::Vector2d pad_vel = R_map_bs.transpose() * Eigen::Vector2d(kPadSpeed, 0.0);
+      target.pad_velocity.x = pad_vel.x();
+      target.pad_velocity.y = pad_vel.y();
       target_pub_.publish(target);
     }
   }

@@ -41,6 +41,9 @@ struct World {
   bool uwb_alive = true, pad_alive = true, pose_alive = true, velocity_alive = true;
   bool imu_alive = false;  // mavros/imu/data: off unless a test feeds the acceleration
   bool autopilot_alive = true;
+  // The target's pad velocity is its relative velocity plus the vehicle's, as tag_servo's
+  // filter sums them with one velocity sample (false: the test sets it itself).
+  bool consistent_pad_velocity = true;
 
   World() {
     in.autopilot.connected = true;
@@ -75,6 +78,10 @@ struct World {
       in.target.visible = true;
       in.target.detection_age = t - last_capture;
       in.target.position = Eigen::Vector3d(relative.x(), relative.y(), -height);
+      if (consistent_pad_velocity) {
+        in.target.pad_velocity = in.target.velocity + Eigen::Rotation2Dd(in.pose.yaw).inverse() *
+                                                          in.velocity.velocity.head<2>();
+      }
     }
   }
 };
@@ -758,6 +765,30 @@ TEST_F(StateMachineTest, TouchdownDeadReckonsThePadAfterTheTagIsLost) {
   EXPECT_EQ(out.state, State::kTouchdown);
   EXPECT_NEAR(out.error_x, 0.3 * 15 * kDt, 1e-6);
   EXPECT_GT(out.velocity_enu.x(), 0.3);  // chasing with the fed-forward pad velocity
+}
+
+// mavros' velocity is noisy; tag_servo's relative velocity carries the noise of the sample
+// it used, and its pad velocity is that velocity plus the same sample. Blind, the pad is
+// dead-reckoned (and fed forward) with that pad velocity, not with the relative velocity
+// plus the machine's own, different sample; while seen, the feed-forward is that sum.
+TEST_F(StateMachineTest, TouchdownDeadReckonsWithTheFiltersPadVelocityNotAnotherSample) {
+  toTouchdown();
+  world.relative = {0.0, 0.0};
+  world.consistent_pad_velocity = false;
+  world.in.target.pad_velocity = {0.25, 0.0};
+  world.in.target.velocity = {0.15, 0.0};        // the filter's sample: 0.1 m/s
+  world.in.velocity.velocity = {0.3, 0.0, 0.0};  // the machine's: 0.3 m/s
+  step();
+  lose_tag(&world);
+  world.in.velocity.velocity = {0.0, 0.0, 0.0};
+  const Output out = step(10);  // 1/3 s, the vehicle held in place by the test world
+  EXPECT_EQ(out.state, State::kTouchdown);
+  EXPECT_NEAR(out.error_x, 0.25 * 10 * kDt, 1e-6);  // the sum would say 0.45 m/s
+  // The fed-forward pad velocity is the filter's too: 0.25 m/s plus the law's pull
+  // towards the dead-reckoned pad (8 cm east: under 0.15 m/s), where the sum would feed
+  // 0.45 m/s forward.
+  EXPECT_GT(out.velocity_enu.x(), 0.25);
+  EXPECT_LT(out.velocity_enu.x(), 0.42);
 }
 
 TEST_F(StateMachineTest, TouchdownDeadReckonsAPadOnACurveWithItsAcceleration) {

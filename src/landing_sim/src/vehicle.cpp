@@ -11,6 +11,10 @@ Eigen::Quaterniond VehicleState::orientation() const {
                             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
 }
 
+Eigen::Vector3d VehicleState::specificForce() const {
+  return orientation().conjugate() * (acceleration + Eigen::Vector3d(0.0, 0.0, kGravity));
+}
+
 void tiltForThrust(const Eigen::Vector3d& thrust_accel, double yaw, double* roll, double* pitch) {
   // Specific force in the heading frame (x forward, y left, z up); body z must
   // point along it: z_b = (cos r sin p, -sin r, cos r cos p).

@@ -145,6 +145,37 @@ TEST(Dynamics, SteadyWindIsRejectedWithALean) {
   EXPECT_NEAR(v.state().pitch, std::atan2(-0.3 * 3.0, kGravity), 1e-3);
 }
 
+TEST(Dynamics, TheAccelerometerReadsTheGustsPushAndGravityNotFreeFall) {
+  VehicleConfig c = stillAirConfig();
+  c.drag = 0.3;
+  c.wind_reject_tau_s = 1.5;
+  Vehicle v(c, Eigen::Vector3d(0, 0, 5), 0.4);
+  // Hovering in still air: the specific force is g along body z.
+  for (int k = 0; k < 200; ++k) {
+    v.step(kDt, velocityCommand(0, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  }
+  EXPECT_LT((v.state().specificForce() - Eigen::Vector3d(0, 0, kGravity)).norm(), 1e-9);
+  // A gust front: in ENU the specific force is the vehicle's acceleration plus g, its
+  // horizontal part the push of the drag the autopilot has not yet countered.
+  const Eigen::Vector3d gust(2.0, -1.0, 0.0);
+  double pushed = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    v.step(kDt, velocityCommand(0, 0, 0), gust, Eigen::Vector3d::Zero());
+    const VehicleState& s = v.state();
+    const Eigen::Vector3d world = s.orientation() * s.specificForce();
+    ASSERT_LT((world - s.acceleration - Eigen::Vector3d(0, 0, kGravity)).norm(), 1e-9);
+    pushed = std::max(pushed, world.head<2>().norm());
+  }
+  EXPECT_GT(pushed, 0.1);
+  // Falling with the motors off, from rest: nothing but (zero) drag, the accelerometer
+  // reads zero.
+  Vehicle falling(stillAirConfig(), Eigen::Vector3d(0, 0, 5), 0.0);
+  VehicleCommand off;
+  off.motors_on = false;
+  falling.step(kDt, off, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  EXPECT_LT(falling.state().specificForce().norm(), 1e-9);
+}
+
 TEST(Dynamics, VelocityBiasShiftsTrueVelocity) {
   Vehicle v(stillAirConfig(), Eigen::Vector3d(0, 0, 5), 0.0);
   for (int k = 0; k < 2000; ++k) {

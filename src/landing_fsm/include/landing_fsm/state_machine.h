@@ -64,6 +64,9 @@ class LandingStateMachine {
     double stamp = 0.0;                                  // s, last vision update
     Eigen::Vector2d relative = Eigen::Vector2d::Zero();  // m, pad - vehicle, ENU, at stamp
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad velocity, ENU, at stamp
+    // m/s, the filter's own pad velocity (LandingTarget.pad_velocity), ENU, at stamp: the
+    // blind pad's (padVelocity)
+    Eigen::Vector2d filter_velocity = Eigen::Vector2d::Zero();
     // m/s^2, pad acceleration, ENU (the filter's, else the 2 s fit of its velocity;
     // bounded), at stamp
     Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();
@@ -88,7 +91,9 @@ class LandingStateMachine {
   Freshness freshness(const Inputs& in) const;
   void updatePadTrack(const Inputs& in, const Freshness& fresh);
   // The pad's velocity dead-reckoned to `now` (exact on a tick with a fresh target).
-  Eigen::Vector2d padVelocity(double now) const;
+  // `measured`: the tag is seen (f.target), the pad velocity is the vehicle's velocity
+  // now plus the filter's relative one; blind, the filter's own pad velocity.
+  Eigen::Vector2d padVelocity(double now, bool measured) const;
   void updatePadUwbVelocity(const Inputs& in);
   double estimateHeight(const Inputs& in, const Freshness& fresh);
   // How far the surface under the rangefinder dropped between its last two samples

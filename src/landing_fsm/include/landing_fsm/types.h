@@ -33,6 +33,9 @@ struct TargetInput {
   double detection_age = 0.0;  // s since the last fused detection, at `stamp`
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, pad relative to vehicle (z < 0)
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad relative to vehicle
+  // m/s, the pad's own velocity (base_stabilized axes), as tag_servo's filter sums it with
+  // its own vehicle velocity sample (LandingTarget.msg: why not with another one)
+  Eigen::Vector2d pad_velocity = Eigen::Vector2d::Zero();
   // m/s^2, the pad's own acceleration when tag_servo's filter estimates it
   bool acceleration_estimated = false;
   Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();

@@ -276,6 +276,12 @@ void LandingStateMachine::updatePadTrack(const Inputs& in, const Freshness& f) {
   // carries less of mavros' noise): fed forward on fast.yaml it raised the descent RMS,
   // 3.82 against 3.46 cm over 45 / 35 trials, for a reason not found (docs/results.md).
   pad_track_.velocity = vehicle_velocity + R * t.velocity;
+  // Blind, one velocity is carried for the whole dead reckoning and feed-forward: the
+  // sum above holds one more sample of mavros' noise (0.02 m/s per axis in SITL), which
+  // the filter's own sum cancels (over DESCENDING 0.041-0.055 m/s RMS from the truth
+  // against 0.019-0.035 m/s, docs/results.md 2026-12-18): 3-4 cm over a 1.5 s blind
+  // descent.
+  pad_track_.filter_velocity = R * t.pad_velocity;
   pad_track_.vehicle = in.pose.position.head<2>();
   // The filter's own acceleration state when it has one (it follows the pad without the
   // ~1 s lag of a 2 s fit of the velocity, the fit centred 1 s back), else that fit.
@@ -288,8 +294,9 @@ void LandingStateMachine::updatePadTrack(const Inputs& in, const Freshness& f) {
   pad_track_.acceleration = acceleration;
 }
 
-Eigen::Vector2d LandingStateMachine::padVelocity(double now) const {
-  return pad_track_.velocity + pad_track_.acceleration * std::max(now - pad_track_.stamp, 0.0);
+Eigen::Vector2d LandingStateMachine::padVelocity(double now, bool measured) const {
+  const Eigen::Vector2d& velocity = measured ? pad_track_.velocity : pad_track_.filter_velocity;
+  return velocity + pad_track_.acceleration * std::max(now - pad_track_.stamp, 0.0);
 }
 
 void LandingStateMachine::updatePadUwbVelocity(const Inputs& in) {
@@ -353,7 +360,7 @@ bool LandingStateMachine::padRelative(const Inputs& in, const Freshness& f,
   // constant velocity is 20 cm off after a 1 s blind descent), the vehicle moved as
   // its local position says. Exact (zero horizon) on a tick with a fresh target.
   const double since = std::max(in.now - pad_track_.stamp, 0.0);
-  *relative = pad_track_.relative + pad_track_.velocity * since +
+  *relative = pad_track_.relative + pad_track_.filter_velocity * since +
               0.5 * pad_track_.acceleration * since * since -
               (in.pose.position.head<2>() - pad_track_.vehicle);
   return true;
@@ -565,8 +572,8 @@ Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshnes
   const Eigen::Vector3d measurement(-relative.x(), -relative.y(), z);
   const Eigen::Vector3d setpoint(0.0, 0.0, setpoint_z);
   Eigen::Vector3d feedforward = Eigen::Vector3d::Zero();
-  feedforward.head<2>() =
-      params_.feedforward_gain * (padVelocity(in.now) + derived_.lead_s * pad_track_.acceleration);
+  feedforward.head<2>() = params_.feedforward_gain * (padVelocity(in.now, f.target) +
+                                                      derived_.lead_s * pad_track_.acceleration);
   return law_->update(setpoint, measurement, feedforward, dt);
 }
 
@@ -778,7 +785,8 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   // counts. A hover paused for alignment is still too, in the air.
   const bool pushed =
       heldFor(-command.z() >= 2.0 * params_.landed_speed, now, pushTime(), &pushing_since_);
-  const double relative_speed = (padVelocity(now) - in.velocity.velocity.head<2>()).norm();
+  const double relative_speed =
+      (padVelocity(now, f.target) - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
   const bool landed = heldFor(still && pushed, now, params_.landed_time_s, &landed_since_);
   const bool low = landed || (std::isfinite(height) && height <= params_.disarm_height);

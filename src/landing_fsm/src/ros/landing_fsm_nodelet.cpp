@@ -175,10 +175,10 @@ bool LandingFsmNodelet::acceptStamp(const std::string& input, const ros::Time& s
 void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   TargetInput& t = inputs_.target;
-  if (!finite(msg->position) || !finite(msg->velocity) || !finite(msg->acceleration) ||
-      !std::isfinite(msg->age) || msg->age < 0.0) {
+  if (!finite(msg->position) || !finite(msg->velocity) || !finite(msg->pad_velocity) ||
+      !finite(msg->acceleration) || !std::isfinite(msg->age) || msg->age < 0.0) {
     reject("tag_servo/target", "non-finite",
-           "non-finite position/velocity/acceleration or bad age");
+           "non-finite position/velocity/pad_velocity/acceleration or bad age");
     return;
   }
   if (!msg->header.frame_id.empty() && msg->header.frame_id != "base_stabilized") {
@@ -194,6 +194,7 @@ void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& ms
   t.detection_age = msg->age;
   t.position = Eigen::Vector3d(msg->position.x, msg->position.y, msg->position.z);
   t.velocity = Eigen::Vector2d(msg->velocity.x, msg->velocity.y);
+  t.pad_velocity = Eigen::Vector2d(msg->pad_velocity.x, msg->pad_velocity.y);
   t.acceleration_estimated = msg->acceleration_estimated;
   t.acceleration = t.acceleration_estimated
                        ? Eigen::Vector2d(msg->acceleration.x, msg->acceleration.y)

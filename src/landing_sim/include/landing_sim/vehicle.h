@@ -37,6 +37,9 @@ struct VehicleState {
   double yaw_rate = 0.0;                                       // rad/s
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // rad/s, body
   Eigen::Quaterniond orientation() const;                      // world <- base_link
+  // m/s^2, body (FLU): what an accelerometer reads, every non-gravitational force per
+  // unit mass (thrust and drag, so a gust's push too), acceleration - gravity.
+  Eigen::Vector3d specificForce() const;
 };
 
 // Roll and pitch that align body z with the thrust direction for a given thrust

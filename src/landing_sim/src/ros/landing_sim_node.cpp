@@ -544,11 +544,7 @@ class SimNode {
       imu.header.frame_id = "base_link";
       imu.orientation = toQuaternion(q);
       imu.angular_velocity = toVector(v.angular_velocity);
-      // The accelerometer reads every non-gravitational force: thrust and drag (the
-      // gust's push is in it, as on a real vehicle).
-      const Eigen::Vector3d specific_force =
-          q.conjugate() * (v.acceleration + Eigen::Vector3d(0, 0, kGravity));
-      imu.linear_acceleration = toVector(specific_force);
+      imu.linear_acceleration = toVector(v.specificForce());
       for (int i : {0, 4, 8}) {
         imu.orientation_covariance[i] = 1e-6;
         imu.angular_velocity_covariance[i] = 1e-6;
