@@ -6,8 +6,8 @@ geometry_msgs/Point position      # m, pad centre relative to the vehicle, base_
 geometry_msgs/Vector3 velocity    # m/s, pad velocity relative to the vehicle, base_stabilized (z = 0 unless estimated)
 geometry_msgs/Vector3 pad_velocity  # m/s, the pad's own velocity, base_stabilized axes: `velocity` plus the
                                   # vehicle velocity the filter used at the stamp (the relative velocity carries
-                                  # that sample's noise, which cancels only against the same sample). For tuning
-                                  # and issue 12; landing_fsm does not use it yet (docs/results.md, 2026-12-18)
+                                  # that sample's noise, which cancels only against the same sample). landing_fsm
+                                  # dead-reckons and feeds forward a blind pad with it (docs/results.md, 2026-12-23)
 geometry_msgs/Vector3 acceleration  # m/s^2, the pad's own acceleration, base_stabilized: the filter's Singer
                                   # state plus the turn, pad_yaw_rate x pad_velocity
 bool acceleration_estimated       # false: the filter carries neither (pad_accel_std and pad_yaw_rate_std 0); acceleration = 0
