@@ -38,6 +38,7 @@
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
 #include <rosgraph_msgs/Log.h>
+#include <sensor_msgs/Imu.h>
 #include <std_srvs/Trigger.h>
 
 #include <Eigen/Core>
@@ -88,6 +89,7 @@ class SimWorld {
     state_pub_ = nh.advertise<mavros_msgs::State>("mavros/state", 5);
     pose_pub_ = nh.advertise<geometry_msgs::PoseStamped>("mavros/local_position/pose", 5);
     vel_pub_ = nh.advertise<geometry_msgs::TwistStamped>("mavros/local_position/velocity_local", 5);
+    imu_pub_ = nh.advertise<sensor_msgs::Imu>("mavros/imu/data", 10);
     uwb_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("uwb/pose", 5);
     pad_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pad/uwb/pose", 5);
     target_pub_ = nh.advertise<landing_msgs::LandingTarget>("tag_servo/target", 5);
@@ -281,6 +283,7 @@ class SimWorld {
   Eigen::Vector2d contact_error = Eigen::Vector2d::Zero();
   std::map<std::string, std::string> diagnostics;  // last landing_fsm status values
   int diagnostics_received = 0;
+  bool saw_imu_disturbance = false;  // a diagnostics status named the IMU as the source
   // Limits in force (from the parameter server, then from every reconfigure answer).
   double max_h = 2.5, max_up = 1.0, max_down = 1.0, max_accel = 3.0;
 
@@ -329,7 +332,9 @@ class SimWorld {
     if (!contact) {
       if (armed_) {
         const Eigen::Vector3d desired = obeying ? cmd_ : Eigen::Vector3d::Zero();
+        const Eigen::Vector3d before = velocity_;
         velocity_ += (desired - velocity_) * std::min(1.0, dt / kTau);
+        acceleration_ = (velocity_ - before) / dt;
       } else if (was_armed_) {
         velocity_.z() -= 9.81 * dt;  // motors off in the air: it drops
       }
@@ -373,6 +378,25 @@ class SimWorld {
       vel.twist.linear.y = velocity_.y();
       vel.twist.linear.z = velocity_.z();
       vel_pub_.publish(vel);
+      // The accelerometer (specific force, body = ENU rotated by the yaw); one sample in
+      // ten is broken (non-finite, or no orientation), which must only be rejected.
+      sensor_msgs::Imu imu;
+      imu.header.stamp = stamp;
+      imu.header.frame_id = "base_link";
+      imu.orientation = pose.pose.orientation;
+      const Eigen::Vector3d body = Eigen::AngleAxisd(-kYaw, Eigen::Vector3d::UnitZ()) *
+                                   (acceleration_ + Eigen::Vector3d(0.0, 0.0, 9.81));
+      imu.linear_acceleration.x = body.x();
+      imu.linear_acceleration.y = body.y();
+      imu.linear_acceleration.z = body.z();
+      if (++imu_count_ % 10 == 0) {
+        if (imu_count_ % 20 == 0) {
+          imu.linear_acceleration.x = std::nan("");
+        } else {
+          imu.orientation = geometry_msgs::Quaternion();  // all zero: none
+        }
+      }
+      imu_pub_.publish(imu);
     }
     if (t_ - last_uwb_ >= 0.1) {
       last_uwb_ = t_;
@@ -455,6 +479,8 @@ class SimWorld {
       diagnostics.clear();
       for (const auto& kv : status.values) diagnostics[kv.key] = kv.value;
       ++diagnostics_received;
+      saw_imu_disturbance =
+          saw_imu_disturbance || diagnostics["velocity disturbance source"] == "IMU acceleration";
     }
   }
   bool onSetMode(mavros_msgs::SetMode::Request& req, mavros_msgs::SetMode::Response& res) {
@@ -476,7 +502,10 @@ class SimWorld {
   }
 
   ros::NodeHandle nh_;
-  ros::Publisher clock_pub_, state_pub_, pose_pub_, vel_pub_, uwb_pub_, pad_pub_, target_pub_;
+  ros::Publisher clock_pub_, state_pub_, pose_pub_, vel_pub_, imu_pub_, uwb_pub_, pad_pub_,
+      target_pub_;
+  unsigned long imu_count_ = 0;
+  Eigen::Vector3d acceleration_ = Eigen::Vector3d::Zero();  // m/s^2, ENU, over the last step
   ros::Subscriber cmd_sub_, status_sub_, rosout_sub_, diag_sub_;
   ros::ServiceServer mode_srv_, arm_srv_;
   ros::ServiceClient start_client_, abort_client_, reconfigure_client_;
@@ -556,6 +585,10 @@ void nominal(SimWorld& world) {
   EXPECT_FALSE(contains(seq, {"HOLD"})) << join(seq);
   ASSERT_TRUE(world.contact);
   EXPECT_LT(world.contact_error.norm(), 0.05) << world.contact_error.transpose();
+  // The disturbance observer read the IMU while tracking, and its broken samples were
+  // rejected and counted.
+  EXPECT_TRUE(world.saw_imu_disturbance);
+  EXPECT_NE(world.diagnostics["mavros/imu/data rejected"], "");
   EXPECT_FALSE(world.disarm_times.empty());
   EXPECT_FALSE(world.armed());
   std::printf("nominal landing: contact error %.4f m at %.2f s\n", world.contact_error.norm(),
