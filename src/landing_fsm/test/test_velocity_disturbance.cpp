@@ -172,6 +172,26 @@ TEST(VelocityDisturbance, AnAccelerometerBiasIsRemovedNotTakenForAGust) {
   EXPECT_NEAR(observer.accelerationBias().y(), bias.y(), 1e-3);
 }
 
+TEST(VelocityDisturbance, TheComplementaryFilterIsStableAtAnyTickAndCrossover) {
+  // The fastest crossover the parameter table allows (0.05 s) at 10 Hz ticks and with a
+  // 2 s stall: a biased accelerometer on a hovering vehicle still settles to no estimate.
+  VelocityDisturbanceConfig config;
+  config.accel_crossover_s = 0.05;
+  for (double dt : {0.1, 1.0 / 30.0}) {
+    VelocityDisturbance observer(config);
+    double t = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      t += (k == 100) ? 2.0 : dt;
+      observer.add(t, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), 0.7, 0.1,
+                   Eigen::Vector2d(0.2, -0.1));
+      ASSERT_TRUE(observer.estimate().allFinite());
+      ASSERT_LE(observer.estimate().norm(), config.limit + 1e-12);
+    }
+    EXPECT_LT(observer.estimate().norm(), 1e-3) << "tick " << dt;
+    EXPECT_NEAR(observer.accelerationBias().x(), 0.2, 1e-3) << "tick " << dt;
+  }
+}
+
 TEST(VelocityDisturbance, AGustIsFollowedFasterWithTheAccelerometer) {
   // A step of unrejected acceleration: the accelerometer's estimate reaches 90 % of the
   // disturbance before the velocity-only one does.

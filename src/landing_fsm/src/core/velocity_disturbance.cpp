@@ -1,5 +1,6 @@
 #include "landing_fsm/velocity_disturbance.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace landing_fsm {
@@ -9,6 +10,8 @@ namespace {
 // find the setpoint that was in force.
 constexpr double kHistoryMarginS = 1.0;
 constexpr double kStampToleranceS = 1e-6;
+// Largest Euler step of the complementary filter, in units of 1 / its crossover.
+constexpr double kMaxStepOfCrossover = 0.1;
 }  // namespace
 
 void VelocityDisturbance::reset() {
@@ -37,11 +40,16 @@ void VelocityDisturbance::addAcceleration(double dt, const Eigen::Vector2d& u_de
     return;
   }
   // Second-order complementary filter, critically damped at w = 1 / crossover:
-  // v_f' = a - b + 2 w (v - v_f), b' = -w^2 (v - v_f).
+  // v_f' = a - b + 2 w (v - v_f), b' = -w^2 (v - v_f). Euler steps of at most 0.1 / w,
+  // so that it stays stable for any tick and crossover (the inputs are held over the tick).
   const double w = 1.0 / config_.accel_crossover_s;
-  const Eigen::Vector2d innovation = measured - accel_velocity_;
-  accel_velocity_ += (acceleration - accel_bias_ + 2.0 * w * innovation) * dt;
-  accel_bias_ -= w * w * innovation * dt;
+  const int steps = std::max(1, static_cast<int>(std::ceil(w * dt / kMaxStepOfCrossover)));
+  const double h = dt / steps;
+  for (int i = 0; i < steps; ++i) {
+    const Eigen::Vector2d innovation = measured - accel_velocity_;
+    accel_velocity_ += (acceleration - accel_bias_ + 2.0 * w * innovation) * h;
+    accel_bias_ -= w * w * innovation * h;
+  }
   // tau dv/dt + v = u(t - L) + d, with dv/dt measured.
   const Eigen::Vector2d raw = tau * (acceleration - accel_bias_) + accel_velocity_ - u_delayed;
   accel_estimate_ += (1.0 - std::exp(-dt / config_.accel_filter_tau_s)) * (raw - accel_estimate_);
