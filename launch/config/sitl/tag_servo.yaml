@@ -34,9 +34,6 @@ maneuver_switch: 10.0
 # a sway of a period within about 10 % of its own, and nine models spaced by a factor
 # 5^(1/8) = 1.22 leave no period further than 11 % from one. (Five models of std 1 m/s^2
 # and damping 0.1 followed a 5.86 s sway with the 8.9 s model: 3.17 cm at 0.41 s latency in
-# the bench's sway stream, where this bank gives 1.93 cm.)
+# the bench's sway stream, where this bank gives 1.93 cm.) The periods, std and damping
+# are the package defaults (config/tag_servo.yaml); only the bank is switched on here.
 sway_models: 9
-sway_period_min: 4.0
-sway_period_max: 20.0
-sway_accel_std: 0.5
-sway_damping: 0.05

@@ -32,14 +32,11 @@ FilterConfig imm() {
   c.maneuver_switch_s = 5.0;
   return c;
 }
-// And with the SITL sway bank: 9 periods over 4-20 s (4.0, 4.9, 6.0, 7.3, 8.9 ... 20 s).
+// And with the SITL sway bank: 9 periods over 4-20 s (4.0, 4.9, 6.0, 7.3, 8.9 ... 20 s),
+// the periods, std and damping FilterConfig's defaults, as SITL's.
 FilterConfig swayImm() {
   FilterConfig c = imm();
   c.sway_models = 9;
-  c.sway_period_min_s = 4.0;
-  c.sway_period_max_s = 20.0;
-  c.sway_accel_std = 0.5;
-  c.sway_damping = 0.05;
   return c;
 }
 

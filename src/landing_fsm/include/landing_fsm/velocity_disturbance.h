@@ -75,7 +75,7 @@ class VelocityDisturbance {
   // the observer is disabled or has not started).
   const Eigen::Vector2d& estimate() const { return estimate_; }
   // Whether estimate() came from the accelerometer on the last tick.
-  bool fromAcceleration() const { return accel_started_ && accel_fresh_; }
+  bool fromAcceleration() const { return accel_started_; }
   // m/s^2, the accelerometer bias the complementary filter removes.
   const Eigen::Vector2d& accelerationBias() const { return accel_bias_; }
 
@@ -87,19 +87,21 @@ class VelocityDisturbance {
   std::deque<std::pair<double, Eigen::Vector2d>> commands_;      // (stamp, setpoint), oldest first
   Eigen::Vector2d model_ = Eigen::Vector2d::Zero();              // modelled response, m/s
   Eigen::Vector2d residual_filtered_ = Eigen::Vector2d::Zero();  // Q(s) r, m/s
-  // The accelerometer's observer (reset while the acceleration is missing).
+  // The accelerometer's observer, started from `velocity_only` (this tick's velocity-only
+  // estimate, so that switching sources does not jump).
   void addAcceleration(double dt, const Eigen::Vector2d& u_delayed, const Eigen::Vector2d& measured,
-                       const Eigen::Vector2d& acceleration, double tau);
+                       const Eigen::Vector2d& acceleration, double tau,
+                       const Eigen::Vector2d& velocity_only);
 
   Eigen::Vector2d estimate_ = Eigen::Vector2d::Zero();
-  Eigen::Vector2d velocity_only_ = Eigen::Vector2d::Zero();   // the velocity-only d_hat, m/s
   Eigen::Vector2d accel_velocity_ = Eigen::Vector2d::Zero();  // complementary velocity, m/s
   Eigen::Vector2d accel_bias_ = Eigen::Vector2d::Zero();      // m/s^2
   Eigen::Vector2d accel_estimate_ = Eigen::Vector2d::Zero();  // Q(s) d, m/s
   double last_ = 0.0;
   bool started_ = false;
+  // The accelerometer's observer runs: the acceleration was fresh on every tick since it
+  // started (a tick without one stops it).
   bool accel_started_ = false;
-  bool accel_fresh_ = false;
 };
 
 }  // namespace landing_fsm

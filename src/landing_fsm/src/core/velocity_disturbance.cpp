@@ -19,23 +19,21 @@ void VelocityDisturbance::reset() {
   model_.setZero();
   residual_filtered_.setZero();
   estimate_.setZero();
-  velocity_only_.setZero();
   accel_velocity_.setZero();
   accel_bias_.setZero();
   accel_estimate_.setZero();
   started_ = false;
   accel_started_ = false;
-  accel_fresh_ = false;
 }
 
 void VelocityDisturbance::addAcceleration(double dt, const Eigen::Vector2d& u_delayed,
                                           const Eigen::Vector2d& measured,
-                                          const Eigen::Vector2d& acceleration, double tau) {
+                                          const Eigen::Vector2d& acceleration, double tau,
+                                          const Eigen::Vector2d& velocity_only) {
   if (!accel_started_) {
     accel_velocity_ = measured;
     accel_bias_.setZero();
-    // Start from the velocity-only estimate: switching sources does not jump.
-    accel_estimate_ = velocity_only_;
+    accel_estimate_ = velocity_only;
     accel_started_ = true;
     return;
   }
@@ -91,17 +89,16 @@ void VelocityDisturbance::add(double now, const Eigen::Vector2d& command,
     const Eigen::Vector2d residual = measured - model_;
     residual_filtered_ +=
         (1.0 - std::exp(-dt / config_.filter_tau_s)) * (residual - residual_filtered_);
-    velocity_only_ =
+    const Eigen::Vector2d velocity_only =
         residual_filtered_ + (tau / config_.filter_tau_s) * (residual - residual_filtered_);
-    accel_fresh_ = config_.accel_filter_tau_s > 0.0 && config_.accel_crossover_s > 0.0 &&
-                   acceleration && acceleration->allFinite();
-    if (accel_fresh_) {
+    if (config_.accel_filter_tau_s > 0.0 && config_.accel_crossover_s > 0.0 && acceleration &&
+        acceleration->allFinite()) {
       // The setpoint in force L before now: tau v'(now) + v(now) = u(now - L) + d.
-      addAcceleration(dt, commandAt(now - dead_time), measured, *acceleration, tau);
+      addAcceleration(dt, commandAt(now - dead_time), measured, *acceleration, tau, velocity_only);
     } else {
       accel_started_ = false;
     }
-    estimate_ = fromAcceleration() ? accel_estimate_ : velocity_only_;
+    estimate_ = accel_started_ ? accel_estimate_ : velocity_only;
     const double norm = estimate_.norm();
     if (norm > config_.limit) estimate_ *= config_.limit / norm;
   }

@@ -31,6 +31,16 @@ bool finite(const geometry_msgs::Vector3& v) {
 
 double age(bool received, double stamp, double now) { return received ? now - stamp : kNaN; }
 
+// The unit quaternion of `q`; false for a non-finite or degenerate one (all zero is "no
+// orientation" in sensor_msgs/Imu). Any other norm is normalised away.
+bool unitQuaternion(const geometry_msgs::Quaternion& q, Eigen::Quaterniond* unit) {
+  const Eigen::Quaterniond raw(q.w, q.x, q.y, q.z);
+  const double norm = raw.norm();
+  if (!std::isfinite(norm) || norm < 1e-6) return false;
+  *unit = raw.normalized();
+  return true;
+}
+
 }  // namespace
 
 LandingFsmNodelet::~LandingFsmNodelet() {
@@ -259,9 +269,8 @@ void LandingFsmNodelet::onState(const mavros_msgs::State::ConstPtr& msg) {
 void LandingFsmNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   PoseInput& pose = inputs_.pose;
-  const auto& q = msg->pose.orientation;
-  const double norm = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-  if (!finite(msg->pose.position) || !std::isfinite(norm) || norm < 1e-6) {
+  Eigen::Quaterniond q;
+  if (!finite(msg->pose.position) || !unitQuaternion(msg->pose.orientation, &q)) {
     return reject("mavros/local_position/pose", "non-finite",
                   "non-finite position or degenerate quaternion");
   }
@@ -270,7 +279,7 @@ void LandingFsmNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
                    &stamp)) {
     return;
   }
-  const double w = q.w / norm, x = q.x / norm, y = q.y / norm, z = q.z / norm;
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   pose.received = true;
   pose.stamp = stamp;
   pose.position = Eigen::Vector3d(msg->pose.position.x, msg->pose.position.y, msg->pose.position.z);
@@ -297,12 +306,8 @@ void LandingFsmNodelet::onVelocity(const geometry_msgs::TwistStamped::ConstPtr& 
 void LandingFsmNodelet::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   AccelerationInput& a = inputs_.acceleration;
-  const geometry_msgs::Quaternion& q = msg->orientation;
-  const Eigen::Quaterniond attitude(q.w, q.x, q.y, q.z);
-  // As onPose: any non-degenerate quaternion is normalised (an all-zero one is "no
-  // orientation" in sensor_msgs/Imu).
-  const double norm = attitude.norm();
-  if (!finite(msg->linear_acceleration) || !std::isfinite(norm) || norm < 1e-6) {
+  Eigen::Quaterniond attitude;
+  if (!finite(msg->linear_acceleration) || !unitQuaternion(msg->orientation, &attitude)) {
     return reject("mavros/imu/data", "non-finite",
                   "non-finite acceleration or degenerate quaternion");
   }
@@ -314,7 +319,7 @@ void LandingFsmNodelet::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   // specific force is the vehicle's horizontal acceleration.
   a.received = true;
   a.stamp = stamp;
-  a.acceleration = (attitude.normalized() * body).head<2>();
+  a.acceleration = (attitude * body).head<2>();
 }
 
 void LandingFsmNodelet::onRange(const sensor_msgs::Range::ConstPtr& msg) {

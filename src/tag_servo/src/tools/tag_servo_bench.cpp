@@ -438,11 +438,7 @@ FilterConfig sitlImm() {
 }
 FilterConfig sitlFilter() {
   FilterConfig c = sitlImm();
-  c.sway_models = 9;
-  c.sway_period_min_s = 4.0;
-  c.sway_period_max_s = 20.0;
-  c.sway_accel_std = 0.5;
-  c.sway_damping = 0.05;
+  c.sway_models = 9;  // the bank's periods, std and damping: FilterConfig's defaults, as SITL's
   return c;
 }
 
