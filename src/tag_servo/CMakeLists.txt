@@ -47,6 +47,7 @@ add_library(tag_servo_core
   src/core/pad_board.cpp
   src/core/board_visibility.cpp
   src/core/pad_pose.cpp
+  src/core/missing_tags.cpp
   src/core/pad_tracker.cpp
   src/core/roi_predictor.cpp
   src/core/stamp_guard.cpp

@@ -32,6 +32,12 @@ level_pad: true           # hold the pad normal on the IMU's up when the corners
 # --- board visibility (tag_servo/board_visibility, latched; landing_fsm's heights) -------
 min_tag_px: 16.0          # px in [4, 200], smallest black-square edge decoded at ~decimate 2: 2 px
                           # per bit of tag36h11's 8-bit square; sets BoardVisibility.detect_height
+                          # and the smallest tag whose absence the cross-check below counts
+missing_tag_ratio: 2.0    # 0 (off) or [1, 100]: refuse a board pose that puts a tag of at least
+                          # max(min_tag_px, ratio x the largest found tag's edge) wholly inside
+                          # the searched image where none was found. Why: tag16h5 decodes false
+                          # small tags in noise, each one a target UWB then rejects, and each
+                          # rejection cost a retry; 2 so that glare on one tag is not taken for it
 # --- Kalman filter (paper eq. 11-19) -------------------------------------------------
 accel_noise: 0.1          # m/s^2/sqrt(Hz), white-acceleration density of the pad's relative motion
 pad_accel_std: 0.0        # m/s^2, std of the pad's own acceleration (Singer model); 0 = the
@@ -72,6 +78,13 @@ gate_chi2: 16.27          # Mahalanobis gate on the 3-D innovation (chi-square, 
 max_rejections: 4         # consecutive gated detections, consistent with one another, that restart the filter on them
 history: 1.5              # s, detections captured longer ago than the newest minus this are stale
 reset_timeout: 2.0        # s without a fused detection: the estimate is dropped (publishing stops)
+confirm_window: 0.5       # s in [0, history]: a new estimate is published once a second detection
+                          # fits the first within this; else it starts over on the newer one
+                          # (0 = off: the first detection is published at once). Why:
+                          # one tag16h5 false detection otherwise became a target (landing_fsm
+                          # acquired it, UWB refused it, a retry was spent); 0.5 s = two frames at
+                          # 5 Hz with one missed; relative speeds up to sqrt(gate_chi2) x
+                          # initial_velocity_std (4 m/s) confirm
 
 # --- output --------------------------------------------------------------------------
 visibility_timeout: 1.0   # s, LandingTarget.visible while the last fused capture is younger

@@ -13,6 +13,7 @@
 #include "tag_servo/frames.h"
 #include "tag_servo/image_convert.h"
 #include "tag_servo/json_output.h"
+#include "tag_servo/missing_tags.h"
 #include "tag_servo/pad_board.h"
 #include "tag_servo/pad_pose.h"
 #include "tag_servo/roi_predictor.h"
@@ -77,6 +78,59 @@ TEST(BoardVisibility, HeightsFollowFromTheOutlinesAndTheFocalLength) {
   EXPECT_DOUBLE_EQ(printedScale("tag16h5"), 8.0 / 6.0);
   EXPECT_DOUBLE_EQ(printedScale("tag36h11"), 1.25);
   EXPECT_EQ(printedScale("no_such_family"), 0.0);
+}
+
+// The board cross-checks its detections: random_002 of `make eval-random SEED=11` (a
+// tag16h5 board of 0.325 m with tags of 0.089 and 0.057 m, a 640x480 camera of 73 deg)
+// decoded a false tag 10 at 4 m, where tag 0 spans 35 px in the middle of the image.
+TEST(MissingTags, ALargerTagWhollyInViewAndNotFoundContradictsThePose) {
+  CameraModel cam;
+  cam.width = 640;
+  cam.height = 480;
+  cam.fx = cam.fy = 435.6;
+  cam.cx = 319.5;
+  cam.cy = 239.5;
+  PadBoard board;
+  board.family = "tag16h5";
+  board.tags = {{0, 0.325, 0.0, 0.0}, {10, 0.089, 0.0, -0.296}, {11, 0.057, -0.275, 0.0}};
+  // A level pad `h` below the camera, its centre at (x, y) in the camera frame.
+  const auto padAt = [](double x, double y, double h) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+    T.translation() = Eigen::Vector3d(x, y, h);
+    return toVisp(T);
+  };
+  const MissingTagConfig config;  // 16 px, ratio 2
+  const std::string why =
+      missingTagContradiction(board, padAt(0.0, 0.0, 4.0), {10}, cam, Roi(), config);
+  EXPECT_NE(why.find("board tag 0"), std::string::npos) << why;
+  EXPECT_NE(why.find("35 px"), std::string::npos) << why;  // 0.325 m * 435.6 px / 4 m
+  // Found tag 0: the small ones are smaller than it, their absence says nothing.
+  EXPECT_EQ(missingTagContradiction(board, padAt(0.0, 0.0, 4.0), {0}, cam, Roi(), config), "");
+  EXPECT_EQ(missingTagContradiction(board, padAt(0.0, 0.0, 4.0), {0, 10, 11}, cam, Roi(), config),
+            "");
+  // Tag 0 outside the region searched (an ROI around tag 10 only): nothing to expect.
+  const Roi around_tag10{300, 250, 50, 50};
+  EXPECT_EQ(missingTagContradiction(board, padAt(0.0, 0.0, 4.0), {10}, cam, around_tag10, config),
+            "");
+  // Tag 0 partly out of the image (the pad at its edge): it may well be missed.
+  EXPECT_EQ(missingTagContradiction(board, padAt(2.9, 0.0, 4.0), {10}, cam, Roi(), config), "");
+  EXPECT_NE(missingTagContradiction(board, padAt(2.4, 0.0, 4.0), {10}, cam, Roi(), config), "");
+  // Near touchdown tag 0 no longer fits the image (at 0.4 m its printed outline spans
+  // 472 of the 480 rows, within the margin): the small tags alone are expected.
+  EXPECT_EQ(missingTagContradiction(board, padAt(0.0, 0.0, 0.4), {10, 11}, cam, Roi(), config), "");
+  EXPECT_NE(missingTagContradiction(board, padAt(0.0, 0.0, 0.7), {10, 11}, cam, Roi(), config), "");
+  // Far away tag 0 is below min_tag_px (14 px at 10 m): it may not decode.
+  EXPECT_EQ(missingTagContradiction(board, padAt(0.0, 0.0, 10.0), {10}, cam, Roi(), config), "");
+  // Tag 0 is 3.7 times tag 10: a ratio of 4 asks more, 0 turns the check off.
+  MissingTagConfig strict = config;
+  strict.ratio = 4.0;
+  EXPECT_EQ(missingTagContradiction(board, padAt(0.0, 0.0, 4.0), {10}, cam, Roi(), strict), "");
+  strict.ratio = 0.0;
+  EXPECT_EQ(missingTagContradiction(board, padAt(0.0, 0.0, 4.0), {10}, cam, Roi(), strict), "");
+  EXPECT_EQ(strict.invalidReason(), "");
+  strict.ratio = 0.5;
+  EXPECT_NE(strict.invalidReason(), "");
 }
 
 TEST(Frames, Equation10MatchesThePaperMatrix) {

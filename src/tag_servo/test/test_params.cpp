@@ -71,6 +71,11 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   EXPECT_TRUE(startsWith(rate, "~target_rate = 10 must be in [30, 1000] (Hz)")) << rate;
   const std::string future = error("future_beyond_history");
   EXPECT_TRUE(startsWith(future, "~max_future_stamp = 2 must be in (0, ~history)")) << future;
+  const std::string confirm = error("confirm_beyond_history");
+  EXPECT_TRUE(startsWith(confirm, "~confirm_window = 3 must be in [0, ~history] (s)")) << confirm;
+  const std::string ratio = error("missing_tag_ratio_below_one");
+  EXPECT_TRUE(startsWith(ratio, "~missing_tag_ratio = 0.5 must be 0 (off) or in [1, 100]"))
+      << ratio;
   const std::string family = error("unknown_family");
   EXPECT_TRUE(startsWith(family, "~tag_family / ~tag_id / ~tag_size: ")) << family;
   EXPECT_NE(family.find("tag42h42"), std::string::npos) << family;

@@ -234,6 +234,48 @@ TEST(TargetFilter, GatesOutliersAndRestartsWhenTheyPersist) {
   EXPECT_NEAR(after.x(0), padAt(2.5).x() + 3.0, 0.005);  // the three jumped ones, fused
 }
 
+// A start is confirmed by a second detection that fits it within confirm_window_s. A false
+// one (random_002 of `make eval-random SEED=11`: a tag16h5 texture decoded as a board tag
+// 2 m from the pad) is replaced by the next true detection instead of being tracked, and
+// a start too old to be confirmed (a true detection 1.5 s after the false one) too.
+TEST(TargetFilter, AStartIsConfirmedByASecondDetectionThatFitsIt) {
+  FilterConfig config;  // confirm_window_s 0.5
+  TargetFilter filter{config};
+  const Eigen::Vector3d off(2.0, 0.5, 0.0);
+  EXPECT_EQ(filter.addMeasurement(measure(0.0, padAt(0.0) + off)), TargetFilter::Result::kStarted);
+  EXPECT_TRUE(filter.initialised());
+  EXPECT_FALSE(filter.confirmed());
+  // The pad itself: the false start does not fit it, so it starts over.
+  EXPECT_EQ(filter.addMeasurement(measure(0.1, padAt(0.1))), TargetFilter::Result::kStarted);
+  EXPECT_FALSE(filter.confirmed());
+  EXPECT_EQ(filter.addMeasurement(measure(0.2, padAt(0.2))), TargetFilter::Result::kFused);
+  EXPECT_TRUE(filter.confirmed());
+  FilterState s;
+  ASSERT_TRUE(filter.predict(0.2, &s));
+  EXPECT_LT((s.x.head<3>() - padAt(0.2)).norm(), 0.01);
+  // Once confirmed, a false detection is gated as before and the estimate stays.
+  EXPECT_EQ(filter.addMeasurement(measure(0.3, padAt(0.3) + off)), TargetFilter::Result::kGated);
+  EXPECT_TRUE(filter.confirmed());
+
+  // A start with no second detection within the window: the next one starts over, even
+  // where it fits (1.5 s of relative motion at 1 m/s covers 1.5 m of gate).
+  TargetFilter late{config};
+  EXPECT_EQ(late.addMeasurement(measure(0.0, padAt(0.0) + off)), TargetFilter::Result::kStarted);
+  EXPECT_EQ(late.addMeasurement(measure(1.5, padAt(1.5))), TargetFilter::Result::kStarted);
+  EXPECT_FALSE(late.confirmed());
+  ASSERT_TRUE(late.predict(1.5, &s));
+  EXPECT_LT((s.x.head<3>() - padAt(1.5)).norm(), 1e-9);  // the true one, not a blend
+  EXPECT_LT(s.x.segment<3>(3).norm(), 1e-9);             // and no velocity made of the jump
+
+  // confirm_window_s 0: the first detection is the estimate at once (as before).
+  config.confirm_window_s = 0.0;
+  TargetFilter at_once{config};
+  EXPECT_EQ(at_once.addMeasurement(measure(0.0, padAt(0.0))), TargetFilter::Result::kStarted);
+  EXPECT_TRUE(at_once.confirmed());
+  config.confirm_window_s = 2.0 * config.history_s;
+  EXPECT_NE(config.invalidReason(), "");
+}
+
 // False detections (a decoded ground texture, a board tag taken for another) put the pad
 // anywhere: however many of them come in a row, they must not replace the estimate.
 TEST(TargetFilter, ScatteredOutliersInARowDoNotRestartIt) {
@@ -460,6 +502,7 @@ TEST(TargetFilter, FuzzRegressionLongGapKeepsVariancesPositive) {
   config.max_rejections = 7;
   config.history_s = 9.9692705149591276;
   config.reset_timeout_s = 6.8912330452133208;
+  config.confirm_window_s = 0.0;  // the fuzzer's sequence predates the confirmation of starts
   ASSERT_EQ(config.invalidReason(), "");
   TargetFilter filter(config);
   const auto at = [](double t, const Eigen::Vector3d& p, const Eigen::Vector3d& variance) {
@@ -514,6 +557,7 @@ TEST(TargetFilter, FuzzRegressionAbsurdInputsLeaveTheStateFinite) {
   config.max_rejections = 7;
   config.history_s = 9.9692705149591276;
   config.reset_timeout_s = 6.8912330452133208;
+  config.confirm_window_s = 0.0;  // the fuzzer's sequence predates the confirmation of starts
   TargetFilter filter(config);
   PositionMeasurement m;
   m.stamp = 1700173753.8659928;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tag_servo/camera_model.h"
+#include "tag_servo/missing_tags.h"
 #include "tag_servo/pad_board.h"
 #include "tag_servo/pad_pose.h"
 #include "tag_servo/roi_predictor.h"
@@ -21,6 +22,7 @@ struct TrackerConfig {
   DetectorConfig detector;
   PoseConfig pose;
   RoiConfig roi;
+  MissingTagConfig missing_tag;  // the board's cross-check of its own detections
   bool use_roi = true;
   std::string invalidReason() const;
 };
@@ -28,10 +30,11 @@ struct TrackerConfig {
 struct TrackResult {
   std::vector<TagObservation> observations;  // every tag found, configured or not
   bool pad_found = false;
-  PadMeasurement pad;    // valid when pad_found
-  std::string why;       // when !pad_found: why there is no pose
-  Roi roi;               // region searched first (full frame if none)
-  bool roi_hit = false;  // the pad was found inside the ROI, no full-frame search needed
+  PadMeasurement pad;         // valid when pad_found
+  std::string why;            // when !pad_found: why there is no pose
+  Roi roi;                    // region searched first (full frame if none)
+  bool roi_hit = false;       // the pad was found inside the ROI, no full-frame search needed
+  bool contradicted = false;  // a pose was refused: a board tag it puts in view is missing
 };
 
 class PadTracker {
@@ -54,6 +57,10 @@ class PadTracker {
   TagDetector detector_;
   PadPoseEstimator estimator_;
   RoiPredictor roi_;
+  // estimator_ plus the missing-tag cross-check against the region searched.
+  bool estimate(const std::vector<TagObservation>& observations, const CameraModel& cam,
+                const Eigen::Vector3d* up_cam, const Roi& searched, TrackResult* r) const;
+
   std::map<int, double> sizes_;
   std::vector<Eigen::Vector3d> outline_;
   double largest_tag_ = 0.0;

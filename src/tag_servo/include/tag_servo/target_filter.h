@@ -81,6 +81,11 @@ struct FilterConfig {
                                       // another, that restart the filter on them
   double history_s = 1.5;             // s: oldest capture time still fused (max latency)
   double reset_timeout_s = 2.0;       // s without a fused detection: forget the estimate
+  // s: a track started on one detection is confirmed by a second that fits it within
+  // this; a start that the next detection does not fit, or none within it, was a false
+  // detection (or is too old to say) and the track starts over on the newer one.
+  // 0 = no confirmation: every start is an estimate at once.
+  double confirm_window_s = 0.5;
   std::string invalidReason() const;
   // Period of sway model k in [0, sway_models), s.
   double swayPeriod(int k) const;
@@ -156,6 +161,11 @@ class TargetFilter {
   void reset();
 
   bool initialised() const { return !history_.empty(); }
+  // Two detections that fit one motion are behind the estimate (see confirm_window_s):
+  // before that, one detection says where a tag was decoded, not that it is the pad.
+  bool confirmed() const {
+    return !history_.empty() && (config_.confirm_window_s == 0.0 || track_detections_ >= 2);
+  }
   // The pad's acceleration is estimated (the Singer state or the turn), not held at zero.
   bool estimatesAcceleration() const { return config_.pad_accel_std > 0.0 || estimatesHeading(); }
   // The pad's heading and yaw rate are states (pad_yaw_rate_std > 0).
@@ -212,8 +222,9 @@ class TargetFilter {
   Eigen::MatrixXd switch_rates_;  // generator of the model switches (per s; see the constructor)
   std::deque<Entry> history_;     // sorted by capture time
   std::deque<std::pair<double, Eigen::Vector3d>> velocity_;
-  FilterState candidate_;    // restart hypothesis built from the gated detections
-  int candidate_count_ = 0;  // consecutive gated detections that fit it (0: none)
+  FilterState candidate_;     // restart hypothesis built from the gated detections
+  int candidate_count_ = 0;   // consecutive gated detections that fit it (0: none)
+  int track_detections_ = 0;  // fused into the estimate since it (re)started (see confirmed())
 };
 
 }  // namespace tag_servo

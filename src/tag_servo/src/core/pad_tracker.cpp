@@ -1,6 +1,7 @@
 #include "tag_servo/pad_tracker.h"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
 namespace tag_servo {
@@ -9,6 +10,7 @@ std::string TrackerConfig::invalidReason() const {
   std::string why = detector.invalidReason();
   if (why.empty()) why = pose.invalidReason();
   if (why.empty()) why = roi.invalidReason();
+  if (why.empty()) why = missing_tag.invalidReason();
   return why;
 }
 
@@ -47,12 +49,12 @@ TrackResult PadTracker::process(double stamp, const vpImage<unsigned char>& imag
     decimate = 1.0;
   }
   r.observations = detector_.detect(image, &cam, sizes_, r.roi, decimate);
-  r.pad_found = estimator_.estimate(r.observations, cam, up_cam, &r.pad, &r.why);
+  r.pad_found = estimate(r.observations, cam, up_cam, r.roi, &r);
   r.roi_hit = r.pad_found && !r.roi.fullFrame();
   if (!r.pad_found && !r.roi.fullFrame()) {
     // The pad left the predicted region (or the prediction was off): search everything.
     r.observations = detector_.detect(image, &cam, sizes_);
-    r.pad_found = estimator_.estimate(r.observations, cam, up_cam, &r.pad, &r.why);
+    r.pad_found = estimate(r.observations, cam, up_cam, Roi(), &r);
   }
   if (r.pad_found) {
     roi_.update(stamp, r.pad.cMp);
@@ -60,6 +62,20 @@ TrackResult PadTracker::process(double stamp, const vpImage<unsigned char>& imag
     roi_.clear();
   }
   return r;
+}
+
+bool PadTracker::estimate(const std::vector<TagObservation>& observations, const CameraModel& cam,
+                          const Eigen::Vector3d* up_cam, const Roi& searched,
+                          TrackResult* r) const {
+  if (!estimator_.estimate(observations, cam, up_cam, &r->pad, &r->why)) return false;
+  std::set<int> found;
+  for (const TagPose& tag : r->pad.tags) found.insert(tag.id);
+  const std::string contradiction =
+      missingTagContradiction(board_, r->pad.cMp, found, cam, searched, config_.missing_tag);
+  if (contradiction.empty()) return true;
+  r->why = contradiction;
+  r->contradicted = true;
+  return false;
 }
 
 }  // namespace tag_servo

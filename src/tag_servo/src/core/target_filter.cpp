@@ -235,6 +235,9 @@ std::string FilterConfig::invalidReason() const {
   if (max_rejections < 1) return "max_rejections must be >= 1";
   if (!(history_s > 0.0)) return "history_s must be > 0";
   if (!(reset_timeout_s > 0.0)) return "reset_timeout_s must be > 0";
+  if (!(confirm_window_s >= 0.0) || !(confirm_window_s <= history_s)) {
+    return "confirm_window_s must be in [0, history_s]";
+  }
   return "";
 }
 
@@ -294,6 +297,7 @@ TargetFilter::TargetFilter(const FilterConfig& config) : config_(config) {
 void TargetFilter::reset() {
   history_.clear();
   candidate_count_ = 0;
+  track_detections_ = 0;
 }
 
 double TargetFilter::lastFusedStamp() const {
@@ -620,6 +624,7 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
   }
   if (history_.empty()) {
     history_.push_back({m, startMixture(start(m)), true});
+    track_detections_ = 1;
     return Result::kStarted;
   }
   const double newest = history_.back().m.stamp;
@@ -632,13 +637,26 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
 
   Entry entry{m, {}, false};
   entry.fused = update(propagate((pos - 1)->posterior, m.stamp), m, &entry.posterior);
+  if (!confirmed() && pos == history_.end() &&
+      (!entry.fused || m.stamp - history_.front().m.stamp > config_.confirm_window_s)) {
+    // One detection that the next does not fit (or none soon enough to tell) was a
+    // decoded texture or a mismatched board tag as likely as the pad: a tag16h5 false
+    // detection 2 m off otherwise held the estimate, and a true detection 1.5 s later
+    // fused into it turned the jump into a 2 m/s velocity. Start over on the newer one.
+    reset();
+    history_.push_back({m, startMixture(start(m)), true});
+    track_detections_ = 1;
+    return Result::kStarted;
+  }
   if (entry.fused) {
     candidate_count_ = 0;  // the track is confirmed: what was gated were outliers
+    ++track_detections_;
   } else if (pos == history_.end() && trackCandidate(m)) {
     // The gated detections agree with one another, not with the estimate: the estimate,
     // not the measurements, is wrong (the pad was swapped, the vehicle relocalised).
     reset();  // keeps candidate_ (only its count is cleared)
     history_.push_back({m, startMixture(candidate_), true});
+    track_detections_ = config_.max_rejections;  // as many detections as fit candidate_
     return Result::kRestarted;
   }
   pos = history_.insert(pos, entry);

@@ -148,7 +148,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     input_wait_s_ = p.input_wait_s;
     max_future_stamp_s_ = p.max_future_stamp_s;
     input_max_gap_s_ = p.input_max_gap_s;
-    min_tag_px_ = p.min_tag_px;
+    min_tag_px_ = p.tracker.missing_tag.min_tag_px;
     attitude_ = AttitudeHistory(history_s_ + 1.0, input_max_gap_s_);
   }
 
@@ -376,6 +376,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     const Eigen::Vector3d up = upInCamera(T_level_cam);
     const TrackResult r = tracker_->process(stamp.toSec(), mono_, cam, &up);
     if (r.roi_hit) ++roi_hits_;
+    if (r.contradicted) ++contradicted_;
 
     std::string unconfigured;  // ids of this image's tags that are not on the board
     for (const auto& obs : r.observations) {
@@ -406,7 +407,11 @@ class TagServoNodelet : public nodelet::Nodelet {
     if (!unconfigured.empty())
       problem("tags seen but not configured; ignored", "ids " + unconfigured);
     if (!r.pad_found) {
-      if (!out->detections.empty()) problem("board tags seen but no pose", r.why);
+      if (r.contradicted) {
+        problem("board pose refused", r.why);
+      } else if (!out->detections.empty()) {
+        problem("board tags seen but no pose", r.why);
+      }
       publishDebug(msg, r);
       return;
     }
@@ -498,7 +503,11 @@ class TagServoNodelet : public nodelet::Nodelet {
       if (filter_->expire(now.toSec())) {
         NODELET_INFO("tag_servo: pad lost for longer than ~reset_timeout; estimate dropped");
       }
-      if (!filter_->predict(now.toSec(), &s) || !attitude_.latestYaw(&yaw)) return;
+      // Unconfirmed, the estimate may be one false detection: not a target yet.
+      if (!filter_->confirmed() || !filter_->predict(now.toSec(), &s) ||
+          !attitude_.latestYaw(&yaw)) {
+        return;
+      }
       last = filter_->lastFusedStamp();
       pad_velocity = filter_->padVelocity(s);
       pad_acceleration = filter_->padAcceleration(s);
@@ -560,6 +569,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     stat.add("images processed", images_.load());
     stat.add("pad poses", pads_.load());
     stat.add("ROI hits", roi_hits_.load());
+    stat.add("board poses contradicted", contradicted_.load());
     for (int i = 0; i < kResults; ++i) {
       stat.add(std::string("filter: ") + TargetFilter::name(static_cast<TargetFilter::Result>(i)),
                results_[i]);
@@ -615,7 +625,7 @@ class TagServoNodelet : public nodelet::Nodelet {
   bool velocity_seen_ = false;
   bool attitude_stalled_ = false, velocity_stalled_ = false;  // see waitForInputsAt
   int refused_imu_ = 0, refused_velocity_ = 0, clock_resets_ = 0, input_wait_timeouts_ = 0;
-  std::atomic<int> images_{0}, pads_{0}, roi_hits_{0};
+  std::atomic<int> images_{0}, pads_{0}, roi_hits_{0}, contradicted_{0};
   vpImage<unsigned char> mono_;  // image thread only
 
   // Declared before the subscriptions that use it: they are destroyed first and

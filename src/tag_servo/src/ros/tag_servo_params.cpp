@@ -111,7 +111,12 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
   read(pnh, "max_residual_px", &tc.pose.max_residual_px, kPositive, "must be > 0 (px)");
   read(pnh, "pixel_noise_px", &tc.pose.pixel_noise_px, kPositive, "must be > 0 (px)");
   read(pnh, "level_pad", &tc.pose.level_pad, kAnyBool, "bool");
-  read(pnh, "min_tag_px", &p.min_tag_px, inRange(4.0, 200.0), "must be in [4, 200] (px)");
+  read(pnh, "min_tag_px", &tc.missing_tag.min_tag_px, inRange(4.0, 200.0),
+       "must be in [4, 200] (px)");
+  read<double>(
+      pnh, "missing_tag_ratio", &tc.missing_tag.ratio,
+      [](const double& v) { return v == 0.0 || (v >= 1.0 && v <= 100.0); },
+      "must be 0 (off) or in [1, 100]");
   try {
     PadTracker probe(p.board, tc);  // the board and the options together (family, sizes)
   } catch (const std::exception& e) {
@@ -162,7 +167,12 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
       pnh, "max_rejections", &fc.max_rejections, [](const int& v) { return v >= 1; },
       "must be >= 1");
   read(pnh, "history", &fc.history_s, kPositive, "must be > 0 (s)");
+  const double history = fc.history_s;
   read(pnh, "reset_timeout", &fc.reset_timeout_s, kPositive, "must be > 0 (s)");
+  read<double>(
+      pnh, "confirm_window", &fc.confirm_window_s,
+      [history](const double& v) { return v >= 0.0 && v <= history; },
+      "must be in [0, ~history] (s)");
 
   read(pnh, "visibility_timeout", &p.visibility_timeout_s, kPositive, "must be > 0 (s)");
   read(pnh, "target_rate", &p.target_rate_hz, inRange(30.0, 1000.0), "must be in [30, 1000] (Hz)");
@@ -172,7 +182,6 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
   read(pnh, "pad_frame", &p.pad_frame, kFrameName, "must not be empty");
   read(pnh, "publish_stabilized_tf", &p.publish_stabilized_tf, kAnyBool, "bool");
   read(pnh, "input_wait", &p.input_wait_s, inRange(0.0, 1.0), "must be in [0, 1] (s)");
-  const double history = fc.history_s;
   read<double>(
       pnh, "max_future_stamp", &p.max_future_stamp_s,
       [history](const double& v) { return v > 0.0 && v < history; },

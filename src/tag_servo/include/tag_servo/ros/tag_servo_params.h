@@ -27,7 +27,6 @@ struct TagServoParams {
   double input_wait_s = 0.3;
   double max_future_stamp_s = 0.5;
   double input_max_gap_s = 0.1;
-  double min_tag_px = 16.0;  // px, black-square edge the detector decodes (BoardVisibility)
 };
 
 // Reads every parameter of `pnh` (unset ones keep the documented default). Throws
