@@ -30,8 +30,8 @@ struct MissingTagConfig {
 
 // Empty when the pose is consistent with what was found, else why not (the first
 // contradicting tag, its projected edge and the largest found one's). cMp: the fused
-// pad pose; found: the ids that went into it; searched: the region the detector
-// searched (Roi::fullFrame() = the whole image of `cam`).
+// pad pose; found: the board's ids the detector found (in the pose or not); searched:
+// the region the detector searched (Roi::fullFrame() = the whole image of `cam`).
 std::string missingTagContradiction(const PadBoard& board, const vpHomogeneousMatrix& cMp,
                                     const std::set<int>& found, const CameraModel& cam,
                                     const Roi& searched, const MissingTagConfig& config);

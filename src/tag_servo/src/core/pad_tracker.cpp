@@ -68,8 +68,12 @@ bool PadTracker::estimate(const std::vector<TagObservation>& observations, const
                           const Eigen::Vector3d* up_cam, const Roi& searched,
                           TrackResult* r) const {
   if (!estimator_.estimate(observations, cam, up_cam, &r->pad, &r->why)) return false;
+  // Every board tag the detector found counts, fused or not (a tag whose own pose was
+  // not level is still there).
   std::set<int> found;
-  for (const TagPose& tag : r->pad.tags) found.insert(tag.id);
+  for (const TagObservation& obs : observations) {
+    if (board_.find(obs.id) != nullptr) found.insert(obs.id);
+  }
   const std::string contradiction =
       missingTagContradiction(board_, r->pad.cMp, found, cam, searched, config_.missing_tag);
   if (contradiction.empty()) return true;
