@@ -24,15 +24,18 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-CameraModel testCamera() {
+// A distortion-free camera of focal length f (px) with the principal point at the centre.
+CameraModel centredCamera(int width, int height, double f) {
   CameraModel cam;
-  cam.width = 640;
-  cam.height = 480;
-  cam.fx = cam.fy = 320.0 / std::tan(47.0 * kDeg);
-  cam.cx = 319.5;
-  cam.cy = 239.5;
+  cam.width = width;
+  cam.height = height;
+  cam.fx = cam.fy = f;
+  cam.cx = (width - 1) / 2.0;
+  cam.cy = (height - 1) / 2.0;
   return cam;
 }
+
+CameraModel testCamera() { return centredCamera(640, 480, 320.0 / std::tan(47.0 * kDeg)); }
 
 // Downward optical frame in base_stabilized (docs/integration.md): columns of
 // R(camera_link <- optical) are (0,-1,0), (-1,0,0), (0,0,-1).
@@ -55,12 +58,7 @@ vpHomogeneousMatrix flatTag(double x, double y, double height, double tilt) {
 // The board's heights from its printed outlines and the camera: the smallest tag's fit
 // height, the largest tag's decode height, per family's white border.
 TEST(BoardVisibility, HeightsFollowFromTheOutlinesAndTheFocalLength) {
-  CameraModel cam;
-  cam.width = 640;
-  cam.height = 480;
-  cam.fx = cam.fy = 320.0;  // 90 deg horizontal
-  cam.cx = 319.5;
-  cam.cy = 239.5;
+  const CameraModel cam = centredCamera(640, 480, 320.0);  // 90 deg horizontal
   PadBoard board;
   board.family = "tag36h11";
   board.tags = {{0, 0.4, 0.0, 0.0}, {1, 0.08, 0.3, 0.0}};
@@ -84,12 +82,7 @@ TEST(BoardVisibility, HeightsFollowFromTheOutlinesAndTheFocalLength) {
 // tag16h5 board of 0.325 m with tags of 0.089 and 0.057 m, a 640x480 camera of 73 deg)
 // decoded a false tag 10 at 4 m, where tag 0 spans 35 px in the middle of the image.
 TEST(MissingTags, ALargerTagWhollyInViewAndNotFoundContradictsThePose) {
-  CameraModel cam;
-  cam.width = 640;
-  cam.height = 480;
-  cam.fx = cam.fy = 435.6;
-  cam.cx = 319.5;
-  cam.cy = 239.5;
+  const CameraModel cam = centredCamera(640, 480, 435.6);
   PadBoard board;
   board.family = "tag16h5";
   board.tags = {{0, 0.325, 0.0, 0.0}, {10, 0.089, 0.0, -0.296}, {11, 0.057, -0.275, 0.0}};
@@ -339,12 +332,7 @@ TEST(Json, PrintsTheContractFormat) {
 // max_residual_px. The fuzzer's observation of tag 0 (its second frame) as the detector gave
 // it: the level pose may only replace the free one when it meets max_residual_px too.
 TEST(PadPose, FuzzRegressionLevelPoseMustMeetMaxResidual) {
-  CameraModel cam;
-  cam.width = 200;
-  cam.height = 150;
-  cam.fx = cam.fy = 200.0;
-  cam.cx = 99.5;
-  cam.cy = 74.5;
+  const CameraModel cam = centredCamera(200, 150, 200.0);
   PadBoard board;
   board.pad_size = 1.0;
   board.tags = {{0, 0.38, 0.0, 0.0}, {1, 0.08, 0.3, 0.3}, {2, 0.04, -0.3, 0.3}};
