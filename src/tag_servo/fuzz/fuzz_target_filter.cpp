@@ -6,7 +6,7 @@
 //  - a result name exists for every result;
 //  - after expire(now) (as the nodelet calls it), predict(now) for a finite now gives a
 //    finite state whose covariance has a non-negative diagonal;
-//  - predict() is true exactly when initialised().
+//  - predict() is true exactly when initialised(); confirmed() only when initialised().
 // Built with -DFUZZ_TRACE (scripts/fuzz does not) it prints every call, to turn a crash
 // input into a regression test.
 #include <fuzzer/FuzzedDataProvider.h>
@@ -69,6 +69,7 @@ void check(const TargetFilter& filter, double now) {
   FilterState s;
   const bool have = filter.predict(now, &s);
   if (have != filter.initialised()) fail("predict() disagrees with initialised()", now);
+  if (filter.confirmed() && !filter.initialised()) fail("confirmed without an estimate", now);
   if (!have) return;
   if (!s.x.allFinite()) fail("non-finite state", now);
   if (!s.P.allFinite()) fail("non-finite covariance", now);
@@ -99,16 +100,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   config.sway_period_max_s = in.ConsumeFloatingPointInRange<double>(0.1, 60.0);
   config.sway_accel_std = in.ConsumeFloatingPointInRange<double>(1e-3, 100.0);
   config.sway_damping = in.ConsumeFloatingPointInRange<double>(1e-3, 0.999);
+  // 0 (no confirmation) or up to the history, so that every history_s stays reachable.
+  config.confirm_window_s =
+      in.ConsumeBool() ? 0.0 : in.ConsumeFloatingPointInRange<double>(0.0, config.history_s);
   if (!config.invalidReason().empty()) return 0;  // the nodelet refuses to start
   TRACE(
       "config accel_noise %.17g pad_accel_std %.17g tau %.17g v0 %.17g gate %.17g rej %d "
       "history %.17g reset %.17g yaw_rate_std %.17g tau %.17g switch %.17g sway %d %.17g-%.17g "
-      "std %.17g zeta %.17g\n",
+      "std %.17g zeta %.17g confirm %.17g\n",
       config.accel_noise, config.pad_accel_std, config.pad_accel_tau_s, config.initial_velocity_std,
       config.gate_chi2, config.max_rejections, config.history_s, config.reset_timeout_s,
       config.pad_yaw_rate_std, config.pad_yaw_rate_tau_s, config.maneuver_switch_s,
       config.sway_models, config.sway_period_min_s, config.sway_period_max_s, config.sway_accel_std,
-      config.sway_damping);
+      config.sway_damping, config.confirm_window_s);
   TargetFilter filter(config);
   const bool wild = in.ConsumeBool();  // also non-physical values
 
