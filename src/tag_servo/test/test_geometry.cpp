@@ -86,13 +86,9 @@ TEST(MissingTags, ALargerTagWhollyInViewAndNotFoundContradictsThePose) {
   PadBoard board;
   board.family = "tag16h5";
   board.tags = {{0, 0.325, 0.0, 0.0}, {10, 0.089, 0.0, -0.296}, {11, 0.057, -0.275, 0.0}};
-  // A level pad `h` below the camera, its centre at (x, y) in the camera frame.
-  const auto padAt = [](double x, double y, double h) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-    T.translation() = Eigen::Vector3d(x, y, h);
-    return toVisp(T);
-  };
+  // A level pad `h` below the camera, its centre (tag 0's) at (x, y) in the camera frame.
+  const vpHomogeneousMatrix t_m_p = board.tagToPad(board.tags[0]).inverse();
+  const auto padAt = [&](double x, double y, double h) { return flatTag(x, y, h, 0.0) * t_m_p; };
   const MissingTagConfig config;  // 16 px, ratio 2
   const std::string why =
       missingTagContradiction(board, padAt(0.0, 0.0, 4.0), {10}, cam, Roi(), config);

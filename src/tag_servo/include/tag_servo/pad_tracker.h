@@ -50,6 +50,7 @@ class PadTracker {
   void reset() { roi_.clear(); }
 
   const PadBoard& board() const { return board_; }
+  const TrackerConfig& config() const { return config_; }
 
  private:
   PadBoard board_;

@@ -213,6 +213,8 @@ class TargetFilter {
   void updateYaw(const PositionMeasurement& m, FilterState* s) const;
   Eigen::Vector3d velocityAt(double t) const;
   Eigen::Vector3d displacement(double t0, double t1) const;  // of the vehicle, integral of v
+  // A new estimate on `m` alone, unconfirmed; the old one (if any) is dropped.
+  Result startOn(const PositionMeasurement& m);
   // Fuses a gated detection (the newest) into the restart hypothesis; true when
   // max_rejections consecutive gated detections fit it.
   bool trackCandidate(const PositionMeasurement& m);

@@ -27,6 +27,21 @@ double projectedEdge(const Eigen::Isometry3d& T, const CameraModel& cam, double 
   return sum / 4.0;
 }
 
+// Every corner in front of the camera and at least `margin` px inside `region`.
+bool whollyInside(const Eigen::Isometry3d& T, const CameraModel& cam,
+                  const std::vector<Eigen::Vector3d>& outline, const Roi& region, double margin) {
+  for (const Eigen::Vector3d& corner : outline) {
+    const Eigen::Vector3d c = T * corner;
+    if (!(c.z() > 0.0)) return false;
+    const Eigen::Vector2d px = cam.project(c);
+    if (!(px.x() >= region.x - 0.5 + margin && px.x() <= region.x + region.width - 0.5 - margin &&
+          px.y() >= region.y - 0.5 + margin && px.y() <= region.y + region.height - 0.5 - margin)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::string MissingTagConfig::invalidReason() const {
@@ -58,21 +73,7 @@ std::string missingTagContradiction(const PadBoard& board, const vpHomogeneousMa
     // pose's, a lens moves the image edge by a few pixels that the ideal projection does
     // not see (as in BoardVisibility), and a tag that just fits may still be missed. One
     // eighth of the edge (a bit of tag36h11's square), 3 px at least.
-    const double margin = std::max(3.0, edge / 8.0);
-    bool inside = true;
-    for (const Eigen::Vector3d& corner : board.outline(tag)) {
-      const Eigen::Vector3d c = T * corner;
-      if (!(c.z() > 0.0)) {
-        inside = false;
-        break;
-      }
-      const Eigen::Vector2d px = cam.project(c);
-      inside = inside && px.x() >= region.x - 0.5 + margin &&
-               px.x() <= region.x + region.width - 0.5 - margin &&
-               px.y() >= region.y - 0.5 + margin &&
-               px.y() <= region.y + region.height - 0.5 - margin;
-    }
-    if (!inside) continue;
+    if (!whollyInside(T, cam, board.outline(tag), region, std::max(3.0, edge / 8.0))) continue;
     char why[160];
     std::snprintf(why, sizeof(why),
                   "board tag %d would be wholly in view at %.0f px and was not found (largest "

@@ -622,11 +622,7 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
   if (!history_.empty() && m.stamp - lastFusedStamp() > config_.reset_timeout_s) {
     reset();  // a long loss: the old velocity says nothing any more
   }
-  if (history_.empty()) {
-    history_.push_back({m, startMixture(start(m)), true});
-    track_detections_ = 1;
-    return Result::kStarted;
-  }
+  if (history_.empty()) return startOn(m);
   const double newest = history_.back().m.stamp;
   if (m.stamp < newest - config_.history_s || m.stamp < history_.front().m.stamp) {
     return Result::kStale;
@@ -643,10 +639,7 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
     // decoded texture or a mismatched board tag as likely as the pad: a tag16h5 false
     // detection 2 m off otherwise held the estimate, and a true detection 1.5 s later
     // fused into it turned the jump into a 2 m/s velocity. Start over on the newer one.
-    reset();
-    history_.push_back({m, startMixture(start(m)), true});
-    track_detections_ = 1;
-    return Result::kStarted;
+    return startOn(m);
   }
   if (entry.fused) {
     candidate_count_ = 0;  // the track is confirmed: what was gated were outliers
@@ -666,6 +659,13 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
   }
   prune();
   return entry.fused ? Result::kFused : Result::kGated;
+}
+
+TargetFilter::Result TargetFilter::startOn(const PositionMeasurement& m) {
+  reset();
+  history_.push_back({m, startMixture(start(m)), true});
+  track_detections_ = 1;
+  return Result::kStarted;
 }
 
 bool TargetFilter::trackCandidate(const PositionMeasurement& m) {

@@ -148,7 +148,6 @@ class TagServoNodelet : public nodelet::Nodelet {
     input_wait_s_ = p.input_wait_s;
     max_future_stamp_s_ = p.max_future_stamp_s;
     input_max_gap_s_ = p.input_max_gap_s;
-    min_tag_px_ = p.tracker.missing_tag.min_tag_px;
     attitude_ = AttitudeHistory(history_s_ + 1.0, input_max_gap_s_);
   }
 
@@ -266,7 +265,8 @@ class TagServoNodelet : public nodelet::Nodelet {
 
   // The board's heights for this camera, published (latched) and logged when they change.
   void publishVisibility(const CameraModel& cam, const std_msgs::Header& header) {
-    const BoardVisibility v = boardVisibility(board_, cam, min_tag_px_);
+    const double min_tag_px = tracker_->config().missing_tag.min_tag_px;
+    const BoardVisibility v = boardVisibility(board_, cam, min_tag_px);
     if (visibility_published_ && std::abs(v.fit_height - visibility_.fit_height) < 1e-6 &&
         std::abs(v.detect_height - visibility_.detect_height) < 1e-6) {
       return;
@@ -278,12 +278,12 @@ class TagServoNodelet : public nodelet::Nodelet {
     out.fit_height = v.fit_height;
     out.detect_height = v.detect_height;
     out.footprint_half_per_m = v.footprint_half_per_m;
-    out.min_tag_px = min_tag_px_;
+    out.min_tag_px = min_tag_px;
     visibility_pub_.publish(out);
     NODELET_INFO(
         "tag_servo: with this %dx%d camera (fx %.1f px) the board fits the image above %.2f m and "
         "is decodable (>= %.0f px) below %.2f m above the pad",
-        cam.width, cam.height, cam.fx, v.fit_height, min_tag_px_, v.detect_height);
+        cam.width, cam.height, cam.fx, v.fit_height, min_tag_px, v.detect_height);
   }
 
   // --- images on their own queue ---------------------------------------------------
@@ -596,7 +596,6 @@ class TagServoNodelet : public nodelet::Nodelet {
 
   // Parameters and core objects.
   PadBoard board_;
-  double min_tag_px_ = 16.0;
   ros::Publisher visibility_pub_;
   BoardVisibility visibility_;  // last published (camera_info callback only)
   bool visibility_published_ = false;
