@@ -14,6 +14,8 @@
 #include <deque>
 #include <functional>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "rendered_scene.h"
@@ -323,6 +325,8 @@ struct StreamErrors {
   double position = 0.0;      // m, relative position (horizontal)
   double velocity = 0.0;      // m/s, the pad's own velocity (horizontal)
   double acceleration = 0.0;  // m/s^2, the pad's own acceleration (horizontal)
+  double maneuver_probability = 0.0;  // mean over the stream (1 with one model)
+  double sway_probability = 0.0;      // mean over the stream
 };
 
 // A filter and the latency at which the detections reach it.
@@ -405,6 +409,8 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz,
           (filters[k].padVelocity(s[k]).head<2>() - pad.velocity(now).head<2>()).squaredNorm();
       sq[k].acceleration +=
           (filters[k].padAcceleration(s[k]).head<2>() - pad.acceleration(now)).squaredNorm();
+      sq[k].maneuver_probability += s[k].maneuver_probability;
+      sq[k].sway_probability += s[k].sway_probability;
     }
     ++n;
   }
@@ -412,6 +418,8 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz,
     e.position = std::sqrt(e.position / n);
     e.velocity = std::sqrt(e.velocity / n);
     e.acceleration = std::sqrt(e.acceleration / n);
+    e.maneuver_probability /= n;
+    e.sway_probability /= n;
   }
   return sq;
 }
@@ -527,13 +535,69 @@ void benchSwayFilter() {
   }
 }
 
+// random_034 of eval-random seed 1 (landed 9.0 cm off): a pad driving at 0.74 m/s while
+// swaying 1.87 m sideways every 18.56 s (0.63 m/s, 0.21 m/s^2 peak), seen at 14 Hz 0.30 s
+// late. A sway this slow accelerates little, and a filter that takes it for steady motion
+// trails it: fed forward over the vehicle's lag, the missing acceleration is the tracking
+// offset. The Singer filter alone (baseline), the IMM with the steady model, and the SITL
+// filter (IMM with the sway bank); the mean probability the IMM gives the manoeuvring and
+// the sway models.
+void benchSlowSwayFilter() {
+  const double speed = 0.74, amplitude = 1.87, w = 2.0 * M_PI / 18.56, rate = 14.0;
+  const double latency = 0.30;
+  PadMotion sway;  // heading east, swaying north
+  sway.position = [=](double t) {
+    return Eigen::Vector3d(speed * t, amplitude * std::sin(w * t), 0.0);
+  };
+  sway.velocity = [=](double t) {
+    return Eigen::Vector3d(speed, amplitude * w * std::cos(w * t), 0.0);
+  };
+  sway.acceleration = [=](double t) {
+    return Eigen::Vector2d(0.0, -amplitude * w * w * std::sin(w * t));
+  };
+  sway.yaw = [](double) { return 0.0; };
+  int captured = 0, found = 0;
+  const auto e = filterStream(
+      sway, rate, {{sitlHeading(), latency}, {sitlImm(), latency}, {sitlFilter(), latency}}, 8,
+      &captured, &found);
+  std::printf(
+      "# slow sway stream: pad 0.74 m/s swaying 1.87 m every 18.56 s (0.63 m/s, 0.21 m/s^2 "
+      "peak), 14 Hz, %.2f s latency, vehicle 0.3 s behind at 3 m, %d frames, %d poses\n",
+      latency, captured, found);
+  const char* names[3] = {"singer", "imm", "sitl_sway_models"};
+  for (int k = 0; k < 3; ++k) {
+    const char* baseline = k == 0 ? " (baseline)" : "";
+    std::printf("slow_sway_target_rms_%s: %.2f cm%s\n", names[k], 100.0 * e[k].position,
+                baseline);
+    std::printf("slow_sway_acceleration_rms_%s: %.3f m/s^2%s\n", names[k], e[k].acceleration,
+                baseline);
+    std::printf("slow_sway_maneuver_probability_%s: %.2f\n", names[k],
+                e[k].maneuver_probability);
+    std::printf("slow_sway_sway_probability_%s: %.2f\n", names[k], e[k].sway_probability);
+  }
+}
+
 }  // namespace
+
 }  // namespace tag_servo
 
-int main() {
-  tag_servo::benchDetection();
-  tag_servo::benchFilter();
-  tag_servo::benchTurningFilter();
-  tag_servo::benchSwayFilter();
+// With no argument every bench runs; otherwise only those named (detection, filter,
+// turning, sway, slow_sway).
+int main(int argc, char** argv) {
+  const std::vector<std::pair<std::string, void (*)()>> benches = {
+      {"detection", tag_servo::benchDetection},   {"filter", tag_servo::benchFilter},
+      {"turning", tag_servo::benchTurningFilter}, {"sway", tag_servo::benchSwayFilter},
+      {"slow_sway", tag_servo::benchSlowSwayFilter}};
+  const std::vector<std::string> named(argv + 1, argv + argc);
+  for (const std::string& name : named) {
+    if (std::none_of(benches.begin(), benches.end(),
+                     [&](const auto& b) { return b.first == name; })) {
+      std::fprintf(stderr, "unknown bench '%s'\n", name.c_str());
+      return 2;
+    }
+  }
+  for (const auto& [name, run] : benches) {
+    if (named.empty() || std::find(named.begin(), named.end(), name) != named.end()) run();
+  }
   return 0;
 }
