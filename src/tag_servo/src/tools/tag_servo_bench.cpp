@@ -322,9 +322,9 @@ struct PadMotion {
 
 // Each filter's RMS error, predicted to now, over a stream.
 struct StreamErrors {
-  double position = 0.0;      // m, relative position (horizontal)
-  double velocity = 0.0;      // m/s, the pad's own velocity (horizontal)
-  double acceleration = 0.0;  // m/s^2, the pad's own acceleration (horizontal)
+  double position = 0.0;              // m, relative position (horizontal)
+  double velocity = 0.0;              // m/s, the pad's own velocity (horizontal)
+  double acceleration = 0.0;          // m/s^2, the pad's own acceleration (horizontal)
   double maneuver_probability = 0.0;  // mean over the stream (1 with one model)
   double sway_probability = 0.0;      // mean over the stream
 };
@@ -567,12 +567,10 @@ void benchSlowSwayFilter() {
   const char* names[3] = {"singer", "imm", "sitl_sway_models"};
   for (int k = 0; k < 3; ++k) {
     const char* baseline = k == 0 ? " (baseline)" : "";
-    std::printf("slow_sway_target_rms_%s: %.2f cm%s\n", names[k], 100.0 * e[k].position,
-                baseline);
+    std::printf("slow_sway_target_rms_%s: %.2f cm%s\n", names[k], 100.0 * e[k].position, baseline);
     std::printf("slow_sway_acceleration_rms_%s: %.3f m/s^2%s\n", names[k], e[k].acceleration,
                 baseline);
-    std::printf("slow_sway_maneuver_probability_%s: %.2f\n", names[k],
-                e[k].maneuver_probability);
+    std::printf("slow_sway_maneuver_probability_%s: %.2f\n", names[k], e[k].maneuver_probability);
     std::printf("slow_sway_sway_probability_%s: %.2f\n", names[k], e[k].sway_probability);
   }
 }
@@ -585,8 +583,10 @@ void benchSlowSwayFilter() {
 // turning, sway, slow_sway).
 int main(int argc, char** argv) {
   const std::vector<std::pair<std::string, void (*)()>> benches = {
-      {"detection", tag_servo::benchDetection},   {"filter", tag_servo::benchFilter},
-      {"turning", tag_servo::benchTurningFilter}, {"sway", tag_servo::benchSwayFilter},
+      {"detection", tag_servo::benchDetection},
+      {"filter", tag_servo::benchFilter},
+      {"turning", tag_servo::benchTurningFilter},
+      {"sway", tag_servo::benchSwayFilter},
       {"slow_sway", tag_servo::benchSlowSwayFilter}};
   const std::vector<std::string> named(argv + 1, argv + argc);
   for (const std::string& name : named) {
