@@ -1106,6 +1106,10 @@ TEST_P(DisturbanceSourceTest, TrackingTakesTheVehiclesVelocityDisturbanceOffTheC
   Params p = machine.params();
   p.track_tolerance = 0.01;          // never aligned: TRACKING throughout ...
   p.align_settle_responses = 200.0;  // ... within its budget
+  // kp_xy and kd_xy as configured: the gains raised with the response (kp 2.5 here) swing
+  // the vehicle harder, and what the 10 %-off model misses grows with its acceleration
+  // (0.233 instead of 0.225 from the accelerometer); the observer is what is tested.
+  p.tracking_damping = 0.0;
   machine.setParams(p);
   toTracking();
   // A vehicle answering as tau dv/dt + v = u + d (tau 0.5 s) over a pad swaying +-0.6 m
@@ -1160,10 +1164,13 @@ struct StopResponse {
   double sway_error = 0.0;  // m, largest |error| over the last 4 s of the sway (identified)
   double peak = 0.0;        // m, largest |error| after the stop (the vehicle runs on)
   double overshoot = 0.0;   // m, largest error past the pad after that peak
+  double kp = 0.0;          // the proportional gain in force at the end
   double kd = 0.0;          // the derivative gain in force at the end
 };
 
-StopResponse stopResponse(const Params& params, double tau) {
+// `fed_forward` is the share of the sway's acceleration the target reports (the filter's
+// estimate of a sway trails it: what it misses the vehicle follows T a late).
+StopResponse stopResponse(const Params& params, double tau, double fed_forward = 1.0) {
   StopResponse r;
   LandingStateMachine machine(params);
   World world;
@@ -1184,7 +1191,8 @@ StopResponse stopResponse(const Params& params, double tau) {
     world.relative = pad - vehicle;
     world.in.target.velocity = pad_velocity - v;
     world.in.target.acceleration_estimated = true;
-    world.in.target.acceleration = {moving ? -0.6 * w * w * std::sin(w * t) : 0.0, 0.0};
+    world.in.target.acceleration = {moving ? -fed_forward * 0.6 * w * w * std::sin(w * t) : 0.0,
+                                    0.0};
     world.in.velocity.velocity.head<2>() = v;
     world.in.now += kDt;
     world.refresh();
@@ -1206,6 +1214,7 @@ StopResponse stopResponse(const Params& params, double tau) {
       }
       r.overshoot = std::max(r.overshoot, -peak_sign * e);
     }
+    r.kp = out.derived.kp_xy;
     r.kd = out.derived.kd_xy;
     const Eigen::Vector2d u = out.velocity_enu.head<2>();
     const Eigen::Vector2d v_next = u + std::exp(-kDt / tau) * (v - u);
@@ -1221,13 +1230,20 @@ Params trackingOnly(Params p) {
   return p;
 }
 
-TEST_F(StateMachineTest, ASlowVehicleIsDampedByTheDerivativeGainItsResponseNeeds) {
+// The stiffest kp the damping allows with kd at its bound: (1 + 0.8)^2 / (4 zeta^2 T).
+double stiffestKp(const Params& p, double lag) {
+  return std::pow(1.8, 2) / (4.0 * p.tracking_damping * p.tracking_damping * lag);
+}
+
+TEST_F(StateMachineTest, ASlowVehicleIsDampedByTheGainsItsResponseAllows) {
   Params p = trackingOnly(machine.params());
   const StopResponse damped = stopResponse(p, 1.0);
-  // kp_xy 1.2 and a lag of 1 s: 2 x 0.8 x sqrt(1.2 x 1) - 1 = 0.75.
-  EXPECT_NEAR(damped.kd, 2.0 * p.tracking_damping * std::sqrt(p.pid_xy.kp * 1.0) - 1.0, 0.05);
-  p.tracking_damping = 0.0;  // kd_xy as configured (0.05): damping 0.48
+  // A lag of 1 s: kp 3.24 / (4 x 0.64 x 1) = 1.27 (above kp_xy 1.2), kd 0.8.
+  EXPECT_NEAR(damped.kp, stiffestKp(p, 1.0), 0.1);
+  EXPECT_NEAR(damped.kd, 0.8, 0.02);
+  p.tracking_damping = 0.0;  // kp_xy and kd_xy as configured (1.2, 0.05): damping 0.48
   const StopResponse undamped = stopResponse(p, 1.0);
+  EXPECT_EQ(undamped.kp, p.pid_xy.kp);
   EXPECT_EQ(undamped.kd, p.pid_xy.kd);
   // Damping 0.8 overshoots by 1.5 %, 0.48 by 18 % (second-order step response); the
   // same damping holds the sway closer.
@@ -1238,18 +1254,32 @@ TEST_F(StateMachineTest, ASlowVehicleIsDampedByTheDerivativeGainItsResponseNeeds
   EXPECT_LT(damped.sway_error, 0.5 * undamped.sway_error);
 }
 
-TEST_F(StateMachineTest, AFastVehicleKeepsTheConfiguredDerivativeGain) {
-  // 2 x 0.8 x sqrt(1.2 x 0.3) - 1 < 0: a vehicle of tau 0.3 s is damped by kp alone.
-  const StopResponse fast = stopResponse(trackingOnly(machine.params()), 0.3);
-  EXPECT_EQ(fast.kd, machine.params().pid_xy.kd);
-  ASSERT_GT(fast.peak, 0.1);
-  EXPECT_LT(fast.overshoot, 0.05 * fast.peak);
+TEST_F(StateMachineTest, AFastVehicleIsTrackedStifferAtTheSameDamping) {
+  // A lag of 0.3 s allows kp 3.24 / (4 x 0.64 x 0.3) = 4.2, the delay bound: a sway
+  // whose acceleration the feed-forward half misses is followed about kp / 1.2 = 3.5x
+  // closer than with kp_xy, and a stop is not overshot more.
+  Params p = trackingOnly(machine.params());
+  const StopResponse stiff = stopResponse(p, 0.3, 0.5);
+  EXPECT_NEAR(stiff.kp, std::min(stiffestKp(p, 0.3), kMaxPGain), 0.15);
+  EXPECT_LE(stiff.kp, kMaxPGain);
+  EXPECT_NEAR(stiff.kd, 2.0 * p.tracking_damping * std::sqrt(stiff.kp * 0.3) - 1.0, 0.05);
+  p.tracking_damping = 0.0;
+  const StopResponse soft = stopResponse(p, 0.3, 0.5);
+  EXPECT_EQ(soft.kp, p.pid_xy.kp);
+  ASSERT_GT(stiff.peak, 0.05);
+  EXPECT_LT(stiff.overshoot, 0.05 * stiff.peak);
+  EXPECT_LT(stiff.sway_error, 0.5 * soft.sway_error)
+      << stiff.sway_error << " vs " << soft.sway_error;
 }
 
-TEST_F(StateMachineTest, TheDerivedDerivativeGainIsBoundedForStability) {
+TEST_F(StateMachineTest, TheDerivedGainsAreBoundedForStability) {
   Params p = trackingOnly(machine.params());
-  p.tracking_damping = 2.0;  // would need 2 x 2 x sqrt(1.2) - 1 = 3.4
-  EXPECT_EQ(stopResponse(p, 1.0).kd, 0.8);
+  p.tracking_damping = 2.0;  // kp would be 0.2, below kp_xy; kd would need 3.4
+  const StopResponse overdamped = stopResponse(p, 1.0);
+  EXPECT_EQ(overdamped.kp, p.pid_xy.kp);
+  EXPECT_EQ(overdamped.kd, 0.8);
+  p.tracking_damping = 0.3;  // kp would be 9 at a lag of 1 s: the delay bound holds it
+  EXPECT_EQ(stopResponse(p, 1.0).kp, kMaxPGain);
 }
 
 TEST_F(StateMachineTest, TrackingLeadsWithTheFiltersAccelerationWhenItHasOne) {

@@ -20,6 +20,8 @@ float64 lead                      # s, the pad's acceleration x this is fed forw
 bool response_identified          # lead = vehicle_tau + vehicle_dead_time, identified online
 float64 vehicle_tau               # s, first-order lag of the vehicle's velocity response
 float64 vehicle_dead_time         # s, its dead time
+float64 kp_xy                     # (m/s)/m, horizontal proportional gain in force: kp_xy raised with
+                                  # the identified response to the stiffest tracking_damping allows (pid only)
 float64 kd_xy                     # s, horizontal derivative gain in force: kd_xy raised to keep
                                   # tracking_damping with the identified response (pid only)
 geometry_msgs/Vector3 velocity_disturbance  # m/s ENU, taken off the tracking command: what the

@@ -2,6 +2,7 @@
 // Defaults here are the documented defaults (config/landing_fsm.yaml mirrors them).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,17 @@
 namespace landing_fsm {
 
 // Gains and limits of one PID axis (paper eq. 21-22, plus the practical additions).
+// The latency of the whole vision loop (camera exposure to the autopilot acting on
+// the setpoint), 0.37 s in the paper (Zhao et al. 2017). A proportional position
+// loop that commands velocity, u = kp e, around a delay tau has the open loop
+// kp e^(-s tau) / s: its crossover is at w = kp with phase -pi/2 - kp tau, so it is
+// unstable for kp > pi / (2 tau) = 4.25 1/s. Every P-type gain acting on vision or
+// on a delayed height (kp_xy, kp_z, uwb_kp_z, the PBVS gains, the kp_xy derived from
+// the vehicle's response) is bounded by 4.2.
+constexpr double kLoopLatencyS = 0.37;
+constexpr double kMaxPGain = 4.2;  // < pi / (2 * kLoopLatencyS) = 4.245
+static_assert(kMaxPGain < M_PI / (2.0 * kLoopLatencyS), "P gain bound above the delay limit");
+
 struct PidGains {
   double kp = 0.0;              // (m/s)/m
   double ki = 0.0;              // (m/s)/(m s)
@@ -84,11 +96,15 @@ struct Params {
   // pad on a curve is followed with the velocity it will have once the vehicle's
   // velocity loop responds (0 = off)
   double accel_feedforward_s = 0.3;
-  // Damping ratio the horizontal PID keeps with the identified response: once the
-  // response is identified, kd_xy is raised to 2 zeta sqrt(kp_xy (tau + dead time)) - 1
-  // (at most 0.8, kMaxDerivedKd), never lowered (0 = off: kd_xy as configured). With a
-  // first-order lag tau, the error obeys tau s^2 + (1 + kd) s + kp = 0: kp_xy 1.2 at tau
-  // 1 s has zeta 0.48 and overshoots a static pad by a fifth (docs/results.md, 2026-12-22).
+  // Damping ratio the horizontal PID keeps with the identified response (T = tau + dead
+  // time): once the response is identified, kp_xy is raised to the stiffest gain this
+  // damping allows, (1 + 0.8)^2 / (4 zeta^2 T) (at most kMaxPGain), and kd_xy to
+  // 2 zeta sqrt(kp T) - 1 (at most 0.8, kMaxDerivedKd); neither is ever lowered (0 = off:
+  // kp_xy and kd_xy as configured). With a first-order lag the error obeys
+  // T s^2 + (1 + kd) s + kp = 0, and an acceleration a the feed-forward misses leaves an
+  // offset T a / kp: kp_xy 1.2 at tau 1 s alone has zeta 0.48 and overshoots a static pad
+  // by a fifth (docs/results.md, 2026-12-22); at tau 0.6 s it trails a swaying pad by
+  // 8-10 cm where the derived 2.1 halves that (docs/results.md, 2026-12-24).
   double tracking_damping = 0.8;
   // s, low-pass T of the velocity-disturbance observer on the identified response: the
   // gust the autopilot has not rejected is taken off the command (0 = off). Faster

@@ -13,13 +13,13 @@ class PidLaw : public TrackingLaw {
   explicit PidLaw(const Params& params) { setParams(params); }
   void setParams(const Params& params) override;
   void reset() override;
-  void setHorizontalDerivativeGain(double kd) override;
+  void setHorizontalGains(double kp, double kd) override;
   Eigen::Vector3d update(const Eigen::Vector3d& setpoint, const Eigen::Vector3d& measurement,
                          const Eigen::Vector3d& feedforward, double dt) override;
 
  private:
   std::array<Pid, 3> axes_;
-  PidGains xy_;  // pid_xy with the derivative gain in force
+  PidGains xy_;  // pid_xy with the proportional and derivative gains in force
 };
 
 }  // namespace landing_fsm

@@ -16,9 +16,10 @@ class TrackingLaw {
   virtual ~TrackingLaw() = default;
   virtual void setParams(const Params& params) = 0;
   virtual void reset() = 0;
-  // The horizontal derivative gain in force (Derived::kd_xy, from the identified
-  // response). Only the PID has one; the visual servo is a P loop and ignores it.
-  virtual void setHorizontalDerivativeGain(double /*kd*/) {}
+  // The horizontal proportional and derivative gains in force (Derived::kp_xy and
+  // kd_xy, from the identified response). Only the PID takes them; the visual servo has
+  // its own gain schedule (pbvs_gain_*) and ignores them.
+  virtual void setHorizontalGains(double /*kp*/, double /*kd*/) {}
   // setpoint / measurement: vehicle position relative to the pad (x, y in ENU, z =
   // height above the pad), m. feedforward: pad velocity to follow, ENU m/s.
   // Returns the ENU velocity command, each axis within the law's output limits.

@@ -122,6 +122,9 @@ struct Derived {
   bool response_identified = false;
   double vehicle_tau = 0.0;        // s, identified velocity lag (0 until identified)
   double vehicle_dead_time = 0.0;  // s
+  // (m/s)/m (as kp_xy), the horizontal PID's proportional gain in force: kp_xy, raised
+  // with the identified response to the stiffest gain tracking_damping allows
+  double kp_xy = 0.0;
   // s (as kd_xy), the horizontal PID's derivative gain in force: kd_xy, raised to keep
   // tracking_damping with the identified response
   double kd_xy = 0.0;

@@ -9,16 +9,6 @@ namespace landing_fsm {
 
 namespace {
 
-// The latency of the whole vision loop (camera exposure to the autopilot acting on
-// the setpoint), 0.37 s in the paper (Zhao et al. 2017). A proportional position
-// loop that commands velocity, u = kp e, around a delay tau has the open loop
-// kp e^(-s tau) / s: its crossover is at w = kp with phase -pi/2 - kp tau, so it is
-// unstable for kp > pi / (2 tau) = 4.25 1/s. Every P-type gain acting on vision or
-// on a delayed height (kp_xy, kp_z, uwb_kp_z, the PBVS gains) is bounded by 4.2.
-constexpr double kLoopLatencyS = 0.37;
-constexpr double kMaxPGain = 4.2;  // < pi / (2 * kLoopLatencyS) = 4.245
-static_assert(kMaxPGain < M_PI / (2.0 * kLoopLatencyS), "P gain bound above the delay limit");
-
 // One row per key: range (inclusive), unit, where the bounds come from. The order
 // follows config/landing_fsm.yaml.
 const std::vector<ParamRange> kRanges = {

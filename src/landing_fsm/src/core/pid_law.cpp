@@ -11,8 +11,10 @@ void PidLaw::setParams(const Params& params) {
   axes_[2].setGains(params.pid_z);
 }
 
-void PidLaw::setHorizontalDerivativeGain(double kd) {
-  if (!std::isfinite(kd) || kd < 0.0 || kd == xy_.kd) return;
+void PidLaw::setHorizontalGains(double kp, double kd) {
+  if (!std::isfinite(kp) || kp < 0.0 || !std::isfinite(kd) || kd < 0.0) return;
+  if (kp == xy_.kp && kd == xy_.kd) return;
+  xy_.kp = kp;
   xy_.kd = kd;
   axes_[0].setGains(xy_);
   axes_[1].setGains(xy_);

@@ -459,15 +459,26 @@ void LandingStateMachine::derive(const Inputs& in) {
   d.vehicle_dead_time = r.valid ? r.dead_time : 0.0;
   d.lead_s =
       d.response_identified ? std::min(r.tau + r.dead_time, 2.0) : params_.accel_feedforward_s;
-  // Damping. With the pad's velocity and acceleration fed forward, the horizontal error
-  // of a vehicle of lag T (tau + dead time) under u = kp e + kd de/dt obeys
-  // T s^2 + (1 + kd) s + kp = 0: damping (1 + kd) / (2 sqrt(kp T)). kp_xy 1.2 at tau 1 s
-  // leaves 0.48 (a fifth of an offset overshot, ringing for 5-7 s; random_066 of seed 1
-  // swung +-9 cm over a static pad), so kd is raised to reach tracking_damping.
+  // Stiffness and damping. With the pad's velocity and acceleration fed forward, the
+  // horizontal error of a vehicle of lag T (tau + dead time) under u = kp e + kd de/dt
+  // obeys T s^2 + (1 + kd) s + kp = 0: damping (1 + kd) / (2 sqrt(kp T)). What the feed-
+  // forward misses of the pad's acceleration, a (the filter's estimate of a sway's trails
+  // it, and collapses for a moment at each of its zero crossings), the vehicle follows
+  // T a late: an offset T a / kp, the tail of eval-random (random_034 and random_100 of
+  // seed 1: 8-10 cm off a swaying pad, the tag in view and the error known). So kp is the
+  // stiffest the damping allows with kd at its bound, (1 + kd_max)^2 / (4 zeta^2 T), never
+  // below kp_xy and at most kMaxPGain (the delay bound every P gain keeps); kd then
+  // rises to keep the damping. kp_xy 1.2 at tau 1 s alone leaves a damping of 0.48 (a
+  // fifth of an offset overshot, ringing for 5-7 s; random_066 of seed 1 swung +-9 cm
+  // over a static pad).
+  d.kp_xy = params_.pid_xy.kp;
   d.kd_xy = params_.pid_xy.kd;
   if (d.response_identified && params_.tracking_damping > 0.0) {
-    const double needed =
-        2.0 * params_.tracking_damping * std::sqrt(params_.pid_xy.kp * d.lead_s) - 1.0;
+    const double zeta = params_.tracking_damping;
+    const double stiffest =
+        std::pow(1.0 + kMaxDerivedKd, 2) / (4.0 * zeta * zeta * std::max(d.lead_s, 1e-3));
+    d.kp_xy = std::clamp(stiffest, params_.pid_xy.kp, std::max(params_.pid_xy.kp, kMaxPGain));
+    const double needed = 2.0 * zeta * std::sqrt(d.kp_xy * d.lead_s) - 1.0;
     d.kd_xy = std::max(params_.pid_xy.kd, std::min(needed, kMaxDerivedKd));
   }
 
@@ -837,7 +848,7 @@ Output LandingStateMachine::update(const Inputs& in) {
   transitioned_ = false;
 
   derive(in);
-  law_->setHorizontalDerivativeGain(derived_.kd_xy);
+  law_->setHorizontalGains(derived_.kp_xy, derived_.kd_xy);
   if (in.target.received && in.target.visible) {
     detections_.add(now, in.target.stamp - in.target.detection_age);
   }

@@ -401,6 +401,7 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
   status.response_identified = out.derived.response_identified;
   status.vehicle_tau = out.derived.vehicle_tau;
   status.vehicle_dead_time = out.derived.vehicle_dead_time;
+  status.kp_xy = out.derived.kp_xy;
   status.kd_xy = out.derived.kd_xy;
   status.velocity_disturbance.x = out.velocity_disturbance.x();
   status.velocity_disturbance.y = out.velocity_disturbance.y();
@@ -421,10 +422,12 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
       std::abs(out.derived.lead_s - logged_lead_) > 0.1) {
     logged_lead_ = out.derived.lead_s;
     NODELET_INFO(
-        "landing_fsm: lead %.2f s (%s: tau %.2f s, dead time %.2f s), horizontal kd %.2f s",
+        "landing_fsm: lead %.2f s (%s: tau %.2f s, dead time %.2f s), horizontal kp %.2f "
+        "(m/s)/m, kd %.2f s",
         out.derived.lead_s,
         out.derived.response_identified ? "identified" : "accel_feedforward_s, not yet identified",
-        out.derived.vehicle_tau, out.derived.vehicle_dead_time, out.derived.kd_xy);
+        out.derived.vehicle_tau, out.derived.vehicle_dead_time, out.derived.kp_xy,
+        out.derived.kd_xy);
   }
 
   if (out.transitioned) {
