@@ -56,11 +56,13 @@ maneuver_switch: 0.0      # s in [0, 1e6], mean time a pad keeps to steady or ma
                           # acceleration but the turn) beside the Singer one and mixes them by how
                           # well each predicts the detections, so a pad that drives straight or
                           # stands is not extrapolated with the Singer state's wander while blind
-steady_accel_noise: 0.01  # m/s^2/sqrt(Hz) in (0, accel_noise], the steady model's white acceleration (with
-                          # maneuver_switch > 0): quieter than accel_noise, or it follows a mild sway
-                          # as well as the manoeuvring model does and the sway's acceleration is
-                          # diluted by the mixture (narrow_camera_sway: descent RMS 3.8 -> 5.9 cm
-                          # with it equal to accel_noise)
+steady_accel_noise: 0.01  # m/s^2/sqrt(Hz) in (0, accel_noise], the white acceleration of the steady model
+                          # (with maneuver_switch > 0) and of the sway models: quieter than accel_noise, or
+                          # the steady model follows a mild sway as well as the manoeuvring model does
+                          # and the sway's acceleration is diluted by the mixture (narrow_camera_sway:
+                          # descent RMS 3.8 -> 5.9 cm with it equal to accel_noise), and the sway models,
+                          # looser than the steady one, lose to it at each zero crossing of the sway's
+                          # acceleration (the estimate then drops to zero for half a second)
 sway_models: 0            # int in [0, 16], sway models in the IMM (needs maneuver_switch > 0); 0 = none.
                           # Each makes the pad's acceleration a lightly damped oscillator of one
                           # period, so a sway is predicted over the latency without the Singer

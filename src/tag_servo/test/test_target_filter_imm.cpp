@@ -193,6 +193,46 @@ TEST(TargetFilterImm, TheSwayModelsLeaveASteadyPadAlone) {
   }
 }
 
+TEST(TargetFilterImm, AQuietSwayModelKeepsTheSwayThroughItsZeroCrossings) {
+  // random_100 of eval-random seed 1: a pad driving at 0.75 m/s while swaying 1.4 m every
+  // 11.59 s (0.41 m/s^2 peak), 28 Hz detections of 3 mm 0.16 s late, the SITL bank (10 s
+  // switch). Where the sway's acceleration passes through zero the sway and steady models
+  // predict alike; with the manoeuvring model's white acceleration the sway models were
+  // the looser and lost: the manoeuvring probability fell to 0.04 at the crossings, the
+  // acceleration stayed at zero for half a second after each, and over three 30 s runs
+  // the acceleration's RMS error was 0.066 m/s^2. With the steady model's white
+  // acceleration they keep the mixture through the crossings (lowest 0.15, 0.039 m/s^2).
+  FilterConfig c = swayImm();
+  c.maneuver_switch_s = 10.0;
+  const double amplitude = 1.4, w = 2.0 * M_PI / 11.59, speed = 0.75, sigma = 0.003;
+  const double period = 1.0 / 28.0, latency = 0.16;
+  double lowest = 1.0, sq = 0.0;
+  int n = 0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    TargetFilter filter{c};
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> noise(0.0, sigma);
+    int next = 0;
+    for (int step = 0; step * 0.02 <= 30.0; ++step) {
+      const double now = step * 0.02;
+      for (; next * period + latency <= now + 1e-9; ++next) {
+        const double t = next * period;
+        const Eigen::Vector3d p(speed * t, amplitude * std::sin(w * t), -2.0);
+        filter.addMeasurement(measure(t, p + Eigen::Vector3d(noise(rng), noise(rng), 0.0), sigma));
+      }
+      FilterState s;
+      if (now < 4.0 || !filter.predict(now, &s)) continue;
+      lowest = std::min(lowest, s.maneuver_probability);
+      const double truth = -amplitude * w * w * std::sin(w * now);
+      sq += std::pow(filter.padAcceleration(s).y() - truth, 2);
+      ++n;
+    }
+  }
+  ASSERT_GT(n, 0);
+  EXPECT_GT(lowest, 0.1);  // 0.04 with the sway models as loose as the Singer one
+  EXPECT_LT(std::sqrt(sq / n), 0.05) << "acceleration RMS error, m/s^2 (0.066 as loose)";
+}
+
 TEST(TargetFilterImm, AMildSwayIsStillFollowed) {
   // The Singer model's own case (1 m every 8 s, 0.62 m/s^2): the bank holds it at least
   // as well.

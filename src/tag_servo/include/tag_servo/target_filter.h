@@ -41,6 +41,9 @@
 // process of std sway_accel_std around the period 2 pi / w. The period is not known: the
 // models form a bank of periods spaced geometrically over [sway_period_min_s,
 // sway_period_max_s], and the IMM weighs them as it weighs the steady and Singer ones.
+// Their white acceleration is the steady model's (steady_accel_noise): the oscillator holds
+// the sway, and a looser model loses to the steady one wherever the sway's acceleration
+// passes through zero, where both predict alike.
 //
 // Measurements arrive late and possibly out of order: each is fused at its capture time and the
 // later ones are replayed (the history is short), so the state predicted to the
@@ -64,10 +67,12 @@ struct FilterConfig {
   double maneuver_switch_s = 0.0;     // s, mean time the pad keeps to steady or manoeuvring
                                       // motion; 0 = one model (the configured one), > 0 = IMM
                                       // with a steady model beside it (needs pad_accel_std > 0)
-  double steady_accel_noise = 0.01;   // m/s^2/sqrt(Hz), the steady model's white-acceleration
-                                      // density, <= accel_noise: a model as free as the
-                                      // manoeuvring one would follow a mild sway as well, so
-                                      // neither would win and its acceleration would be diluted
+  double steady_accel_noise = 0.01;   // m/s^2/sqrt(Hz), the steady and sway models' white-
+                                      // acceleration density, <= accel_noise: a steady model as
+                                      // free as the manoeuvring one would follow a mild sway as
+                                      // well, so neither would win and its acceleration would be
+                                      // diluted; sway models as free lose to the steady one at
+                                      // each zero crossing of the sway's acceleration
   int sway_models = 0;                // sway models in the IMM (a bank of periods); 0 = none.
                                       // > 0 needs maneuver_switch_s > 0
   double sway_period_min_s = 4.0;     // s, shortest period of the bank

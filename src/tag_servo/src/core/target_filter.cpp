@@ -465,7 +465,15 @@ FilterState TargetFilter::propagate(const FilterState& s, double t, int model) c
   }
   // Discrete white-acceleration noise on [p v] (the paper's model), plus the acceleration
   // chain's driving noise, exact for any dt.
-  const double white = model == kSteady ? config_.steady_accel_noise : config_.accel_noise;
+  // The steady and sway models take the quiet white acceleration, the Singer model the
+  // free one. A sway model holds its sinusoid in the oscillator; white noise on top only
+  // loosens it, and at each zero crossing of the sway's acceleration, where it and the
+  // steady model predict alike, the looser model loses on likelihood: the steady model
+  // took the mixture for half a second at every crossing, with an acceleration of zero,
+  // and the pad's was 0.15 m/s^2 when it gave way (random_100 of eval-random seed 1:
+  // 9.8 cm at a blind touchdown). As quiet as the steady model, the sway models keep it
+  // through the crossings (gtest AQuietSwayModelKeepsTheSwayThroughItsZeroCrossings).
+  const double white = model == kManeuvering ? config_.accel_noise : config_.steady_accel_noise;
   const double q = white * white;
   const double dt2 = dt * dt, dt3 = dt2 * dt;
   Eigen::Matrix4d axis = drivenNoise(am, dt);  // [p v a j] of one axis
