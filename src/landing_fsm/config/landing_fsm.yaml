@@ -127,10 +127,11 @@ disturbance_accel_crossover_s: 1.0 # [0.05, 20] s, complementary filter of the v
                                #   why: below 0.05 s the velocity's noise passes at the control rate; an attitude bias drifts over tens of seconds, a crossover beyond 20 s no longer follows it
 tracking_damping: 0.8          # [0, 2], damping ratio the horizontal PID keeps once the response is identified
                                #   (T = tau + dead time): kp_xy is raised to the stiffest gain it allows,
-                               #   (1 + 0.8)^2 / (4 zeta^2 T), at most 4.2, and kd_xy to 2 zeta sqrt(kp T) - 1, at
+                               #   (1 + 0.8)^2 / (4 zeta^2 T), at most 2.1, and kd_xy to 2 zeta sqrt(kp T) - 1, at
                                #   most 0.8; neither is lowered (0 = off, kp_xy and kd_xy as configured); the gains
                                #   in force are in landing_fsm/status (kp_xy, kd_xy). T 1 s: kp 1.27, kd 0.8; T 0.6 s:
-                               #   kp 2.1; T 0.3 s: kp 4.2. An acceleration the feed-forward misses leaves T a / kp
+                               #   kp 2.1, the most (pi/(4 x 0.37 s), the delay's well-damped gain). An acceleration
+                               #   the feed-forward misses leaves T a / kp
                                #   why: 0 is off; above 1 the loop is overdamped and slower for no gain in overshoot
 pbvs_gain_zero: 2.0            # [0.01, 4.2] 1/s, visp_pbvs vpAdaptiveGain at zero error [dyn]
                                #   why: PBVS is a P loop v = -lambda e: unstable above pi/(2 tau) = 4.2 with tau = 0.37 s

@@ -1255,20 +1255,21 @@ TEST_F(StateMachineTest, ASlowVehicleIsDampedByTheGainsItsResponseAllows) {
 }
 
 TEST_F(StateMachineTest, AFastVehicleIsTrackedStifferAtTheSameDamping) {
-  // A lag of 0.3 s allows kp 3.24 / (4 x 0.64 x 0.3) = 4.2, the delay bound: a sway
-  // whose acceleration the feed-forward half misses is followed about kp / 1.2 = 3.5x
-  // closer than with kp_xy, and a stop is not overshot more.
+  // A lag of 0.3 s would allow kp 3.24 / (4 x 0.64 x 0.3) = 4.2; the raise stops at the
+  // vision delay's well-damped gain, pi / (4 x 0.37) = 2.1. A sway whose acceleration the
+  // feed-forward half misses is followed about kp / 1.2 = 1.8x closer than with kp_xy,
+  // and a stop is not overshot more.
   Params p = trackingOnly(machine.params());
   const StopResponse stiff = stopResponse(p, 0.3, 0.5);
-  EXPECT_NEAR(stiff.kp, std::min(stiffestKp(p, 0.3), kMaxPGain), 0.15);
-  EXPECT_LE(stiff.kp, kMaxPGain);
+  EXPECT_NEAR(stiff.kp, std::min(stiffestKp(p, 0.3), kMaxDerivedPGain), 0.15);
+  EXPECT_LE(stiff.kp, kMaxDerivedPGain);
   EXPECT_NEAR(stiff.kd, 2.0 * p.tracking_damping * std::sqrt(stiff.kp * 0.3) - 1.0, 0.05);
   p.tracking_damping = 0.0;
   const StopResponse soft = stopResponse(p, 0.3, 0.5);
   EXPECT_EQ(soft.kp, p.pid_xy.kp);
   ASSERT_GT(stiff.peak, 0.05);
   EXPECT_LT(stiff.overshoot, 0.05 * stiff.peak);
-  EXPECT_LT(stiff.sway_error, 0.5 * soft.sway_error)
+  EXPECT_LT(stiff.sway_error, 0.75 * soft.sway_error)
       << stiff.sway_error << " vs " << soft.sway_error;
 }
 
@@ -1278,8 +1279,8 @@ TEST_F(StateMachineTest, TheDerivedGainsAreBoundedForStability) {
   const StopResponse overdamped = stopResponse(p, 1.0);
   EXPECT_EQ(overdamped.kp, p.pid_xy.kp);
   EXPECT_EQ(overdamped.kd, 0.8);
-  p.tracking_damping = 0.3;  // kp would be 9 at a lag of 1 s: the delay bound holds it
-  EXPECT_EQ(stopResponse(p, 1.0).kp, kMaxPGain);
+  p.tracking_damping = 0.3;  // kp would be 9 at a lag of 1 s: the delay's well-damped gain
+  EXPECT_EQ(stopResponse(p, 1.0).kp, kMaxDerivedPGain);
 }
 
 TEST_F(StateMachineTest, TrackingLeadsWithTheFiltersAccelerationWhenItHasOne) {

@@ -20,6 +20,12 @@ namespace landing_fsm {
 // the vehicle's response) is bounded by 4.2.
 constexpr double kLoopLatencyS = 0.37;
 constexpr double kMaxPGain = 4.2;  // < pi / (2 * kLoopLatencyS) = 4.245
+// The well-damped gain of that loop, pi / (4 tau) = 2.1: a phase margin of 45 deg. The
+// gain derived from the vehicle's response stops here: its model (the vehicle's lag,
+// the latency predicted away) holds only as far as the prediction does, and at the
+// stability bound a stiff vehicle followed every error of the estimate (narrow_camera_sway
+// at kp 4.2: radial mean 10.0 cm against 4.9 at kp_xy, docs/results.md 2026-12-24).
+constexpr double kMaxDerivedPGain = M_PI / (4.0 * kLoopLatencyS);
 static_assert(kMaxPGain < M_PI / (2.0 * kLoopLatencyS), "P gain bound above the delay limit");
 
 struct PidGains {
@@ -98,7 +104,7 @@ struct Params {
   double accel_feedforward_s = 0.3;
   // Damping ratio the horizontal PID keeps with the identified response (T = tau + dead
   // time): once the response is identified, kp_xy is raised to the stiffest gain this
-  // damping allows, (1 + 0.8)^2 / (4 zeta^2 T) (at most kMaxPGain), and kd_xy to
+  // damping allows, (1 + 0.8)^2 / (4 zeta^2 T) (at most kMaxDerivedPGain, 2.1), and kd_xy to
   // 2 zeta sqrt(kp T) - 1 (at most 0.8, kMaxDerivedKd); neither is ever lowered (0 = off:
   // kp_xy and kd_xy as configured). With a first-order lag the error obeys
   // T s^2 + (1 + kd) s + kp = 0, and an acceleration a the feed-forward misses leaves an

@@ -467,7 +467,7 @@ void LandingStateMachine::derive(const Inputs& in) {
   // T a late: an offset T a / kp, the tail of eval-random (random_034 and random_100 of
   // seed 1: 8-10 cm off a swaying pad, the tag in view and the error known). So kp is the
   // stiffest the damping allows with kd at its bound, (1 + kd_max)^2 / (4 zeta^2 T), never
-  // below kp_xy and at most kMaxPGain (the delay bound every P gain keeps); kd then
+  // below kp_xy and at most kMaxDerivedPGain (the vision delay's well-damped gain); kd then
   // rises to keep the damping. kp_xy 1.2 at tau 1 s alone leaves a damping of 0.48 (a
   // fifth of an offset overshot, ringing for 5-7 s; random_066 of seed 1 swung +-9 cm
   // over a static pad).
@@ -477,7 +477,8 @@ void LandingStateMachine::derive(const Inputs& in) {
     const double zeta = params_.tracking_damping;
     const double stiffest =
         std::pow(1.0 + kMaxDerivedKd, 2) / (4.0 * zeta * zeta * std::max(d.lead_s, 1e-3));
-    d.kp_xy = std::clamp(stiffest, params_.pid_xy.kp, std::max(params_.pid_xy.kp, kMaxPGain));
+    d.kp_xy =
+        std::clamp(stiffest, params_.pid_xy.kp, std::max(params_.pid_xy.kp, kMaxDerivedPGain));
     const double needed = 2.0 * zeta * std::sqrt(d.kp_xy * d.lead_s) - 1.0;
     d.kd_xy = std::max(params_.pid_xy.kd, std::min(needed, kMaxDerivedKd));
   }
