@@ -24,7 +24,7 @@ constexpr double kMaxPGain = 4.2;  // < pi / (2 * kLoopLatencyS) = 4.245
 // gain derived from the vehicle's response stops here: its model (the vehicle's lag,
 // the latency predicted away) holds only as far as the prediction does, and at the
 // stability bound a stiff vehicle followed every error of the estimate (narrow_camera_sway
-// at kp 4.2: radial mean 10.0 cm against 4.9 at kp_xy, docs/results.md 2026-12-24).
+// at kp 4.2: radial mean 10.0 cm against 6.25 at kp_xy, docs/results.md 2026-12-24).
 constexpr double kMaxDerivedPGain = M_PI / (4.0 * kLoopLatencyS);
 static_assert(kMaxPGain < M_PI / (2.0 * kLoopLatencyS), "P gain bound above the delay limit");
 
