@@ -488,15 +488,11 @@ void benchTurningFilter() {
   std::printf("turning_acceleration_rms_sitl_sway_models: %.3f m/s^2\n", e[3].acceleration);
 }
 
-// random_056 of eval-random seed 1 (held): a pad driving at 0.48 m/s while swaying 1.14 m
-// sideways with a 5.86 s period (1.22 m/s, 1.31 m/s^2 peak), seen at 28 Hz 0.41 s late. The
-// SITL filter's errors predicted to now, against the same filter fed the same detections
-// without latency (baseline): what the prediction over the latency adds to the filter's
-// own lag. What the vehicle can follow is this velocity and acceleration fed forward.
-void benchSwayFilter() {
-  const double speed = 0.48, amplitude = 1.14, w = 2.0 * M_PI / 5.86, rate = 28.0;
-  const double latency = 0.41;
-  PadMotion sway;  // heading east, swaying north
+// A pad driving east at `speed` (m/s) while swaying north by `amplitude` (m) every
+// `period` s, heading east throughout.
+PadMotion swayingPad(double speed, double amplitude, double period) {
+  const double w = 2.0 * M_PI / period;
+  PadMotion sway;
   sway.position = [=](double t) {
     return Eigen::Vector3d(speed * t, amplitude * std::sin(w * t), 0.0);
   };
@@ -507,6 +503,17 @@ void benchSwayFilter() {
     return Eigen::Vector2d(0.0, -amplitude * w * w * std::sin(w * t));
   };
   sway.yaw = [](double) { return 0.0; };
+  return sway;
+}
+
+// random_056 of eval-random seed 1 (held): a pad driving at 0.48 m/s while swaying 1.14 m
+// sideways with a 5.86 s period (1.22 m/s, 1.31 m/s^2 peak), seen at 28 Hz 0.41 s late. The
+// SITL filter's errors predicted to now, against the same filter fed the same detections
+// without latency (baseline): what the prediction over the latency adds to the filter's
+// own lag. What the vehicle can follow is this velocity and acceleration fed forward.
+void benchSwayFilter() {
+  const double rate = 28.0, latency = 0.41;
+  const PadMotion sway = swayingPad(0.48, 1.14, 5.86);
   int captured = 0, found = 0;
   const auto e = filterStream(
       sway, rate,
@@ -543,19 +550,8 @@ void benchSwayFilter() {
 // filter (IMM with the sway bank); the mean probability the IMM gives the manoeuvring and
 // the sway models.
 void benchSlowSwayFilter() {
-  const double speed = 0.74, amplitude = 1.87, w = 2.0 * M_PI / 18.56, rate = 14.0;
-  const double latency = 0.30;
-  PadMotion sway;  // heading east, swaying north
-  sway.position = [=](double t) {
-    return Eigen::Vector3d(speed * t, amplitude * std::sin(w * t), 0.0);
-  };
-  sway.velocity = [=](double t) {
-    return Eigen::Vector3d(speed, amplitude * w * std::cos(w * t), 0.0);
-  };
-  sway.acceleration = [=](double t) {
-    return Eigen::Vector2d(0.0, -amplitude * w * w * std::sin(w * t));
-  };
-  sway.yaw = [](double) { return 0.0; };
+  const double rate = 14.0, latency = 0.30;
+  const PadMotion sway = swayingPad(0.74, 1.87, 18.56);
   int captured = 0, found = 0;
   const auto e = filterStream(
       sway, rate, {{sitlHeading(), latency}, {sitlImm(), latency}, {sitlFilter(), latency}}, 8,
