@@ -10,14 +10,12 @@
 
 namespace landing_fsm {
 
-// Gains and limits of one PID axis (paper eq. 21-22, plus the practical additions).
 // The latency of the whole vision loop (camera exposure to the autopilot acting on
 // the setpoint), 0.37 s in the paper (Zhao et al. 2017). A proportional position
 // loop that commands velocity, u = kp e, around a delay tau has the open loop
 // kp e^(-s tau) / s: its crossover is at w = kp with phase -pi/2 - kp tau, so it is
 // unstable for kp > pi / (2 tau) = 4.25 1/s. Every P-type gain acting on vision or
-// on a delayed height (kp_xy, kp_z, uwb_kp_z, the PBVS gains, the kp_xy derived from
-// the vehicle's response) is bounded by 4.2.
+// on a delayed height (kp_xy, kp_z, uwb_kp_z, the PBVS gains) is bounded by 4.2.
 constexpr double kLoopLatencyS = 0.37;
 constexpr double kMaxPGain = 4.2;  // < pi / (2 * kLoopLatencyS) = 4.245
 // The well-damped gain of that loop, pi / (4 tau) = 2.1: a phase margin of 45 deg. The
@@ -27,7 +25,9 @@ constexpr double kMaxPGain = 4.2;  // < pi / (2 * kLoopLatencyS) = 4.245
 // at kp 4.2: radial mean 10.0 cm against 6.25 at kp_xy, docs/results.md 2026-12-24).
 constexpr double kMaxDerivedPGain = M_PI / (4.0 * kLoopLatencyS);
 static_assert(kMaxPGain < M_PI / (2.0 * kLoopLatencyS), "P gain bound above the delay limit");
+static_assert(kMaxDerivedPGain < kMaxPGain, "derived gain beyond the range kp_xy is checked in");
 
+// Gains and limits of one PID axis (paper eq. 21-22, plus the practical additions).
 struct PidGains {
   double kp = 0.0;              // (m/s)/m
   double ki = 0.0;              // (m/s)/(m s)
