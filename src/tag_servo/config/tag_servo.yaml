@@ -76,6 +76,9 @@ sway_damping: 0.05        # in (0, 1), the oscillator's damping ratio: a sway's 
                           # (low std and damping) let the IMM tell the periods apart; then space
                           # them finely (SITL: 9 over 4-20 s, within 11 % of any period)
 initial_velocity_std: 1.0 # m/s, relative velocity uncertainty when the filter (re)starts
+vehicle_velocity_std: 0.02 # m/s in [0, 10], noise of each vehicle velocity sample (mavros velocity_local;
+                          # SITL's 0.02): the displacement integrated from them carries it into the
+                          # predicted relative position, which is otherwise too sure at low heights; 0 = exact
 gate_chi2: 16.27          # Mahalanobis gate on the 3-D innovation (chi-square, 3 dof, 99.9 %)
 max_rejections: 4         # consecutive gated detections, consistent with one another, that restart the filter on them
 history: 1.5              # s, detections captured longer ago than the newest minus this are stale

@@ -50,6 +50,9 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   EXPECT_TRUE(startsWith(threads, "~threads has the wrong type")) << threads;
   const std::string noise = error("nan_noise");
   EXPECT_TRUE(startsWith(noise, "~accel_noise = nan must be > 0")) << noise;
+  const std::string velocity = error("negative_velocity_noise");
+  EXPECT_TRUE(startsWith(velocity, "~vehicle_velocity_std = -0.02 must be in [0, 10] (m/s)"))
+      << velocity;
   const std::string yaw_rate = error("wild_yaw_rate");
   EXPECT_TRUE(startsWith(yaw_rate, "~pad_yaw_rate_std = 20 must be in [0, 10] (rad/s)"))
       << yaw_rate;

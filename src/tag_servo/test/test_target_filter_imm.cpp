@@ -16,6 +16,10 @@
 namespace tag_servo {
 namespace {
 
+// m/s per axis, the noise of each of SITL's vehicle velocity samples (landing_sim's
+// local position estimator), FilterConfig::vehicle_velocity_std's default.
+constexpr double kSitlVelocityNoise = 0.02;
+
 // The SITL filter (launch/config/sitl/tag_servo.yaml) without and with the IMM (here a 5 s
 // switch time; SITL uses 10 s).
 FilterConfig singer() {
@@ -231,6 +235,94 @@ TEST(TargetFilterImm, AQuietSwayModelKeepsTheSwayThroughItsZeroCrossings) {
   ASSERT_GT(n, 0);
   EXPECT_GT(lowest, 0.1);  // 0.04 with the sway models as loose as the Singer one
   EXPECT_LT(std::sqrt(sq / n), 0.05) << "acceleration RMS error, m/s^2 (0.066 as loose)";
+}
+
+// A vehicle descending over a swaying pad, seen close: narrow_camera_sway's last second
+// before the tag leaves the image (a 0.5 m amplitude, 10 s period sway across a pad
+// driving at 0.3 m/s; 15 Hz detections good to 0.5 mm, 0.2 s late), with the vehicle's
+// velocity known only from SITL's samples (30 Hz, 0.02 m/s of noise each). The vehicle
+// follows the pad, so the relative position stays small. Returns the mean NIS of the
+// detections (the prediction to each capture against it; 3 when the covariance is
+// right) and the RMS error of the pad's acceleration across the sway.
+struct CloseFlight {
+  double nis = 0.0;
+  double acceleration_rms = 0.0;
+};
+CloseFlight flyClose(double vehicle_velocity_std, unsigned seed) {
+  FilterConfig c = swayImm();
+  c.maneuver_switch_s = 10.0;
+  c.vehicle_velocity_std = vehicle_velocity_std;
+  TargetFilter filter{c};
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double amplitude = 0.5, w = 2.0 * M_PI / 10.0, speed = 0.3, sigma = 0.0005;
+  const double period = 1.0 / 15.0, latency = 0.2, velocity_period = 1.0 / 30.0;
+  const auto pad = [&](double t) {
+    return Eigen::Vector2d(speed * t, amplitude * std::sin(w * t));
+  };
+  const auto pad_velocity = [&](double t) {
+    return Eigen::Vector2d(speed, amplitude * w * std::cos(w * t));
+  };
+  // The vehicle lags the pad by 0.3 s, as a tracking vehicle does.
+  const auto vehicle = [&](double t) { return pad(t - 0.3); };
+  const auto vehicle_velocity = [&](double t) { return pad_velocity(t - 0.3); };
+  CloseFlight r;
+  double sq = 0.0;
+  int fused = 0, predicted = 0, next = 0, next_velocity = 0;
+  for (int step = 0; step * 0.02 <= 30.0; ++step) {
+    const double now = step * 0.02;
+    for (; next_velocity * velocity_period <= now + 1e-9; ++next_velocity) {
+      const double t = next_velocity * velocity_period;
+      const Eigen::Vector2d v =
+          vehicle_velocity(t) + kSitlVelocityNoise * Eigen::Vector2d(unit(rng), unit(rng));
+      filter.addVehicleVelocity(t, Eigen::Vector3d(v.x(), v.y(), 0.0));
+    }
+    for (; next * period + latency <= now + 1e-9; ++next) {
+      const double t = next * period;
+      const Eigen::Vector2d rel = pad(t) - vehicle(t);
+      const Eigen::Vector3d truth(rel.x(), rel.y(), -0.7);
+      const PositionMeasurement m =
+          measure(t, truth + sigma * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)), sigma);
+      FilterState s;
+      if (t > 4.0 && filter.predict(t, &s)) {
+        const Eigen::Vector3d e = m.position - s.x.head<3>();
+        const Eigen::Matrix3d S = s.P.topLeftCorner<3, 3>() + m.covariance;
+        r.nis += e.dot(S.ldlt().solve(e));
+        ++fused;
+      }
+      filter.addMeasurement(m);
+    }
+    FilterState s;
+    if (now < 4.0 || !filter.predict(now, &s)) continue;
+    const double truth = -amplitude * w * w * std::sin(w * now);
+    sq += std::pow(filter.padAcceleration(s).y() - truth, 2);
+    ++predicted;
+  }
+  r.nis /= std::max(fused, 1);
+  r.acceleration_rms = std::sqrt(sq / std::max(predicted, 1));
+  return r;
+}
+
+TEST(TargetFilterImm, TheVehicleVelocitysNoiseIsInThePrediction) {
+  CloseFlight modelled, exact;
+  const int seeds = 3;
+  for (unsigned seed = 1; seed <= seeds; ++seed) {
+    const CloseFlight a = flyClose(kSitlVelocityNoise, seed);
+    const CloseFlight b = flyClose(0.0, seed);
+    modelled.nis += a.nis / seeds;
+    exact.nis += b.nis / seeds;
+    modelled.acceleration_rms += a.acceleration_rms / seeds;
+    exact.acceleration_rms += b.acceleration_rms / seeds;
+  }
+  // About 390 detections per run, 1170 in all: a consistent filter's mean NIS is below
+  // 3.17, the 99 % bound of a mean of that many chi-square(3) values.
+  const double nis_bound = 3.0 + 2.33 * std::sqrt(6.0 / (seeds * 390.0));
+  EXPECT_LT(modelled.nis, nis_bound) << "the prediction is too sure of itself";
+  EXPECT_GT(exact.nis, nis_bound) << "without it (the vehicle's velocity taken as exact)";
+  // And the sway's acceleration, which the mixture reads from these detections, is the
+  // better for it (0.034 against 0.055 m/s^2 when written).
+  EXPECT_LT(modelled.acceleration_rms, 0.8 * exact.acceleration_rms)
+      << modelled.acceleration_rms << " against " << exact.acceleration_rms << " m/s^2";
 }
 
 TEST(TargetFilterImm, AMildSwayIsStillFollowed) {

@@ -91,6 +91,10 @@ struct FilterConfig {
   // detection (or is too old to say) and the track starts over on the newer one.
   // 0 = no confirmation: every start is an estimate at once.
   double confirm_window_s = 0.5;
+  // m/s per axis, the noise of each vehicle velocity sample (the autopilot's estimate;
+  // SITL's is 0.02 m/s). The displacement integrated from the samples carries it into the
+  // predicted relative position; 0 = the velocity is exact.
+  double vehicle_velocity_std = 0.02;
   std::string invalidReason() const;
   // Period of sway model k in [0, sway_models), s.
   double swayPeriod(int k) const;
@@ -218,6 +222,9 @@ class TargetFilter {
   void updateYaw(const PositionMeasurement& m, FilterState* s) const;
   Eigen::Vector3d velocityAt(double t) const;
   Eigen::Vector3d displacement(double t0, double t1) const;  // of the vehicle, integral of v
+  // s, the mean interval of the kept vehicle velocity samples; +inf with one, 0 with none
+  // (no sample: the vehicle is taken as still, exactly).
+  double velocitySampleInterval() const;
   // A new estimate on `m` alone, unconfirmed; the old one (if any) is dropped.
   Result startOn(const PositionMeasurement& m);
   // Fuses a gated detection (the newest) into the restart hypothesis; true when

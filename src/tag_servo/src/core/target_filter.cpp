@@ -231,6 +231,9 @@ std::string FilterConfig::invalidReason() const {
     if (!(sway_damping > 0.0 && sway_damping < 1.0)) return "sway_damping must be in (0, 1)";
   }
   if (!(initial_velocity_std > 0.0)) return "initial_velocity_std must be > 0";
+  if (!(vehicle_velocity_std >= 0.0 && vehicle_velocity_std <= 10.0)) {
+    return "vehicle_velocity_std must be in [0, 10] m/s";
+  }
   if (!(gate_chi2 > 0.0)) return "gate_chi2 must be > 0";
   if (max_rejections < 1) return "max_rejections must be >= 1";
   if (!(history_s > 0.0)) return "history_s must be > 0";
@@ -340,6 +343,13 @@ Eigen::Vector3d TargetFilter::velocityAt(double t) const {
   const auto lo = hi - 1;
   const double a = (t - lo->first) / (hi->first - lo->first);
   return (1.0 - a) * lo->second + a * hi->second;
+}
+
+double TargetFilter::velocitySampleInterval() const {
+  if (velocity_.empty()) return 0.0;
+  if (velocity_.size() == 1) return std::numeric_limits<double>::infinity();
+  return (velocity_.back().first - velocity_.front().first) /
+         static_cast<double>(velocity_.size() - 1);
 }
 
 Eigen::Vector3d TargetFilter::displacement(double t0, double t1) const {
@@ -488,6 +498,18 @@ FilterState TargetFilter::propagate(const FilterState& s, double t, int model) c
       Q.block<3, 3>(axis_index[row], axis_index[col]) = I * axis(row, col);
     }
   }
+  // The vehicle's displacement (eq. 14) is the trapezoid integral of its velocity samples,
+  // each off by vehicle_velocity_std at random: over dt it is off by std^2 x dt x the
+  // sample interval (a random walk; std^2 dt^2 when dt is within one interval). Without it
+  // the predicted position was too sure where a detection is good to the millimetre: at
+  // 15 Hz, SITL's 0.02 m/s at 30 Hz moves the prediction by about 1 mm per image, against
+  // 0.1 mm from the steady model's own noise, and one image's likelihood could hand the
+  // steady model the mixture and drop the sway's acceleration just before a blind descent
+  // (narrow_camera_sway: -0.18 to -0.01 m/s^2 at the last detection, 20 cm off at the
+  // contact). With it that scenario landed 10 of 10 within 5.4 cm, without 9 of 10 within
+  // 9.7 (docs/results.md, 2026-12-24, morning).
+  const double input = config_.vehicle_velocity_std;
+  Q.block<3, 3>(kPos, kPos) += I * (input * input * dt * std::min(dt, velocitySampleInterval()));
   if (estimatesHeading()) {
     // The yaw rate is Gauss-Markov like the Singer acceleration, and the heading is its
     // integral as the velocity is the acceleration's.

@@ -162,6 +162,8 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
       pnh, "sway_damping", &fc.sway_damping, [](const double& v) { return v > 0.0 && v < 1.0; },
       "must be in (0, 1)");
   read(pnh, "initial_velocity_std", &fc.initial_velocity_std, kPositive, "must be > 0 (m/s)");
+  read(pnh, "vehicle_velocity_std", &fc.vehicle_velocity_std, inRange(0.0, 10.0),
+       "must be in [0, 10] (m/s)");
   read(pnh, "gate_chi2", &fc.gate_chi2, kPositive, "must be > 0");
   read<int>(
       pnh, "max_rejections", &fc.max_rejections, [](const int& v) { return v >= 1; },
