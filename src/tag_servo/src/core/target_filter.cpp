@@ -499,8 +499,8 @@ FilterState TargetFilter::propagate(const FilterState& s, double t, int model) c
     }
   }
   // The vehicle's displacement (eq. 14) is the trapezoid integral of its velocity samples,
-  // each off by vehicle_velocity_std at random: over dt it is off by std^2 x dt x the
-  // sample interval (a random walk; std^2 dt^2 when dt is within one interval). Without it
+  // each off by vehicle_velocity_std at random: over dt its variance grows by std^2 x dt x
+  // the sample interval (a random walk; std^2 dt^2 when dt is within one interval). Without it
   // the predicted position was too sure where a detection is good to the millimetre: at
   // 15 Hz, SITL's 0.02 m/s at 30 Hz moves the prediction by about 1 mm per image, against
   // 0.1 mm from the steady model's own noise, and one image's likelihood could hand the
