@@ -247,6 +247,7 @@ TEST(TargetFilterImm, AQuietSwayModelKeepsTheSwayThroughItsZeroCrossings) {
 struct CloseFlight {
   double nis = 0.0;
   double acceleration_rms = 0.0;
+  int detections = 0;  // the detections the mean NIS is over
 };
 CloseFlight flyClose(double vehicle_velocity_std, unsigned seed) {
   FilterConfig c = swayImm();
@@ -298,6 +299,7 @@ CloseFlight flyClose(double vehicle_velocity_std, unsigned seed) {
     sq += std::pow(filter.padAcceleration(s).y() - truth, 2);
     ++predicted;
   }
+  r.detections = fused;
   r.nis /= std::max(fused, 1);
   r.acceleration_rms = std::sqrt(sq / std::max(predicted, 1));
   return r;
@@ -306,17 +308,20 @@ CloseFlight flyClose(double vehicle_velocity_std, unsigned seed) {
 TEST(TargetFilterImm, TheVehicleVelocitysNoiseIsInThePrediction) {
   CloseFlight modelled, exact;
   const int seeds = 3;
+  int detections = 0;
   for (unsigned seed = 1; seed <= seeds; ++seed) {
     const CloseFlight a = flyClose(kSitlVelocityNoise, seed);
     const CloseFlight b = flyClose(0.0, seed);
+    detections += a.detections;
     modelled.nis += a.nis / seeds;
     exact.nis += b.nis / seeds;
     modelled.acceleration_rms += a.acceleration_rms / seeds;
     exact.acceleration_rms += b.acceleration_rms / seeds;
   }
-  // About 390 detections per run, 1170 in all: a consistent filter's mean NIS is below
-  // 3.17, the 99 % bound of a mean of that many chi-square(3) values.
-  const double nis_bound = 3.0 + 2.33 * std::sqrt(6.0 / (seeds * 390.0));
+  // About 390 detections per run: a consistent filter's mean NIS over all of them is below
+  // 3 + 2.33 sqrt(6 / n) (3.17 here), the 99 % bound of a mean of n chi-square(3) values.
+  ASSERT_GT(detections, 0);
+  const double nis_bound = 3.0 + 2.33 * std::sqrt(6.0 / detections);
   EXPECT_LT(modelled.nis, nis_bound) << "the prediction is too sure of itself";
   EXPECT_GT(exact.nis, nis_bound) << "without it (the vehicle's velocity taken as exact)";
   // And the sway's acceleration, which the mixture reads from these detections, is the
