@@ -65,9 +65,14 @@
       <param if="$(eval scenario != '')" name="tag_size" type="yaml" command="$(arg params) tag_size"/>
       <param if="$(eval scenario != '')" name="board_file" type="yaml" command="$(arg params) board_file"/>
     </node>
+    <node pkg="nodelet" type="nodelet" name="pad_estimator"
+          args="load pad_estimator/PadEstimatorNodelet landing_manager" output="screen">
+      <rosparam command="load" file="$(find pad_estimator)/config/pad_estimator.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/pad_estimator.yaml"/>
+    </node>
 
     <node if="$(eval out != '')" pkg="rosbag" type="record" name="recorder"
-          args="-O $(arg out) tf tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose"/>
+          args="-O $(arg out) tf pad_estimator/target pad_estimator/innovations tag_servo/pad_measurement tag_servo/detections uwb/pose pad/uwb/pose"/>
   </group>
 
   <include if="$(arg rviz)" file="$(dirname)/rviz.launch">

@@ -82,6 +82,11 @@
       <param name="tag_size" type="yaml" command="$(arg params) tag_size"/>
       <param name="board_file" type="yaml" command="$(arg params) board_file"/>
     </node>
+    <node pkg="nodelet" type="nodelet" name="pad_estimator"
+          args="load pad_estimator/PadEstimatorNodelet landing_manager" output="screen">
+      <rosparam command="load" file="$(find pad_estimator)/config/pad_estimator.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/pad_estimator.yaml"/>
+    </node>
     <node pkg="nodelet" type="nodelet" name="landing_fsm"
           args="load landing_fsm/LandingFsmNodelet landing_manager" output="screen">
       <rosparam command="load" file="$(find landing_fsm)/config/landing_fsm.yaml"/>
@@ -92,7 +97,7 @@
 
     <arg name="recorded_images" value="$(eval 'camera/image_raw tag_servo/debug_image' if record_images else '')"/>
     <node if="$(eval bag != '')" pkg="rosbag" type="record" name="recorder"
-          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status tag_servo/target tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges camera/camera_info $(arg recorded_images)"/>
+          args="-O $(arg bag) tf tf_static sim/landing_result sim/markers landing_fsm/status pad_estimator/target pad_estimator/innovations tag_servo/pad_measurement tag_servo/detections uwb/pose pad/uwb/pose mavros/state mavros/local_position/pose mavros/local_position/velocity_local mavros/setpoint_velocity/cmd_vel mavros/imu/data mavros/distance_sensor/rangefinder uwb/ranges pad/uwb/ranges camera/camera_info $(arg recorded_images)"/>
   </group>
 
   <include if="$(arg rviz)" file="$(dirname)/rviz.launch">

@@ -67,6 +67,11 @@
       <rosparam command="load" file="$(find tag_servo)/config/tag_servo.yaml"/>
       <rosparam command="load" file="$(arg config_dir)/tag_servo.yaml"/>
     </node>
+    <node pkg="nodelet" type="nodelet" name="pad_estimator"
+          args="load pad_estimator/PadEstimatorNodelet landing_manager" output="screen">
+      <rosparam command="load" file="$(find pad_estimator)/config/pad_estimator.yaml"/>
+      <rosparam command="load" file="$(arg config_dir)/pad_estimator.yaml"/>
+    </node>
     <node pkg="nodelet" type="nodelet" name="landing_fsm"
           args="load landing_fsm/LandingFsmNodelet landing_manager" output="screen">
       <rosparam command="load" file="$(find landing_fsm)/config/landing_fsm.yaml"/>

@@ -8,9 +8,11 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
 add_message_files(
   FILES
   BoardVisibility.msg
+  EstimatorInnovation.msg
   LandingResult.msg
   LandingStatus.msg
   LandingTarget.msg
+  PadMeasurement.msg
   TagDetection.msg
   TagDetectionArray.msg
   UwbRange.msg

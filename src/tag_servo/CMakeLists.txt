@@ -36,7 +36,7 @@ catkin_package(
 include_directories(include ${EIGEN3_INCLUDE_DIR})
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 
-# ROS-free core: detection, pose, frames, filter.
+# ROS-free core: detection, pose, frames.
 add_library(tag_servo_core
   src/core/attitude_history.cpp
   src/core/camera_model.cpp
@@ -52,7 +52,6 @@ add_library(tag_servo_core
   src/core/roi_predictor.cpp
   src/core/stamp_guard.cpp
   src/core/tag_detector.cpp
-  src/core/target_filter.cpp
 )
 target_link_libraries(tag_servo_core ${VISP_LIBRARIES} ${OpenCV_LIBRARIES} yaml-cpp)
 
@@ -76,19 +75,21 @@ install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_tag_servo_filter test/test_target_filter.cpp test/test_target_filter_imm.cpp)
-  target_link_libraries(test_tag_servo_filter tag_servo_core ${GTEST_MAIN_LIBRARIES})
   catkin_add_gtest(test_tag_servo_geometry test/test_geometry.cpp)
   target_link_libraries(test_tag_servo_geometry tag_servo_core ${GTEST_MAIN_LIBRARIES})
 
   # Rendered scenes (landing_sim's renderer, a test_depend) for the image tests and
   # the benchmark (tag_servo_bench, built with the tests; `make bench` runs it).
   find_package(landing_sim REQUIRED)
-  include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS} ${APRILTAG_INCLUDE_DIRS})
+  # The benchmark's filter streams feed the detections to pad_estimator's filter.
+  find_package(pad_estimator REQUIRED)
+  include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS} ${pad_estimator_INCLUDE_DIRS}
+    ${APRILTAG_INCLUDE_DIRS})
   add_library(tag_servo_scene src/tools/rendered_scene.cpp)
   target_link_libraries(tag_servo_scene tag_servo_core ${landing_sim_LIBRARIES})
   add_executable(tag_servo_bench src/tools/tag_servo_bench.cpp)
-  target_link_libraries(tag_servo_bench tag_servo_scene ${APRILTAG_LIBRARIES})
+  target_link_libraries(tag_servo_bench tag_servo_scene ${pad_estimator_LIBRARIES}
+    ${APRILTAG_LIBRARIES})
   install(TARGETS tag_servo_scene tag_servo_bench
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -106,7 +107,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_tag_servo_nodelet test/tag_servo_nodelet.test test/test_nodelet.cpp)
   target_link_libraries(test_tag_servo_nodelet tag_servo_scene ${catkin_LIBRARIES})
   add_dependencies(test_tag_servo_nodelet tag_servo_node tag_servo_nodelet)
-  # The same test binary against the nodelet with the filter's heading states on.
+  # The same test binary with the estimator's heading states on.
   add_rostest(test/tag_servo_heading.test DEPENDENCIES test_tag_servo_nodelet)
   add_rostest_gtest(test_tag_servo_params test/params_check.test test/test_params.cpp)
   target_link_libraries(test_tag_servo_params tag_servo_nodelet ${catkin_LIBRARIES})

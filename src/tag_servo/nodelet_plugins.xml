@@ -2,8 +2,8 @@
   <class name="tag_servo/TagServoNodelet" type="tag_servo::TagServoNodelet"
          base_class_type="nodelet::Nodelet">
     <description>
-      Detects the landing board's AprilTags, estimates the pad pose and publishes the
-      latency-compensated filtered landing target.
+      Detects the landing board's AprilTags, estimates the pad's pose and publishes it in
+      the level frame (tag_servo/pad_measurement) for pad_estimator.
     </description>
   </class>
 </library>

@@ -5,8 +5,8 @@
   <description>
     ViSP AprilTag tracker for the landing pad: ROI tracking, a multi-tag landing board,
     flip-free planar pose with the IMU's gravity direction, tf2 camera-to-body
-    transform, and a latency-compensating constant-velocity Kalman filter of the pad
-    relative to the vehicle. ROS-free core library plus a nodelet.
+    transform, and the pad's pose in the level frame for pad_estimator. ROS-free core
+    library plus a nodelet.
   </description>
   <maintainer email="landing@example.com">Landing stack maintainers</maintainer>
   <license>BSD</license>
@@ -32,6 +32,7 @@
   <build_depend>libapriltag-dev</build_depend>
 
   <test_depend>landing_sim</test_depend>
+  <test_depend>pad_estimator</test_depend>
   <test_depend>rostest</test_depend>
 
   <export>

@@ -33,13 +33,11 @@ handshake_timeout_s: 10.0      # [1, 120] s from start to OFFBOARD (and armed), 
                                #   why: a mode switch takes < 1 s; 2 min is a stale start
 
 # --- Input staleness -----------------------------------------------------------
-target_timeout_s: 0.5          # [0.05, 5] s, tag_servo/target older than this = tag lost
+target_timeout_s: 0.5          # [0.05, 5] s, pad_estimator/target older than this = no estimate (tag lost)
                                #   why: below a 20 Hz camera period every gap is a loss; a 5 s old pad is metres away
 target_max_age_s: 1.2          # [0.1, 5] s, detection age (msg.age + msg age) above this = tag lost; includes
                                #   the camera latency and a few missed frames
                                #   why: must exceed the camera latency (0.37 s in the paper); 5 s old detections are useless
-max_prediction_s: 0.3          # [0, 2] s, longest forward prediction of a target to now
-                               #   why: constant-velocity prediction beyond ~5x the latency only extrapolates noise
 vision_uwb_gate: 2.0           # [0, 20] m, a visible target further than this from where the UWB
                                #   fixes put the pad (pad fix minus vehicle fix, both carried to now)
                                #   is not used (a spoofed target, another tag); 0 = off. The two

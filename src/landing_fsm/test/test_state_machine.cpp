@@ -28,21 +28,26 @@ Params testParams() {
 }
 
 // A consistent world: autopilot in OFFBOARD and armed, fresh pose / velocity / UWB,
-// pad seen at `relative` (base_stabilized) with the vehicle at `height` above it.
+// pad seen at `relative` (pad_estimator's level frame: ENU axes) with the vehicle at
+// `height` above it.
 struct World {
   Inputs in;
   Eigen::Vector2d relative = Eigen::Vector2d::Zero();
   double height = 2.0;
   bool target_visible = true;
-  // false: no new detection, tag_servo only predicts (LandingTarget.visible for its
+  // Tag unseen (!target_visible): pad_estimator still predicts the pad, published valid but
+  // not visible, where the world says it is (false: no estimate at all).
+  bool estimating = true;
+  // false: no new detection, pad_estimator only predicts (LandingTarget.visible for its
   // visibility timeout, the detection's age growing from last_capture).
   bool detections = true;
   double last_capture = 0.0;
   bool uwb_alive = true, pad_alive = true, pose_alive = true, velocity_alive = true;
   bool imu_alive = false;  // mavros/imu/data: off unless a test feeds the acceleration
   bool autopilot_alive = true;
-  // The target's pad velocity is its relative velocity plus the vehicle's, as tag_servo's
-  // filter sums them with one velocity sample (false: the test sets it itself).
+  // m/s, ENU: the pad's velocity relative to the vehicle. The target's pad velocity is it
+  // plus the vehicle's, as pad_estimator sums them (false: the test sets it itself).
+  Eigen::Vector2d relative_velocity = Eigen::Vector2d::Zero();
   bool consistent_pad_velocity = true;
 
   World() {
@@ -75,12 +80,23 @@ struct World {
       if (detections) last_capture = t;
       in.target.received = true;
       in.target.stamp = t;
+      in.target.valid = true;
       in.target.visible = true;
+      in.target.height_valid = true;
+      in.target.height = height;
       in.target.detection_age = t - last_capture;
       in.target.position = Eigen::Vector3d(relative.x(), relative.y(), -height);
       if (consistent_pad_velocity) {
-        in.target.pad_velocity = in.target.velocity + Eigen::Rotation2Dd(in.pose.yaw).inverse() *
-                                                          in.velocity.velocity.head<2>();
+        in.target.pad_velocity = relative_velocity + in.velocity.velocity.head<2>();
+      }
+    } else if (estimating && in.target.received && in.target.valid) {
+      in.target.stamp = t;
+      in.target.visible = false;
+      in.target.detection_age = t - last_capture;
+      in.target.position = Eigen::Vector3d(relative.x(), relative.y(), -height);
+      in.target.height = height;
+      if (consistent_pad_velocity) {
+        in.target.pad_velocity = relative_velocity + in.velocity.velocity.head<2>();
       }
     }
   }
@@ -259,7 +275,7 @@ const TransitionRow kRows[] = {
     {"touchdown_unsafe_rel_speed", touchdown,
      [](World* w) {
        w->height = 0.05;
-       w->in.target.velocity = {0.5, 0.0};
+       w->relative_velocity = {0.5, 0.0};
      },
      1, State::kUwbGuidance, "touchdown_unsafe", 1},
     {"touchdown_error", touchdown,
@@ -752,63 +768,53 @@ TEST_F(StateMachineTest, ASlowVehicleResumingFromAPauseIsNotLandedInTheAir) {
   EXPECT_LE(world.height, p.disarm_height) << out.reason;
 }
 
-TEST_F(StateMachineTest, TouchdownDeadReckonsThePadAfterTheTagIsLost) {
+// Blind, the machine flies pad_estimator's prediction as it is: the pad moving east at
+// 0.3 m/s in the estimate moves the error; nothing is dead-reckoned on top of it.
+TEST_F(StateMachineTest, TouchdownFliesTheEstimatorsBlindPrediction) {
   toTouchdown();
   world.relative = {0.0, 0.0};
-  step();
-  // The pad moves east at 0.3 m/s (relative velocity from the filter), then the tag
-  // is lost while the vehicle stays put: the error must grow with the pad motion.
-  world.in.target.velocity = {0.3, 0.0};
+  world.relative_velocity = {0.3, 0.0};
   step();
   lose_tag(&world);
-  const Output out = step(15);  // 0.5 s
+  Output out;
+  for (int k = 0; k < 15; ++k) {  // 0.5 s: the estimator carries the pad on
+    world.relative.x() += 0.3 * kDt;
+    out = step();
+  }
   EXPECT_EQ(out.state, State::kTouchdown);
-  EXPECT_NEAR(out.error_x, 0.3 * 15 * kDt, 1e-6);
+  EXPECT_NEAR(out.error_x, 0.3 * 15 * kDt, 1e-9);
   EXPECT_GT(out.velocity_enu.x(), 0.3);  // chasing with the fed-forward pad velocity
+  // An estimate that stands still stays where it is, whatever velocity it carries.
+  const double held = world.relative.x();
+  out = step(10);
+  EXPECT_NEAR(out.error_x, held, 1e-9);
 }
 
-// mavros' velocity is noisy; tag_servo's relative velocity carries the noise of the sample
-// it used, and its pad velocity is that velocity plus the same sample. Blind, the pad is
-// dead-reckoned (and fed forward) with that pad velocity, not with the relative velocity
-// plus the machine's own, different sample; while seen, the feed-forward is that sum.
-TEST_F(StateMachineTest, TouchdownDeadReckonsWithTheFiltersPadVelocityNotAnotherSample) {
+// mavros' velocity is noisy; pad_estimator's relative velocity carries the noise of the
+// sample it used, and its pad velocity is that velocity plus the same sample. The pad
+// velocity fed forward is the estimator's, not its relative velocity plus the machine's
+// own, different sample.
+TEST_F(StateMachineTest, TheFedForwardPadVelocityIsTheEstimatorsNotAnotherSum) {
   toTouchdown();
   world.relative = {0.0, 0.0};
   world.consistent_pad_velocity = false;
   world.in.target.pad_velocity = {0.25, 0.0};
-  world.in.target.velocity = {0.15, 0.0};        // the filter's sample: 0.1 m/s
+  world.relative_velocity = {0.15, 0.0};         // the estimator's sample: 0.1 m/s
   world.in.velocity.velocity = {0.3, 0.0, 0.0};  // the machine's: 0.3 m/s
-  step();
-  lose_tag(&world);
-  world.in.velocity.velocity = {0.0, 0.0, 0.0};
-  const Output out = step(10);  // 1/3 s, the vehicle held in place by the test world
+  const Output out = step(10);
   EXPECT_EQ(out.state, State::kTouchdown);
-  EXPECT_NEAR(out.error_x, 0.25 * 10 * kDt, 1e-6);  // the sum would say 0.45 m/s
-  // The fed-forward pad velocity is the filter's too: 0.25 m/s plus the law's pull
-  // towards the dead-reckoned pad (8 cm east: under 0.15 m/s), where the sum would feed
-  // 0.45 m/s forward.
-  EXPECT_GT(out.velocity_enu.x(), 0.25);
-  EXPECT_LT(out.velocity_enu.x(), 0.42);
+  // 0.25 m/s at zero error, where the sum would feed 0.45 m/s forward.
+  EXPECT_NEAR(out.velocity_enu.x(), 0.25, 0.02);
 }
 
-TEST_F(StateMachineTest, TouchdownDeadReckonsAPadOnACurveWithItsAcceleration) {
+// Without an estimate (none published, or stale) TOUCHDOWN has nothing to land on.
+TEST_F(StateMachineTest, TouchdownWithoutAnEstimateRetries) {
   toTouchdown();
-  world.relative = {0.0, 0.0};
-  // The pad's velocity (the vehicle holding still, so the relative velocity is the
-  // pad's) turns north at 0.4 m/s^2 for 2 s (a circle of 6 m at 1.5 m/s) ...
-  Output out;
-  for (int k = 0; k < 60; ++k) {
-    world.in.target.velocity = {0.0, 0.4 * k * kDt};
-    step();
-  }
-  // ... then the tag is lost for 1 s, the vehicle still in place: the dead-reckoned
-  // pad keeps accelerating (0.8 m/s + 0.4 m/s^2 for 1 s: 1.0 m north), where a constant
-  // velocity would put it 0.2 m short.
+  world.estimating = false;
   lose_tag(&world);
-  out = step(30);
-  EXPECT_EQ(out.state, State::kTouchdown);
-  const double v0 = 0.4 * 59 * kDt, t = 30 * kDt;
-  EXPECT_NEAR(out.error_y, v0 * t + 0.5 * 0.4 * t * t, 0.03);
+  const Output out = step(int(machine.params().target_timeout_s / kDt) + 2);
+  EXPECT_EQ(out.state, State::kUwbGuidance);
+  EXPECT_EQ(out.reason, "touchdown_no_estimate");
 }
 
 // A pad raised 0.4 m (a car roof): while the vehicle is over it the rangefinder reads the
@@ -1032,10 +1038,12 @@ TEST_F(StateMachineTest, UwbGuidanceFeedsThePadVelocityForward) {
   EXPECT_NEAR(out.velocity_enu.x(), 0.9, 0.01);
 }
 
-TEST_F(StateMachineTest, TrackingConvertsBaseStabilizedToEnuWithTheYaw) {
+// The estimate is in the level frame (ENU axes), flown as it is: the heading enters only
+// the status's base_stabilized error.
+TEST_F(StateMachineTest, TrackingFliesTheLevelFrameEstimateWhateverTheHeading) {
   toTracking();
   world.in.pose.yaw = M_PI / 2;  // nose north: base_stabilized x = north
-  world.relative = {1.0, 0.0};   // pad 1 m ahead
+  world.relative = {0.0, 1.0};   // pad 1 m north: ahead
   const Output out = step(30);
   EXPECT_GT(out.velocity_enu.y(), 0.5);
   EXPECT_NEAR(out.velocity_enu.x(), 0.0, 0.05);
@@ -1074,26 +1082,34 @@ TEST_F(StateMachineTest, TrackingFeedsThePadVelocityForward) {
   // Vehicle flies east at 0.5 m/s and sees the pad moving away at +0.3 m/s: the pad
   // moves at 0.8 m/s, which is what the command must contain at zero error.
   world.in.velocity.velocity = Eigen::Vector3d(0.5, 0.0, 0.0);
-  world.in.target.velocity = {0.3, 0.0};
+  world.relative_velocity = {0.3, 0.0};
   const Output out = step(30);
   EXPECT_NEAR(out.velocity_enu.x(), 0.8, 0.02);
 }
 
-TEST_F(StateMachineTest, TrackingLeadsACurvingPadByItsAcceleration) {
+// The machine fits nothing: a pad whose velocity turns (vy growing at 0.5 m/s^2) is led by
+// an acceleration only when the estimator gives one.
+TEST_F(StateMachineTest, TrackingLeadsACurvingPadOnlyByTheEstimatorsAcceleration) {
   toTracking();
   world.relative = {0.0, 0.0};
-  // The pad's velocity turns: vy grows at 0.5 m/s^2 while vx stays 1 m/s.
   Output out;
   for (int k = 0; k < 45; ++k) {
-    world.in.target.velocity = {1.0, 0.5 * k * kDt};
+    world.relative_velocity = {1.0, 0.5 * k * kDt};
+    out = step();
+  }
+  EXPECT_NEAR(out.velocity_enu.y(), 0.5 * 44 * kDt, 0.02);  // no lead: no acceleration given
+  EXPECT_NEAR(out.velocity_enu.x(), 1.0, 0.02);
+  world.in.target.acceleration_estimated = true;
+  world.in.target.acceleration = {0.0, 0.5};
+  for (int k = 45; k < 60; ++k) {
+    world.relative_velocity = {1.0, 0.5 * k * kDt};
     out = step();
   }
   // Not identified yet (no vehicle response in this world): the configured lead.
   EXPECT_FALSE(out.derived.response_identified);
   EXPECT_EQ(out.derived.lead_s, machine.params().accel_feedforward_s);
-  const double vy = 0.5 * 44 * kDt + 0.5 * machine.params().accel_feedforward_s;
+  const double vy = 0.5 * 59 * kDt + 0.5 * machine.params().accel_feedforward_s;
   EXPECT_NEAR(out.velocity_enu.y(), vy, 0.02);
-  EXPECT_NEAR(out.velocity_enu.x(), 1.0, 0.02);
 }
 
 // Without the IMU the observer differentiates the velocity; with it (the acceleration of
@@ -1126,7 +1142,7 @@ TEST_P(DisturbanceSourceTest, TrackingTakesTheVehiclesVelocityDisturbanceOffTheC
     const Eigen::Vector2d pad(0.6 * std::sin(w * t), 0.0),
         pad_velocity(0.6 * w * std::cos(w * t), 0.0);
     world.relative = pad - vehicle;
-    world.in.target.velocity = pad_velocity - v;
+    world.relative_velocity = pad_velocity - v;
     world.in.velocity.velocity.head<2>() = v;
     world.in.acceleration.acceleration = acceleration;
     out = step();
@@ -1189,7 +1205,7 @@ StopResponse stopResponse(const Params& params, double tau, double fed_forward =
     const Eigen::Vector2d pad(moving ? 0.6 * std::sin(w * t) : 0.0, 0.0),
         pad_velocity(moving ? 0.6 * w * std::cos(w * t) : 0.0, 0.0);
     world.relative = pad - vehicle;
-    world.in.target.velocity = pad_velocity - v;
+    world.relative_velocity = pad_velocity - v;
     world.in.target.acceleration_estimated = true;
     world.in.target.acceleration = {moving ? -fed_forward * 0.6 * w * w * std::sin(w * t) : 0.0,
                                     0.0};
@@ -1286,32 +1302,36 @@ TEST_F(StateMachineTest, TheDerivedGainsAreBoundedForStability) {
 TEST_F(StateMachineTest, TrackingLeadsWithTheFiltersAccelerationWhenItHasOne) {
   toTracking();
   world.relative = {0.0, 0.0};
-  // tag_servo's filter carries the pad's acceleration (north 0.5 m/s^2, base_stabilized
-  // = ENU at yaw 0): it is led by at once, not after a fit of the velocity fills in.
-  world.in.target.velocity = {1.0, 0.0};
+  // pad_estimator carries the pad's acceleration (north 0.5 m/s^2, ENU): it is led by at
+  // once.
+  world.relative_velocity = {1.0, 0.0};
   world.in.target.acceleration_estimated = true;
   world.in.target.acceleration = {0.0, 0.5};
   const Output out = step(30);  // the command's acceleration limit, not a fit
   EXPECT_NEAR(out.velocity_enu.y(), 0.5 * machine.params().accel_feedforward_s, 0.02);
-  // Rotated with the heading like the velocity: at yaw 90 deg base_stabilized x is north.
+  // The estimate's axes are ENU whatever the heading: nothing is rotated.
   world.in.pose.yaw = M_PI / 2;
-  world.in.target.velocity = {0.0, -1.0};
-  world.in.target.acceleration = {0.5, 0.0};
   const Output turned = step(30);
   EXPECT_NEAR(turned.velocity_enu.y(), 0.5 * machine.params().accel_feedforward_s, 0.02);
 }
 
-TEST_F(StateMachineTest, TrackingPredictsTheTargetToNow) {
+// pad_estimator predicts; the machine does not predict again: a target valid 0.2 s ago
+// (within target_timeout_s) is flown where it says, whatever its velocity.
+TEST_F(StateMachineTest, TrackingUsesTheEstimateAsItIs) {
   toTracking();
   world.relative = {0.0, 0.0};
-  step(30);
-  // A target valid 0.2 s ago, pad moving away at 0.5 m/s: now it is 0.1 m further.
-  world.target_visible = false;
+  world.target_visible = false;  // the test writes the target itself
+  world.estimating = false;
   world.in.target.stamp = world.in.now + kDt - 0.2;
-  world.in.target.position = Eigen::Vector3d(0.0, 0.0, -2.0);
-  world.in.target.velocity = {0.5, 0.0};
+  world.in.target.detection_age = 0.3;
+  world.in.target.position = Eigen::Vector3d(0.1, 0.0, -2.0);
+  world.in.target.pad_velocity = {0.5, 0.0};
   const Output out = step();
+  EXPECT_EQ(out.state, State::kTracking);
   EXPECT_NEAR(out.error_x, 0.1, 1e-9);
+  // Older than target_timeout_s: no estimate, the tag is lost.
+  world.in.target.stamp = world.in.now + kDt - machine.params().target_timeout_s - 0.05;
+  EXPECT_EQ(step().reason, "tag_lost");
 }
 
 TEST_F(StateMachineTest, DescentRateIsScheduledByHeight) {
@@ -1387,7 +1407,7 @@ TEST_F(StateMachineTest, GarbageInputsNeverGiveOutOfLimitCommands) {
     world.height = coin(rng) ? NAN : std::abs(u(rng));
     world.target_visible = !coin(rng);
     world.in.velocity.velocity = Eigen::Vector3d(u(rng), coin(rng) ? INFINITY : u(rng), u(rng));
-    world.in.target.velocity = {u(rng), u(rng)};
+    world.relative_velocity = {u(rng), u(rng)};
     world.in.pose.yaw = u(rng);
     if (coin(rng)) world.in.autopilot.mode = "POSCTL";
     step();  // check() asserts finiteness, saturation and slew on every tick

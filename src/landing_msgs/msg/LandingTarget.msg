@@ -1,17 +1,34 @@
-# Filtered state of the landing pad relative to the vehicle.
-std_msgs/Header header            # stamp = time the state is valid for (predicted to now), frame_id = base_stabilized
-bool visible                      # a detection was fused within the visibility timeout
-float64 age                       # s since the capture stamp of the last fused detection
-geometry_msgs/Point position      # m, pad centre relative to the vehicle, base_stabilized (z < 0: pad below)
-geometry_msgs/Vector3 velocity    # m/s, pad velocity relative to the vehicle, base_stabilized (z = 0 unless estimated)
-geometry_msgs/Vector3 pad_velocity  # m/s, the pad's own velocity, base_stabilized axes: `velocity` plus the
-                                  # vehicle velocity the filter used at the stamp (the relative velocity carries
-                                  # that sample's noise, which cancels only against the same sample). landing_fsm
-                                  # dead-reckons and feeds forward a blind pad with it (docs/results.md, 2026-12-23)
-geometry_msgs/Vector3 acceleration  # m/s^2, the pad's own acceleration, base_stabilized: the filter's Singer
-                                  # state plus the turn, pad_yaw_rate x pad_velocity
-bool acceleration_estimated       # false: the filter carries neither (pad_accel_std and pad_yaw_rate_std 0); acceleration = 0
-bool heading_estimated            # the filter estimates the pad's heading (pad_yaw_rate_std > 0) and has measured it
-float64 pad_yaw                   # rad, the pad's x axis from base_stabilized's x, counter-clockwise; 0 unless heading_estimated
-float64 pad_yaw_rate              # rad/s, the pad's turn rate (counter-clockwise); 0 unless heading_estimated
-float64[36] covariance            # of (x y z vx vy vz), row-major, m^2 and (m/s)^2
+# The landing pad relative to the vehicle: pad_estimator's one filter (tag poses, the
+# vehicle's velocity, ...), predicted to header.stamp. The only estimate landing_fsm uses.
+#
+# Level frame: origin at the vehicle (base_link), axes of header.frame_id (the autopilot's
+# map, ENU: x east, y north, z up). Gravity-aligned and not rotating with the vehicle, so
+# nothing in it depends on when the heading was read.
+std_msgs/Header header            # stamp = time the state is valid for (pad_estimator's tick)
+
+uint8 SOURCE_NONE = 0
+uint8 SOURCE_TAG = 1              # a pose of the pad's tags (tag_servo/pad_measurement)
+uint8 source                      # the source that last corrected the state
+
+bool position_valid               # an estimate exists (position, velocity below are set)
+bool visible                      # a tag pose was fused within ~visibility_timeout
+float64 age                       # s from the capture of the last fused tag pose to the stamp
+geometry_msgs/Point position      # m, pad centre minus vehicle (z < 0: pad below)
+geometry_msgs/Vector3 velocity    # m/s, the pad's velocity relative to the vehicle
+geometry_msgs/Vector3 pad_velocity  # m/s, the pad's own velocity: `velocity` plus the vehicle
+                                  # velocity sample the filter used at the stamp (the relative
+                                  # velocity carries that sample's noise; only the same sample
+                                  # takes it out again, docs/results.md 2026-12-18)
+bool acceleration_valid           # the filter estimates the pad's acceleration (else 0 below)
+geometry_msgs/Vector3 acceleration  # m/s^2, the pad's own: the Singer / sway state plus the
+                                  # turn, pad_yaw_rate x pad_velocity
+bool heading_valid                # the filter estimates the pad's heading and has measured it
+float64 pad_yaw                   # rad, the pad's x axis from the frame's x, counter-clockwise
+float64 pad_yaw_rate              # rad/s, counter-clockwise
+bool height_valid                 # height below is estimated
+float64 height                    # m, the vehicle above the pad centre (-position.z)
+float64 height_std                # m, 1-sigma
+float64[81] covariance            # of (x y z vx vy vz ax ay az), row-major, m, m/s, m/s^2
+float64 maneuver_probability      # the IMM's weight on the manoeuvring models (1 with one model)
+float64 sway_probability          # ... on the sway models together
+float64 sway_period               # s, the likeliest sway model's period (0 without)

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <landing_msgs/LandingResult.h>
 #include <landing_msgs/LandingStatus.h>
+#include <landing_msgs/EstimatorInnovation.h>
 #include <landing_msgs/LandingTarget.h>
+#include <landing_msgs/PadMeasurement.h>
 #include <landing_msgs/TagDetectionArray.h>
 #include <landing_msgs/UwbRangeArray.h>
 #include <ros/serialization.h>
@@ -69,20 +71,48 @@ TEST(Serialization, TagDetectionArrayKeepsCornerOrder) {
   EXPECT_DOUBLE_EQ(out.detections[0].reprojection_error_alt, 3.2);
 }
 
-TEST(Serialization, LandingTargetCovarianceIsRowMajor6x6) {
+TEST(Serialization, LandingTargetCovarianceIsRowMajor9x9) {
   landing_msgs::LandingTarget msg;
-  ASSERT_EQ(msg.covariance.size(), 36u);
-  for (size_t i = 0; i < 36; ++i) msg.covariance[i] = static_cast<double>(i);
+  ASSERT_EQ(msg.covariance.size(), 81u);
+  for (size_t i = 0; i < 81; ++i) msg.covariance[i] = static_cast<double>(i);
   msg.visible = true;
+  msg.position_valid = true;
+  msg.source = landing_msgs::LandingTarget::SOURCE_TAG;
   msg.age = 0.37;
   msg.position.x = -1.0;
   msg.velocity.y = 0.3;
+  msg.height = 1.5;
   const auto out = roundTrip(msg);
   EXPECT_TRUE(out.visible);
+  EXPECT_TRUE(out.position_valid);
+  EXPECT_EQ(out.source, landing_msgs::LandingTarget::SOURCE_TAG);
   EXPECT_DOUBLE_EQ(out.age, 0.37);
   EXPECT_DOUBLE_EQ(out.position.x, -1.0);
   EXPECT_DOUBLE_EQ(out.velocity.y, 0.3);
-  EXPECT_DOUBLE_EQ(out.covariance[6 * 2 + 3], 15.0);
+  EXPECT_DOUBLE_EQ(out.height, 1.5);
+  EXPECT_DOUBLE_EQ(out.covariance[9 * 2 + 3], 21.0);
+}
+
+TEST(Serialization, PadMeasurementAndInnovationRoundTrip) {
+  landing_msgs::PadMeasurement m;
+  for (size_t i = 0; i < 9; ++i) m.covariance[i] = static_cast<double>(i);
+  m.has_yaw = true;
+  m.yaw = -0.5;
+  const auto mo = roundTrip(m);
+  EXPECT_TRUE(mo.has_yaw);
+  EXPECT_DOUBLE_EQ(mo.yaw, -0.5);
+  EXPECT_DOUBLE_EQ(mo.covariance[5], 5.0);
+
+  landing_msgs::EstimatorInnovation e;
+  e.result = "gated";
+  e.dof = 3;
+  e.innovation = {0.1, -0.2, 0.3};
+  e.nis = std::numeric_limits<double>::quiet_NaN();
+  const auto eo = roundTrip(e);
+  EXPECT_EQ(eo.result, "gated");
+  ASSERT_EQ(eo.innovation.size(), 3u);
+  EXPECT_DOUBLE_EQ(eo.innovation[1], -0.2);
+  EXPECT_TRUE(std::isnan(eo.nis));
 }
 
 TEST(Serialization, StatusAndResultRoundTripNaN) {

@@ -1,12 +1,14 @@
-// rostest of tag_servo_node: a generated image stream (landing_sim's renderer) with
-// camera_info, IMU, vehicle velocity and the static camera mount; checks the
-// detections acknowledgement, bad-input handling and the filtered target.
+// rostest of tag_servo_node and, on its pad poses, pad_estimator_node: a generated image
+// stream (landing_sim's renderer) with camera_info, IMU, vehicle velocity and the static
+// camera mount; checks the detections acknowledgement, bad-input handling, the pad poses
+// and the estimate made of them (image -> detection -> estimate).
 // Wall time, not simulated time: every image is awaited (its acknowledgement, bounded
 // at 5 s), and the only rate asserted is the target timer's, measured on the targets'
 // own stamps; the 0.125 s pauses only space the frames like an 8 Hz camera.
 #include <geometry_msgs/TwistStamped.h>
 #include <gtest/gtest.h>
 #include <landing_msgs/LandingTarget.h>
+#include <landing_msgs/PadMeasurement.h>
 #include <landing_msgs/TagDetectionArray.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -41,7 +43,9 @@ class NodeletTest : public ::testing::Test {
     vel_pub_ =
         nh_.advertise<geometry_msgs::TwistStamped>("mavros/local_position/velocity_local", 50);
     det_sub_ = nh_.subscribe("tag_servo/detections", 50, &NodeletTest::onDetections, this);
-    target_sub_ = nh_.subscribe("tag_servo/target", 200, &NodeletTest::onTarget, this);
+    target_sub_ = nh_.subscribe("pad_estimator/target", 200, &NodeletTest::onTarget, this);
+    measurement_sub_ =
+        nh_.subscribe("tag_servo/pad_measurement", 50, &NodeletTest::onMeasurement, this);
     geometry_msgs::TransformStamped mount;
     mount.header.stamp = ros::Time::now();
     mount.header.frame_id = "base_link";
@@ -158,13 +162,17 @@ class NodeletTest : public ::testing::Test {
   }
   void onTarget(const landing_msgs::LandingTarget& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    targets_.push_back(msg);
+    if (msg.position_valid) targets_.push_back(msg);
+  }
+  void onMeasurement(const landing_msgs::PadMeasurement& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    measurements_.push_back(msg);
   }
 
   ros::NodeHandle nh_;
   ros::AsyncSpinner spinner_{2};
   ros::Publisher image_pub_, info_pub_, imu_pub_, vel_pub_;
-  ros::Subscriber det_sub_, target_sub_;
+  ros::Subscriber det_sub_, target_sub_, measurement_sub_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   RenderedScene scene_{landing_sim::Board()};
   std::mt19937 rng_{7};
@@ -174,6 +182,7 @@ class NodeletTest : public ::testing::Test {
   std::mutex mutex_;
   std::vector<landing_msgs::TagDetectionArray> detections_;
   std::vector<landing_msgs::LandingTarget> targets_;
+  std::vector<landing_msgs::PadMeasurement> measurements_;
 };
 
 TEST_F(NodeletTest, AcknowledgesEveryImageAndTracksThePad) {
@@ -201,27 +210,43 @@ TEST_F(NodeletTest, AcknowledgesEveryImageAndTracksThePad) {
   }
   EXPECT_GE(with_pose, 19);
 
-  // The target: >= 30 Hz, visible, predicted to its stamp, in base_stabilized.
+  // The pad poses: one per posed image, at its capture stamp, in the level frame (ENU
+  // axes: the vehicle's heading does not enter).
   std::vector<landing_msgs::LandingTarget> targets;
+  std::vector<landing_msgs::PadMeasurement> measurements;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     targets = targets_;
+    measurements = measurements_;
   }
+  ASSERT_GE(measurements.size(), 19u);
+  for (const auto& m : measurements) {
+    EXPECT_EQ(m.header.frame_id, "map");
+    const Eigen::Vector3d truth = padRelative((m.header.stamp - start_).toSec());
+    EXPECT_NEAR(m.position.x, truth.x(), 0.08);
+    EXPECT_NEAR(m.position.y, truth.y(), 0.08);
+    EXPECT_NEAR(m.position.z, truth.z(), 0.15);
+    EXPECT_GT(m.covariance[0], 0.0);
+    EXPECT_EQ(m.tags, 1u);
+  }
+
+  // The estimate: >= 30 Hz, visible, predicted to its stamp, in the level frame.
   ASSERT_GT(targets.size(), 10u);
   const landing_msgs::LandingTarget& last = targets.back();
   double span = (last.header.stamp - targets.front().header.stamp).toSec();
   EXPECT_GE((targets.size() - 1) / span, 30.0);
   EXPECT_TRUE(last.visible);
-  EXPECT_EQ(last.header.frame_id, "base_stabilized");
+  EXPECT_EQ(last.header.frame_id, "map");
+  EXPECT_EQ(last.source, landing_msgs::LandingTarget::SOURCE_TAG);
   EXPECT_GT(last.age, kLatency - 0.02);
   EXPECT_LT(last.age, kLatency + 0.3);
-  const Eigen::Vector3d truth_world = padRelative((last.header.stamp - start_).toSec());
-  const Eigen::Vector3d truth = yawRotation(kYaw).transpose() * truth_world;
+  const Eigen::Vector3d truth = padRelative((last.header.stamp - start_).toSec());
   EXPECT_NEAR(last.position.x, truth.x(), 0.08);
   EXPECT_NEAR(last.position.y, truth.y(), 0.08);
   EXPECT_NEAR(last.position.z, truth.z(), 0.15);
-  const Eigen::Vector2d v_truth =
-      yawRotation(kYaw).transpose().topLeftCorner<2, 2>() * Eigen::Vector2d(kPadSpeed, 0.0);
+  EXPECT_TRUE(last.height_valid);
+  EXPECT_NEAR(last.height, kHeight, 0.15);
+  const Eigen::Vector2d v_truth(kPadSpeed, 0.0);
   EXPECT_NEAR(last.velocity.x, v_truth.x(), 0.15);
   EXPECT_NEAR(last.velocity.y, v_truth.y(), 0.15);
   // Hovering: the pad's own velocity is the relative one.
@@ -229,17 +254,17 @@ TEST_F(NodeletTest, AcknowledgesEveryImageAndTracksThePad) {
   EXPECT_NEAR(last.pad_velocity.y, v_truth.y(), 0.15);
   // tag_servo_nodelet.test: the package default, the paper's constant-velocity filter (no
   // acceleration, no heading). tag_servo_heading.test: with the heading states, the pad's
-  // heading is measured from the tag: the pad frame has world axes (yaw 0), so in
-  // base_stabilized it is minus the vehicle's heading, and the pad does not turn.
+  // heading is measured from the tag: the pad frame has world axes (yaw 0), and so has the
+  // level frame (the vehicle's heading, kYaw, does not enter); the pad does not turn.
   if (!ros::NodeHandle("~").param("expect_heading", false)) {
-    EXPECT_FALSE(last.acceleration_estimated);
-    EXPECT_FALSE(last.heading_estimated);
+    EXPECT_FALSE(last.acceleration_valid);
+    EXPECT_FALSE(last.heading_valid);
     EXPECT_EQ(last.acceleration.x, 0.0);
     EXPECT_EQ(last.acceleration.y, 0.0);
   } else {
-    EXPECT_TRUE(last.acceleration_estimated);
-    EXPECT_TRUE(last.heading_estimated);
-    EXPECT_NEAR(std::remainder(last.pad_yaw + kYaw, 2.0 * M_PI), 0.0, 0.03);
+    EXPECT_TRUE(last.acceleration_valid);
+    EXPECT_TRUE(last.heading_valid);
+    EXPECT_NEAR(std::remainder(last.pad_yaw, 2.0 * M_PI), 0.0, 0.03);
     EXPECT_NEAR(last.pad_yaw_rate, 0.0, 0.05);
   }
   EXPECT_GT(last.covariance[0], 0.0);
@@ -286,20 +311,18 @@ TEST_F(NodeletTest, FutureStampedImuAndVelocityDoNotSilenceTheRealOnes) {
     ros::WallDuration(0.125).sleep();
   }
   EXPECT_GE(with_pose, 11);
-  // The target stays in the real heading's base_stabilized (the fake heading is 1.5 rad
-  // off: 0.5 m of error here) and follows the real, hovering vehicle velocity.
+  // The pad poses stay rotated by the real heading (the fake one is 1.5 rad off: 0.5 m of
+  // error here), and the estimate follows the real, hovering vehicle velocity.
   landing_msgs::LandingTarget last;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ASSERT_FALSE(targets_.empty());
     last = targets_.back();
   }
-  const Eigen::Vector3d truth =
-      yawRotation(kYaw).transpose() * padRelative((last.header.stamp - start_).toSec());
+  const Eigen::Vector3d truth = padRelative((last.header.stamp - start_).toSec());
   EXPECT_NEAR(last.position.x, truth.x(), 0.08);
   EXPECT_NEAR(last.position.y, truth.y(), 0.08);
-  const Eigen::Vector2d v_truth =
-      yawRotation(kYaw).transpose().topLeftCorner<2, 2>() * Eigen::Vector2d(kPadSpeed, 0.0);
+  const Eigen::Vector2d v_truth(kPadSpeed, 0.0);
   EXPECT_NEAR(last.velocity.x, v_truth.x(), 0.15);
   EXPECT_NEAR(last.velocity.y, v_truth.y(), 0.15);
 }

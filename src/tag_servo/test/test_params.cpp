@@ -34,10 +34,6 @@ TEST(ShippedParameterFiles, AllValidate) {
   EXPECT_EQ(error("board", &p), "");
   EXPECT_EQ(p.board.tags.size(), 3u);
   EXPECT_EQ(error("sitl", &p), "");
-  EXPECT_DOUBLE_EQ(p.filter.pad_accel_std, 0.2);  // the override took
-  EXPECT_DOUBLE_EQ(p.filter.pad_yaw_rate_std, 0.3);
-  EXPECT_EQ(p.filter.sway_models, 9);
-  EXPECT_EQ(p.filter.invalidReason(), "");  // the ROS checks and the core's agree
   EXPECT_EQ(error("vehicle", &p), "");
 }
 
@@ -48,34 +44,8 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   EXPECT_TRUE(startsWith(text, "~tag_size has the wrong type")) << text;
   const std::string threads = error("fractional_threads");
   EXPECT_TRUE(startsWith(threads, "~threads has the wrong type")) << threads;
-  const std::string noise = error("nan_noise");
-  EXPECT_TRUE(startsWith(noise, "~accel_noise = nan must be > 0")) << noise;
-  const std::string velocity = error("negative_velocity_noise");
-  EXPECT_TRUE(startsWith(velocity, "~vehicle_velocity_std = -0.02 must be in [0, 10] (m/s)"))
-      << velocity;
-  const std::string yaw_rate = error("wild_yaw_rate");
-  EXPECT_TRUE(startsWith(yaw_rate, "~pad_yaw_rate_std = 20 must be in [0, 10] (rad/s)"))
-      << yaw_rate;
-  const std::string imm = error("imm_without_acceleration");
-  EXPECT_TRUE(
-      startsWith(imm, "~maneuver_switch = 5 must be 0, or in (0, 1e6] with ~pad_accel_std > 0"))
-      << imm;
-  const std::string loud = error("imm_loud_steady_model");
-  EXPECT_TRUE(startsWith(loud, "~steady_accel_noise = 0.5 must be > 0, and <= ~accel_noise"))
-      << loud;
-  const std::string sway = error("sway_without_imm");
-  EXPECT_TRUE(
-      startsWith(sway, "~sway_models = 3 must be 0, or in [1, 16] with ~maneuver_switch > 0"))
-      << sway;
-  const std::string periods = error("sway_periods_reversed");
-  EXPECT_TRUE(startsWith(periods, "~sway_period_max = 5 must be in [~sway_period_min, 1000] (s)"))
-      << periods;
-  const std::string rate = error("slow_target");
-  EXPECT_TRUE(startsWith(rate, "~target_rate = 10 must be in [30, 1000] (Hz)")) << rate;
-  const std::string future = error("future_beyond_history");
-  EXPECT_TRUE(startsWith(future, "~max_future_stamp = 2 must be in (0, ~history)")) << future;
-  const std::string confirm = error("confirm_beyond_history");
-  EXPECT_TRUE(startsWith(confirm, "~confirm_window = 3 must be in [0, ~history] (s)")) << confirm;
+  const std::string future = error("future_too_far");
+  EXPECT_TRUE(startsWith(future, "~max_future_stamp = 2 must be in [0.001, 1] (s)")) << future;
   const std::string ratio = error("missing_tag_ratio_below_one");
   EXPECT_TRUE(startsWith(ratio, "~missing_tag_ratio = 0.5 must be 0 (off) or in [1, 100]"))
       << ratio;

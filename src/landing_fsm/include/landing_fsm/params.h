@@ -59,11 +59,10 @@ struct Params {
   double handshake_timeout_s = 10.0;       // s to reach OFFBOARD (and armed) after start
 
   // Input staleness (age = now - stamp).
-  double target_timeout_s = 0.5;  // s, older target messages count as "tag lost"
+  double target_timeout_s = 0.5;  // s, older pad_estimator/target messages: no estimate
   // s, detection age above which the tag counts as lost; it includes the camera
   // latency (0.37 s in the paper) and must ride over a missed frame or two at 8 Hz
   double target_max_age_s = 1.2;
-  double max_prediction_s = 0.3;  // s, longest forward prediction of a target
   // m, a visible target further than this (horizontally) from where the UWB fixes put
   // the pad is not used (0 = no check); see config/landing_fsm.yaml for its derivation
   double vision_uwb_gate = 2.0;

@@ -58,27 +58,12 @@ class LandingStateMachine {
   unsigned retries() const { return retries_; }
 
  private:
-  // The pad relative to the vehicle in ENU, from vision or dead-reckoned from it.
-  struct PadTrack {
-    bool valid = false;
-    double stamp = 0.0;                                  // s, last vision update
-    Eigen::Vector2d relative = Eigen::Vector2d::Zero();  // m, pad - vehicle, ENU, at stamp
-    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad velocity, ENU, at stamp
-    // m/s, the filter's own pad velocity (LandingTarget.pad_velocity), ENU, at stamp: the
-    // blind pad's (padVelocity)
-    Eigen::Vector2d filter_velocity = Eigen::Vector2d::Zero();
-    // m/s^2, pad acceleration, ENU (the filter's, else the 2 s fit of its velocity;
-    // bounded), at stamp
-    Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();
-    Eigen::Vector2d vehicle = Eigen::Vector2d::Zero();  // m, vehicle map position at stamp
-  };
-  // Freshness of every input at this tick. `target`: the tag counts as seen;
-  // `target_current`: its state is recent enough to be predicted to now (older but
-  // still seen targets leave the pad track to dead reckoning).
+  // Freshness of every input at this tick. `estimate`: pad_estimator has a current
+  // estimate of the pad (seen or predicted blind); `target`: the tag counts as seen.
   struct Freshness {
     bool autopilot = false, pose = false, velocity = false, acceleration = false,
-         vehicle_uwb = false, pad = false, rangefinder = false, target = false,
-         target_current = false;
+         vehicle_uwb = false, pad = false, rangefinder = false, estimate = false,
+         target = false;
     // target, and a detection is coming in: the error is measured, not only predicted.
     bool target_seen = false;
     bool target_rejected = false;      // visible, but inconsistent with UWB (see freshness)
@@ -89,11 +74,8 @@ class LandingStateMachine {
   void derive(const Inputs& in);
   void fallBack(const std::string& reason, double now);
   Freshness freshness(const Inputs& in) const;
-  void updatePadTrack(const Inputs& in, const Freshness& fresh);
-  // The pad's velocity dead-reckoned to `now` (exact on a tick with a fresh target).
-  // `measured`: the tag is seen (f.target), the pad velocity is the vehicle's velocity
-  // now plus the filter's relative one; blind, the filter's own pad velocity.
-  Eigen::Vector2d padVelocity(double now, bool measured) const;
+  // The estimator's pad acceleration, bounded (zero when it has none).
+  Eigen::Vector2d padAcceleration(const Inputs& in) const;
   void updatePadUwbVelocity(const Inputs& in);
   double estimateHeight(const Inputs& in, const Freshness& fresh);
   // How far the surface under the rangefinder dropped between its last two samples
@@ -101,7 +83,7 @@ class LandingStateMachine {
   void updateSurfaceDrop(const Inputs& in, const Freshness& fresh);
   // The rangefinder saw the pad's edge: the vehicle is over the ground below a raised pad.
   bool leftThePad() const;
-  // Relative pad position (ENU) now; false when unknown.
+  // Relative pad position (ENU) now, the estimator's; false when it has none.
   bool padRelative(const Inputs& in, const Freshness& fresh, Eigen::Vector2d* relative) const;
   // Returns false when the machine left the state (a failsafe fired).
   bool checkAutopilot(const Inputs& in, const Freshness& fresh, double height, Output* out);
@@ -175,7 +157,6 @@ class LandingStateMachine {
   bool land_requested_ = false;  // retries_spent_action land: HOLD asks for land_mode
   double last_land_request_ = -1e9;
 
-  PadTrack pad_track_;
   // Height anchor for dead reckoning with the autopilot's local z.
   bool height_anchor_valid_ = false;
   double height_anchor_ = 0.0, height_anchor_z_ = 0.0, height_anchor_stamp_ = 0.0;
@@ -186,8 +167,6 @@ class LandingStateMachine {
   double surface_drop_ = 0.0;
   // Pad velocity from its UWB fixes (feed-forward in UWB guidance).
   WindowVelocity pad_uwb_velocity_;
-  // Pad acceleration: the slope of its vision velocity estimate.
-  WindowVelocity pad_acceleration_;
   DetectionRhythm detections_;
 };
 

@@ -25,20 +25,22 @@ const char* stateName(State state);
 // True for the states in which a landing is in progress (the autopilot is ours).
 bool isActive(State state);
 
-// Filtered pad state from tag_servo (landing_msgs/LandingTarget), base_stabilized frame.
+// The pad relative to the vehicle: pad_estimator's estimate (landing_msgs/LandingTarget),
+// in the level frame (the vehicle's origin, ENU axes: those of map), predicted by the
+// estimator to `stamp`. The machine uses it as it is: it neither predicts nor rotates it.
 struct TargetInput {
   bool received = false;
   double stamp = 0.0;          // s, time the state is valid for
-  bool visible = false;        // tag_servo fused a detection within its visibility timeout
-  double detection_age = 0.0;  // s since the last fused detection, at `stamp`
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, pad relative to vehicle (z < 0)
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, pad relative to vehicle
-  // m/s, the pad's own velocity (base_stabilized axes), as tag_servo's filter sums it with
-  // its own vehicle velocity sample (LandingTarget.msg: why not with another one)
-  Eigen::Vector2d pad_velocity = Eigen::Vector2d::Zero();
-  // m/s^2, the pad's own acceleration when tag_servo's filter estimates it
+  bool valid = false;          // the estimator has an estimate (LandingTarget.position_valid)
+  bool visible = false;        // a tag pose was fused within the estimator's visibility timeout
+  double detection_age = 0.0;  // s since the last fused tag capture, at `stamp`
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, pad minus vehicle, ENU (z < 0)
+  Eigen::Vector2d pad_velocity = Eigen::Vector2d::Zero();  // m/s, the pad's own, ENU
+  // m/s^2, the pad's own acceleration, ENU, when the estimator estimates it (else zero)
   bool acceleration_estimated = false;
   Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();
+  bool height_valid = false;
+  double height = 0.0;        // m, the vehicle above the pad
   double position_std = 0.0;  // m, 1-sigma of the horizontal position (larger axis)
 };
 

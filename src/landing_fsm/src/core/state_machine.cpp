@@ -19,11 +19,8 @@ constexpr double kMaxDt = 0.2;
 constexpr double kHeightDeadReckoningS = 5.0;
 // Window of the pad's UWB velocity fit.
 constexpr double kPadVelocityWindowS = 2.0;
-// Window of the pad's acceleration fit, and the largest acceleration believed. 2 s,
-// not 1 s: with a long lead (up to 1.1 s) the fit's noise is fed forward; a curving
-// pad's acceleration turns slowly (fast.yaml: 8.6 deg/s), so the longer window costs
-// little lag.
-constexpr double kPadAccelerationWindowS = 2.0;
+// The largest pad acceleration fed forward (the estimator's, m/s^2): a diverging estimate
+// must not become a command.
 constexpr double kMaxPadAcceleration = 3.0;
 
 // Derived thresholds (docs/architecture.md, "Derived thresholds"). Detections thin out
@@ -103,7 +100,7 @@ bool isActive(State state) {
 }
 
 LandingStateMachine::LandingStateMachine(const Params& params)
-    : pad_uwb_velocity_(kPadVelocityWindowS), pad_acceleration_(kPadAccelerationWindowS) {
+    : pad_uwb_velocity_(kPadVelocityWindowS) {
   setParams(params);
 }
 
@@ -159,8 +156,6 @@ bool LandingStateMachine::abort(double now, std::string* why) {
 void LandingStateMachine::transition(State next, const std::string& reason, double now) {
   if (next == State::kTracking && state_ != State::kDescending) {
     law_->reset();
-    pad_acceleration_.reset();
-    pad_track_.acceleration.setZero();
     track_height_ = derived_.hover_height;
   }
   // One attempt (TRACKING entered from guidance) has one alignment budget and one
@@ -226,9 +221,10 @@ LandingStateMachine::Freshness LandingStateMachine::freshness(const Inputs& in) 
       params_.use_rangefinder && in.rangefinder.in_range &&
       fresh(in.rangefinder.received, in.rangefinder.stamp, now, params_.rangefinder_timeout_s);
   const TargetInput& t = in.target;
-  f.target = fresh(t.received, t.stamp, now, params_.target_timeout_s) && t.visible &&
+  f.estimate = fresh(t.received, t.stamp, now, params_.target_timeout_s) && t.valid &&
+               t.position.allFinite();
+  f.target = f.estimate && t.visible &&
              t.detection_age + std::max(0.0, now - t.stamp) <= params_.target_max_age_s;
-  f.target_current = f.target && now - t.stamp <= params_.max_prediction_s;
   // One gate per source: the vision target must agree with UWB, which measures the same
   // relative position independently (the pad's fix minus the vehicle's, each carried to
   // now with its velocity). A target far from it is a spoof or the wrong tag, and
@@ -243,12 +239,9 @@ LandingStateMachine::Freshness LandingStateMachine::freshness(const Inputs& in) 
     const Eigen::Vector2d uwb =
         (in.pad_uwb.position.head<2>() + pad_velocity * pad_age) -
         (in.vehicle_uwb.position.head<2>() + vehicle_velocity * vehicle_age);
-    const double horizon = std::max(0.0, now - t.stamp);
-    const Eigen::Vector2d vision =
-        yawRotation(in.pose.yaw) * (t.position.head<2>() + t.velocity * horizon);
-    f.vision_uwb_distance = (vision - uwb).norm();
+    f.vision_uwb_distance = (t.position.head<2>() - uwb).norm();
     if (params_.vision_uwb_gate > 0.0 && !(f.vision_uwb_distance <= params_.vision_uwb_gate)) {
-      f.target = f.target_current = false;
+      f.target = f.estimate = false;
       f.target_rejected = true;
     }
   } else {
@@ -258,45 +251,12 @@ LandingStateMachine::Freshness LandingStateMachine::freshness(const Inputs& in) 
   return f;
 }
 
-void LandingStateMachine::updatePadTrack(const Inputs& in, const Freshness& f) {
-  if (!f.target_current || !f.pose) return;
-  const TargetInput& t = in.target;
-  // tag_servo already predicted the state to its stamp (latency compensation); carry
-  // it on to now with the filter's relative velocity.
-  const double horizon = std::max(in.now - t.stamp, 0.0);
-  const Eigen::Vector2d relative_bs = t.position.head<2>() + t.velocity * horizon;
-  const Eigen::Matrix2d R = yawRotation(in.pose.yaw);  // base_stabilized -> map
-  const Eigen::Vector2d vehicle_velocity =
-      f.velocity ? Eigen::Vector2d(in.velocity.velocity.head<2>()) : Eigen::Vector2d::Zero();
-  pad_track_.valid = true;
-  pad_track_.stamp = in.now;
-  pad_track_.relative = R * relative_bs;
-  // Pad velocity = vehicle velocity + relative velocity from the filter. Not
-  // LandingTarget.pad_velocity (the same sum with the filter's own velocity sample, which
-  // carries less of mavros' noise): fed forward on fast.yaml it raised the descent RMS,
-  // 3.82 against 3.46 cm over 45 / 35 trials, for a reason not found (docs/results.md).
-  pad_track_.velocity = vehicle_velocity + R * t.velocity;
-  // Blind, one velocity is carried for the whole dead reckoning and feed-forward: the
-  // sum above holds one more sample of mavros' noise (0.02 m/s per axis in SITL), which
-  // the filter's own sum cancels (over DESCENDING 0.041-0.055 m/s RMS from the truth
-  // against 0.019-0.035 m/s, docs/results.md 2026-12-18): 3-4 cm over a 1.5 s blind
-  // descent.
-  pad_track_.filter_velocity = R * t.pad_velocity;
-  pad_track_.vehicle = in.pose.position.head<2>();
-  // The filter's own acceleration state when it has one (it follows the pad without the
-  // ~1 s lag of a 2 s fit of the velocity, the fit centred 1 s back), else that fit.
-  pad_acceleration_.add(in.now, pad_track_.velocity);
-  Eigen::Vector2d acceleration =
-      t.acceleration_estimated ? Eigen::Vector2d(R * t.acceleration) : pad_acceleration_.velocity();
-  if (acceleration.norm() > kMaxPadAcceleration) {
-    acceleration *= kMaxPadAcceleration / acceleration.norm();
-  }
-  pad_track_.acceleration = acceleration;
-}
-
-Eigen::Vector2d LandingStateMachine::padVelocity(double now, bool measured) const {
-  const Eigen::Vector2d& velocity = measured ? pad_track_.velocity : pad_track_.filter_velocity;
-  return velocity + pad_track_.acceleration * std::max(now - pad_track_.stamp, 0.0);
+Eigen::Vector2d LandingStateMachine::padAcceleration(const Inputs& in) const {
+  if (!in.target.acceleration_estimated) return Eigen::Vector2d::Zero();
+  Eigen::Vector2d a = in.target.acceleration;
+  if (!a.allFinite()) return Eigen::Vector2d::Zero();
+  if (a.norm() > kMaxPadAcceleration) a *= kMaxPadAcceleration / a.norm();
+  return a;
 }
 
 void LandingStateMachine::updatePadUwbVelocity(const Inputs& in) {
@@ -308,8 +268,8 @@ double LandingStateMachine::estimateHeight(const Inputs& in, const Freshness& f)
   double measured = kNaN;
   if (f.rangefinder) {
     measured = in.rangefinder.range;
-  } else if (f.target_current) {
-    measured = -in.target.position.z();
+  } else if (f.target && in.target.height_valid) {
+    measured = in.target.height;
   }
   if (std::isfinite(measured)) {
     if (f.pose) {
@@ -355,14 +315,10 @@ bool LandingStateMachine::leftThePad() const {
 
 bool LandingStateMachine::padRelative(const Inputs& in, const Freshness& f,
                                       Eigen::Vector2d* relative) const {
-  if (!pad_track_.valid || !f.pose) return false;
-  // Dead reckoning: the pad keeps its acceleration (a pad on a curve: at 0.4 m/s^2 a
-  // constant velocity is 20 cm off after a 1 s blind descent), the vehicle moved as
-  // its local position says. Exact (zero horizon) on a tick with a fresh target.
-  const double since = std::max(in.now - pad_track_.stamp, 0.0);
-  *relative = pad_track_.relative + pad_track_.filter_velocity * since +
-              0.5 * pad_track_.acceleration * since * since -
-              (in.pose.position.head<2>() - pad_track_.vehicle);
+  // The estimator predicted it to its stamp, blind or not (its prediction integrates the
+  // vehicle's velocity and the pad's modelled motion); nothing is added here.
+  if (!f.estimate) return false;
+  *relative = in.target.position.head<2>();
   return true;
 }
 
@@ -584,8 +540,8 @@ Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshnes
   const Eigen::Vector3d measurement(-relative.x(), -relative.y(), z);
   const Eigen::Vector3d setpoint(0.0, 0.0, setpoint_z);
   Eigen::Vector3d feedforward = Eigen::Vector3d::Zero();
-  feedforward.head<2>() = params_.feedforward_gain * (padVelocity(in.now, f.target) +
-                                                      derived_.lead_s * pad_track_.acceleration);
+  feedforward.head<2>() = params_.feedforward_gain *
+                          (in.target.pad_velocity + derived_.lead_s * padAcceleration(in));
   return law_->update(setpoint, measurement, feedforward, dt);
 }
 
@@ -671,8 +627,8 @@ Eigen::Vector3d LandingStateMachine::track(const Inputs& in, const Freshness& f,
   if (align_budget_ < 0.0) {
     // The time to align: close the initial error at the speed the vehicle has beyond
     // the pad's, then settle within align_settle_responses response times.
-    const double closing =
-        std::max(params_.max_horizontal_speed - pad_track_.velocity.norm(), kMinClosingSpeed);
+    const double closing = std::max(
+        params_.max_horizontal_speed - in.target.pad_velocity.norm(), kMinClosingSpeed);
     align_budget_ = params_.track_dwell_s + 2.0 * relative.norm() / closing +
                     params_.align_settle_responses * std::max(derived_.lead_s, 0.05);
   }
@@ -698,7 +654,7 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
   if (!f.target) {
     if (std::isfinite(height) && height < params_.touch_height) {
       transition(State::kTouchdown, "tag_lost_low", in.now);
-    } else if (std::isfinite(height) && height < derived_.blind_height && pad_track_.valid) {
+    } else if (std::isfinite(height) && height < derived_.blind_height && f.estimate) {
       // Below the height at which the board still fits the image the loss is expected:
       // the rest of the descent is flown on the estimate's prediction.
       transition(State::kTouchdown, "tag_lost_below_fit_height", in.now);
@@ -798,7 +754,7 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   const bool pushed =
       heldFor(-command.z() >= 2.0 * params_.landed_speed, now, pushTime(), &pushing_since_);
   const double relative_speed =
-      (padVelocity(now, f.target) - in.velocity.velocity.head<2>()).norm();
+      (in.target.pad_velocity - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
   const bool landed = heldFor(still && pushed, now, params_.landed_time_s, &landed_since_);
   const bool low = landed || (std::isfinite(height) && height <= params_.disarm_height);
@@ -854,7 +810,6 @@ Output LandingStateMachine::update(const Inputs& in) {
     detections_.add(now, in.target.stamp - in.target.detection_age);
   }
   const Freshness f = freshness(in);
-  updatePadTrack(in, f);
   updatePadUwbVelocity(in);
   const double height = estimateHeight(in, f);
   last_height_ = height;

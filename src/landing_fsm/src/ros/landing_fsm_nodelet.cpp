@@ -97,7 +97,7 @@ void LandingFsmNodelet::onInit() {
   arming_client_ = nh.serviceClient<mavros_msgs::CommandBool>("mavros/cmd/arming");
 
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  target_sub_ = nh.subscribe("tag_servo/target", 5, &LandingFsmNodelet::onTarget, this, hints);
+  target_sub_ = nh.subscribe("pad_estimator/target", 5, &LandingFsmNodelet::onTarget, this, hints);
   uwb_sub_ = nh.subscribe("uwb/pose", 5, &LandingFsmNodelet::onVehicleUwb, this, hints);
   if (!params_.pad_static) {
     pad_uwb_sub_ = nh.subscribe("pad/uwb/pose", 5, &LandingFsmNodelet::onPadUwb, this, hints);
@@ -185,32 +185,36 @@ bool LandingFsmNodelet::acceptStamp(const std::string& input, const ros::Time& s
 void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   TargetInput& t = inputs_.target;
-  if (!finite(msg->position) || !finite(msg->velocity) || !finite(msg->pad_velocity) ||
-      !finite(msg->acceleration) || !std::isfinite(msg->age) || msg->age < 0.0) {
-    reject("tag_servo/target", "non-finite",
-           "non-finite position/velocity/pad_velocity/acceleration or bad age");
+  if (msg->position_valid &&
+      (!finite(msg->position) || !finite(msg->pad_velocity) || !finite(msg->acceleration) ||
+       !std::isfinite(msg->height) || !std::isfinite(msg->age) || msg->age < 0.0)) {
+    reject("pad_estimator/target", "non-finite",
+           "non-finite position/pad_velocity/acceleration/height or bad age");
     return;
   }
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != "base_stabilized") {
-    reject("tag_servo/target", "frame",
-           "frame " + msg->header.frame_id + " is not base_stabilized");
+  // The estimate is a vector in the axes of map (ENU), which this machine flies in.
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != options_.frame_id) {
+    reject("pad_estimator/target", "frame",
+           "frame " + msg->header.frame_id + " is not ~frame_id " + options_.frame_id);
     return;
   }
   double stamp = 0.0;
-  if (!acceptStamp("tag_servo/target", msg->header.stamp, t.stamp, t.received, &stamp)) return;
+  if (!acceptStamp("pad_estimator/target", msg->header.stamp, t.stamp, t.received, &stamp)) return;
   t.received = true;
   t.stamp = stamp;
-  t.visible = msg->visible;
+  t.valid = msg->position_valid;
+  t.visible = msg->position_valid && msg->visible;
   t.detection_age = msg->age;
   t.position = Eigen::Vector3d(msg->position.x, msg->position.y, msg->position.z);
-  t.velocity = Eigen::Vector2d(msg->velocity.x, msg->velocity.y);
   t.pad_velocity = Eigen::Vector2d(msg->pad_velocity.x, msg->pad_velocity.y);
-  t.acceleration_estimated = msg->acceleration_estimated;
+  t.acceleration_estimated = msg->acceleration_valid;
   t.acceleration = t.acceleration_estimated
                        ? Eigen::Vector2d(msg->acceleration.x, msg->acceleration.y)
                        : Eigen::Vector2d(Eigen::Vector2d::Zero());
+  t.height_valid = msg->height_valid;
+  t.height = msg->height;
   // The larger horizontal variance; NaN / negative (unknown) leaves the tolerance alone.
-  const double variance = std::max(msg->covariance[0], msg->covariance[7]);
+  const double variance = std::max(msg->covariance[0], msg->covariance[10]);
   t.position_std = std::isfinite(variance) && variance > 0.0 ? std::sqrt(variance) : 0.0;
   // A new target acts at once instead of waiting up to a timer period.
   if (options_.control_on_target) tick(ros::Time::now());
@@ -442,7 +446,7 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
     ++targets_rejected_;
     char text[160];
     std::snprintf(text, sizeof(text),
-                  "tag_servo/target %.2f m from where UWB puts the pad (> ~vision_uwb_gate "
+                  "pad_estimator/target %.2f m from where UWB puts the pad (> ~vision_uwb_gate "
                   "%.2f m): not used",
                   out.vision_uwb_distance, params_.vision_uwb_gate);
     logLimited(ros::console::levels::Warn, "target inconsistent with UWB", text);
@@ -574,7 +578,7 @@ void LandingFsmNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   };
   const bool active = isActive(last_output_.state);
   const Age ages[] = {
-      {"tag_servo/target", inputs_.target.received, inputs_.target.stamp, p.target_timeout_s,
+      {"pad_estimator/target", inputs_.target.received, inputs_.target.stamp, p.target_timeout_s,
        false},
       {"uwb/pose", inputs_.vehicle_uwb.received, inputs_.vehicle_uwb.stamp, p.uwb_timeout_s,
        last_output_.state == State::kUwbGuidance},

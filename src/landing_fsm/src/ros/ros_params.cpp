@@ -53,7 +53,6 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
   ok &= read(pnh, "handshake_timeout_s", &p->handshake_timeout_s, error);
   ok &= read(pnh, "target_timeout_s", &p->target_timeout_s, error);
   ok &= read(pnh, "target_max_age_s", &p->target_max_age_s, error);
-  ok &= read(pnh, "max_prediction_s", &p->max_prediction_s, error);
   ok &= read(pnh, "vision_uwb_gate", &p->vision_uwb_gate, error);
   ok &= read(pnh, "uwb_timeout_s", &p->uwb_timeout_s, error);
   ok &= read(pnh, "stale_grace_s", &p->stale_grace_s, error);

@@ -6,11 +6,11 @@
 
 namespace tag_servo {
 
-PositionMeasurement levelMeasurement(double stamp, const Eigen::Isometry3d& T_level_cam,
-                                     const PadMeasurement& pad) {
+LevelPadPose levelMeasurement(double stamp, const Eigen::Isometry3d& T_level_cam,
+                              const PadMeasurement& pad) {
   const Eigen::Isometry3d T_cam_pad = toEigen(pad.cMp);
   const Eigen::Matrix3d R = T_level_cam.linear();
-  PositionMeasurement m;
+  LevelPadPose m;
   m.stamp = stamp;
   m.position = cameraToBody(T_level_cam, T_cam_pad.translation());
   m.covariance = R * pad.covariance_cam * R.transpose();

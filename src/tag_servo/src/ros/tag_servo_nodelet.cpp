@@ -1,12 +1,12 @@
-// Thin ROS layer over tag_servo_core: images in, tag detections, the pad tf and the
-// filtered, latency-compensated landing target out.
+// Thin ROS layer over tag_servo_core: images in; tag detections, the pad tf and the
+// pad's pose in the level frame (tag_servo/pad_measurement, for pad_estimator) out.
+// Nothing here filters or predicts: that is pad_estimator's job.
 #include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/TransformStamped.h>
-#include <geometry_msgs/TwistStamped.h>
 #include <image_transport/image_transport.h>
 #include <landing_msgs/BoardVisibility.h>
-#include <landing_msgs/LandingTarget.h>
+#include <landing_msgs/PadMeasurement.h>
 #include <landing_msgs/TagDetectionArray.h>
 #include <nodelet/nodelet.h>
 #include <ros/callback_queue.h>
@@ -36,7 +36,6 @@
 #include "tag_servo/pad_tracker.h"
 #include "tag_servo/ros/tag_servo_params.h"
 #include "tag_servo/stamp_guard.h"
-#include "tag_servo/target_filter.h"
 
 namespace tag_servo {
 namespace {
@@ -100,7 +99,8 @@ class TagServoNodelet : public nodelet::Nodelet {
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
 
     detections_pub_ = nh.advertise<landing_msgs::TagDetectionArray>("tag_servo/detections", 10);
-    target_pub_ = nh.advertise<landing_msgs::LandingTarget>("tag_servo/target", 10);
+    measurement_pub_ =
+        nh.advertise<landing_msgs::PadMeasurement>("tag_servo/pad_measurement", 10);
     // Latched: landing_fsm needs the board's heights before the first detection.
     visibility_pub_ =
         nh.advertise<landing_msgs::BoardVisibility>("tag_servo/board_visibility", 1, true);
@@ -108,12 +108,10 @@ class TagServoNodelet : public nodelet::Nodelet {
     debug_pub_ = it.advertise("tag_servo/debug_image", 1);
 
     imu_sub_ = nh.subscribe("mavros/imu/data", 50, &TagServoNodelet::onImu, this);
-    velocity_sub_ = nh.subscribe("mavros/local_position/velocity_local", 50,
-                                 &TagServoNodelet::onVelocity, this);
     info_sub_ = nh.subscribe("camera/camera_info", 5, &TagServoNodelet::onCameraInfo, this);
 
-    // Detection runs on its own queue and thread so that it never delays the
-    // fixed-rate target timer, IMU or velocity callbacks.
+    // Detection runs on its own queue and thread so that it never delays the IMU
+    // callbacks it waits for.
     ros::NodeHandle image_nh(nh);
     image_nh.setCallbackQueue(&image_queue_);
     image_transport::ImageTransport image_it(image_nh);
@@ -125,30 +123,29 @@ class TagServoNodelet : public nodelet::Nodelet {
 
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh);
     diagnostics_->setHardwareID("tag_servo");
-    diagnostics_->add("tag detection and target filter", this, &TagServoNodelet::diagnose);
-    timer_ = nh.createTimer(ros::Duration(1.0 / target_rate_hz_), &TagServoNodelet::onTimer, this);
-    NODELET_INFO("tag_servo: %zu board tag(s) of %s, target at %.0f Hz", board_.tags.size(),
-                 board_.family.c_str(), target_rate_hz_);
+    diagnostics_->add("tag detection", this, &TagServoNodelet::diagnose);
+    timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
+      diagnostics_->update();
+    });
+    NODELET_INFO("tag_servo: %zu board tag(s) of %s", board_.tags.size(), board_.family.c_str());
   }
 
   void readParameters(const ros::NodeHandle& pnh) {
     const TagServoParams p = loadTagServoParams(pnh);  // throws naming the bad key
     board_ = p.board;
     tracker_ = std::make_unique<PadTracker>(board_, p.tracker);
-    filter_ = std::make_unique<TargetFilter>(p.filter);
-    sway_models_ = p.filter.sway_models;
-    history_s_ = p.filter.history_s;
-    visibility_timeout_ = p.visibility_timeout_s;
-    target_rate_hz_ = p.target_rate_hz;
     base_frame_ = p.base_frame;
     stabilized_frame_ = p.stabilized_frame;
     camera_frame_ = p.camera_frame;
+    level_axes_frame_ = p.level_axes_frame;
     pad_frame_ = p.pad_frame;
     publish_stabilized_tf_ = p.publish_stabilized_tf;
     input_wait_s_ = p.input_wait_s;
     max_future_stamp_s_ = p.max_future_stamp_s;
     input_max_gap_s_ = p.input_max_gap_s;
-    attitude_ = AttitudeHistory(history_s_ + 1.0, input_max_gap_s_);
+    // The attitude is looked up at the capture stamp of an image up to ~input_wait late;
+    // a second of history covers any latency a camera has.
+    attitude_ = AttitudeHistory(kAttitudeHistoryS, input_max_gap_s_);
   }
 
   // --- inputs on the default queue ---------------------------------------------------
@@ -183,29 +180,6 @@ class TagServoNodelet : public nodelet::Nodelet {
       tf.transform = toMsg(T);
       tf_broadcaster_.sendTransform(tf);
     }
-  }
-
-  void onVelocity(const geometry_msgs::TwistStampedConstPtr& msg) {
-    const Eigen::Vector3d v(msg->twist.linear.x, msg->twist.linear.y, msg->twist.linear.z);
-    if (!v.allFinite()) {
-      NODELET_WARN_THROTTLE(kThrottle, "tag_servo: vehicle velocity is not finite; ignored");
-      return;
-    }
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      const StampVerdict verdict = admit(msg->header.stamp, filter_->newestVehicleVelocity(),
-                                         [this] { filter_->clearVehicleVelocity(); });
-      if (verdict != StampVerdict::kAccept) {
-        ++refused_velocity_;
-        lock.unlock();
-        return refused("vehicle velocity", msg->header.stamp, verdict);
-      }
-      // velocity_local is ENU (frame map), the filter's level-frame axes.
-      filter_->addVehicleVelocity(msg->header.stamp.toSec(), v);
-      velocity_seen_ = true;
-      velocity_stalled_ = false;
-    }
-    inputs_cv_.notify_all();
   }
 
   // Stamp admission of one time-ordered input (called with mutex_ held): refuses stamps
@@ -354,20 +328,16 @@ class TagServoNodelet : public nodelet::Nodelet {
           e.what());
     }
     Eigen::Quaterniond q_world_body;
-    bool have_attitude = false, have_velocity = true;
+    bool have_attitude = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      waitForInputsAt(stamp.toSec(), &lock);
+      waitForAttitudeAt(stamp.toSec(), &lock);
       have_attitude = attitude_.attitudeAt(stamp.toSec(), &q_world_body);
-      have_velocity = !velocity_seen_ || velocityKnownAt(stamp.toSec());
     }
     if (!have_attitude) {
       return problem("no IMU attitude at the image stamp",
                      "no IMU samples around it within ~input_max_gap, or none after it within "
                      "~input_wait");
-    }
-    if (!have_velocity) {
-      problem("no vehicle velocity at the image stamp; the newest is held");
     }
     // Eq. 9-10: camera in the level frame = the IMU attitude at the capture (roll and
     // pitch as in the published base_link -> base_stabilized, then the heading) times the
@@ -417,16 +387,21 @@ class TagServoNodelet : public nodelet::Nodelet {
     }
     ++pads_;
     const Eigen::Isometry3d T_cam_pad = tag_servo::toEigen(r.pad.cMp);
-    const PositionMeasurement m = levelMeasurement(stamp.toSec(), T_level_cam, r.pad);
-    TargetFilter::Result result;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      result = filter_->addMeasurement(m);
-      ++results_[static_cast<int>(result)];
+    const LevelPadPose m = levelMeasurement(stamp.toSec(), T_level_cam, r.pad);
+    landing_msgs::PadMeasurement pm;
+    pm.header.stamp = stamp;
+    pm.header.frame_id = level_axes_frame_;
+    pm.position.x = m.position.x();
+    pm.position.y = m.position.y();
+    pm.position.z = m.position.z();
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) pm.covariance[3 * i + j] = m.covariance(i, j);
     }
-    if (result != TargetFilter::Result::kFused && result != TargetFilter::Result::kStarted) {
-      problem(std::string("detection ") + TargetFilter::name(result));
-    }
+    pm.has_yaw = m.has_yaw;
+    pm.yaw = m.yaw;
+    pm.yaw_variance = m.yaw_variance;
+    pm.tags = static_cast<uint32_t>(r.pad.tags.size());
+    measurement_pub_.publish(pm);
     geometry_msgs::TransformStamped tf;
     tf.header.stamp = stamp;
     tf.header.frame_id = out->header.frame_id;
@@ -460,97 +435,21 @@ class TagServoNodelet : public nodelet::Nodelet {
     debug_pub_.publish(cv_bridge::CvImage(msg.header, "bgr8", bgr).toImageMsg());
   }
 
-  // The IMU sample and the vehicle velocity at or after a capture have normally arrived
-  // long before the image (the camera's latency is many IMU periods), but they travel on
-  // connections of their own and, in lockstep simulation or on a loaded computer, the
-  // image can overtake them. Processing it before them would rotate it with whatever
-  // attitude happened to be the newest, so it waits for them, bounded by ~input_wait of
-  // wall time: the wait is for message delivery, which only wall time measures (a
-  // simulator may hold the simulated clock until this image is answered). An input that
-  // did not arrive in time is not waited for again until its next sample arrives, so a
-  // dead stream costs one wait, not one per image.
-  void waitForInputsAt(double t, std::unique_lock<std::mutex>* lock) {
+  // The IMU sample at or after a capture has normally arrived long before the image (the
+  // camera's latency is many IMU periods), but it travels on a connection of its own and,
+  // in lockstep simulation or on a loaded computer, the image can overtake it. Processing
+  // it before would rotate it with whatever attitude happened to be the newest, so it
+  // waits, bounded by ~input_wait of wall time: the wait is for message delivery, which
+  // only wall time measures (a simulator may hold the simulated clock until this image is
+  // answered). An IMU that did not arrive in time is not waited for again until its next
+  // sample arrives, so a dead stream costs one wait, not one per image.
+  void waitForAttitudeAt(double t, std::unique_lock<std::mutex>* lock) {
     Eigen::Quaterniond unused;
-    const auto attitude_known = [&] { return attitude_.attitudeAt(t, &unused); };
-    const auto velocity_known = [&] { return !velocity_seen_ || velocityKnownAt(t); };
-    const auto covered = [&] {
-      return (attitude_stalled_ || attitude_known()) && (velocity_stalled_ || velocity_known());
-    };
+    const auto covered = [&] { return attitude_stalled_ || attitude_.attitudeAt(t, &unused); };
     if (covered() || input_wait_s_ <= 0.0) return;
     if (inputs_cv_.wait_for(*lock, std::chrono::duration<double>(input_wait_s_), covered)) return;
     ++input_wait_timeouts_;
-    if (!attitude_known()) attitude_stalled_ = true;
-    if (!velocity_known()) velocity_stalled_ = true;
-  }
-
-  // A vehicle velocity sample at or within ~input_max_gap after t (mutex_ held).
-  bool velocityKnownAt(double t) const {
-    return filter_->hasVehicleVelocityAt(t, input_max_gap_s_);
-  }
-
-  // --- fixed-rate output -----------------------------------------------------------
-
-  void onTimer(const ros::TimerEvent&) {
-    diagnostics_->update();
-    const ros::Time now = ros::Time::now();
-    if (now.isZero()) return;  // simulated clock not started
-    FilterState s;
-    Eigen::Vector3d pad_velocity, pad_acceleration;
-    double yaw = 0.0, last = 0.0;
-    bool acceleration_estimated = false, heading_estimated = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (filter_->expire(now.toSec())) {
-        NODELET_INFO("tag_servo: pad lost for longer than ~reset_timeout; estimate dropped");
-      }
-      // Unconfirmed, the estimate may be one false detection: not a target yet.
-      if (!filter_->confirmed() || !filter_->predict(now.toSec(), &s) ||
-          !attitude_.latestYaw(&yaw)) {
-        return;
-      }
-      last = filter_->lastFusedStamp();
-      pad_velocity = filter_->padVelocity(s);
-      pad_acceleration = filter_->padAcceleration(s);
-      acceleration_estimated = filter_->estimatesAcceleration();
-      heading_estimated = s.heading_observed;  // only ever set when the filter estimates it
-      maneuver_probability_ = s.maneuver_probability;
-      sway_probability_ = s.sway_probability;
-      sway_period_s_ = s.sway_period_s;
-    }
-    // Level frame -> base_stabilized (the heading now).
-    const Eigen::Matrix3d R = yawRotation(yaw).transpose();
-    Eigen::Matrix<double, 6, 6> Rb = Eigen::Matrix<double, 6, 6>::Zero();
-    Rb.topLeftCorner<3, 3>() = R;
-    Rb.bottomRightCorner<3, 3>() = R;
-    const Eigen::Matrix<double, 6, 1> x = Rb * s.x.head<6>();
-    const Eigen::Matrix<double, 6, 6> P = Rb * s.P.topLeftCorner<6, 6>() * Rb.transpose();
-    landing_msgs::LandingTarget t;
-    t.header.stamp = now;
-    t.header.frame_id = stabilized_frame_;
-    t.age = now.toSec() - last;
-    t.visible = t.age <= visibility_timeout_;
-    t.position.x = x(0);
-    t.position.y = x(1);
-    t.position.z = x(2);
-    t.velocity.x = x(3);
-    t.velocity.y = x(4);
-    t.velocity.z = x(5);
-    const Eigen::Vector3d pad_velocity_bs = R * pad_velocity;
-    t.pad_velocity.x = pad_velocity_bs.x();
-    t.pad_velocity.y = pad_velocity_bs.y();
-    t.pad_velocity.z = pad_velocity_bs.z();
-    const Eigen::Vector3d acceleration = R * pad_acceleration;
-    t.acceleration.x = acceleration.x();
-    t.acceleration.y = acceleration.y();
-    t.acceleration.z = acceleration.z();
-    t.acceleration_estimated = acceleration_estimated;
-    t.heading_estimated = heading_estimated;
-    t.pad_yaw = heading_estimated ? std::remainder(s.x(kYaw) - yaw, 2.0 * M_PI) : 0.0;
-    t.pad_yaw_rate = heading_estimated ? s.x(kYawRate) : 0.0;
-    for (int i = 0; i < 6; ++i) {
-      for (int j = 0; j < 6; ++j) t.covariance[6 * i + j] = P(i, j);
-    }
-    target_pub_.publish(t);
+    attitude_stalled_ = true;
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
@@ -564,35 +463,19 @@ class TagServoNodelet : public nodelet::Nodelet {
       stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, last_problem_);
     } else {
       stat.summary(diagnostic_msgs::DiagnosticStatus::OK,
-                   filter_->initialised() ? "tracking" : "searching");
+                   pads_.load() > 0 ? "pad poses published" : "searching");
     }
     stat.add("images processed", images_.load());
     stat.add("pad poses", pads_.load());
     stat.add("ROI hits", roi_hits_.load());
     stat.add("board poses contradicted", contradicted_.load());
-    for (int i = 0; i < kResults; ++i) {
-      stat.add(std::string("filter: ") + TargetFilter::name(static_cast<TargetFilter::Result>(i)),
-               results_[i]);
-    }
-    if (filter_->mixesModels()) {
-      stat.add("manoeuvring model probability", maneuver_probability_);
-    }
-    if (sway_models_ > 0) {
-      stat.add("sway model probability", sway_probability_);
-      stat.add("sway period (s, the likeliest sway model's)", sway_period_s_);
-    }
     stat.add("IMU messages refused (stamp)", refused_imu_);
-    stat.add("velocity messages refused (stamp)", refused_velocity_);
     stat.add("clock went back (histories reset)", clock_resets_);
     stat.add("images that waited ~input_wait in vain", input_wait_timeouts_);
     stat.add("last problem", last_problem_);
   }
 
-  static constexpr int kResults = 7;
-  double maneuver_probability_ = 1.0;  // of the last published estimate (mutex_)
-  double sway_probability_ = 0.0;      // idem
-  double sway_period_s_ = 0.0;         // idem
-  int sway_models_ = 0;                // configured
+  static constexpr double kAttitudeHistoryS = 2.5;
 
   // Parameters and core objects.
   PadBoard board_;
@@ -600,12 +483,8 @@ class TagServoNodelet : public nodelet::Nodelet {
   BoardVisibility visibility_;  // last published (camera_info callback only)
   bool visibility_published_ = false;
   std::unique_ptr<PadTracker> tracker_;  // used by the image thread only
-  std::unique_ptr<TargetFilter> filter_;
-  AttitudeHistory attitude_{2.5};
-  double history_s_ = 1.5;
-  double visibility_timeout_ = 1.0;
-  double target_rate_hz_ = 50.0;
-  std::string base_frame_, stabilized_frame_, camera_frame_, pad_frame_;
+  AttitudeHistory attitude_{kAttitudeHistoryS};
+  std::string base_frame_, stabilized_frame_, camera_frame_, pad_frame_, level_axes_frame_;
   bool publish_stabilized_tf_ = true;
   double input_wait_s_ = 0.3;
   double max_future_stamp_s_ = 0.5;
@@ -619,11 +498,9 @@ class TagServoNodelet : public nodelet::Nodelet {
   std::string last_problem_;
   ros::WallTime last_problem_wall_;
   std::map<std::string, ros::WallTime> warned_;
-  int results_[kResults] = {};
-  std::condition_variable inputs_cv_;  // an IMU or velocity sample was added
-  bool velocity_seen_ = false;
-  bool attitude_stalled_ = false, velocity_stalled_ = false;  // see waitForInputsAt
-  int refused_imu_ = 0, refused_velocity_ = 0, clock_resets_ = 0, input_wait_timeouts_ = 0;
+  std::condition_variable inputs_cv_;  // an IMU sample was added
+  bool attitude_stalled_ = false;      // see waitForAttitudeAt
+  int refused_imu_ = 0, clock_resets_ = 0, input_wait_timeouts_ = 0;
   std::atomic<int> images_{0}, pads_{0}, roi_hits_{0}, contradicted_{0};
   vpImage<unsigned char> mono_;  // image thread only
 
@@ -633,9 +510,9 @@ class TagServoNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
-  ros::Publisher detections_pub_, target_pub_;
+  ros::Publisher detections_pub_, measurement_pub_;
   image_transport::Publisher debug_pub_;
-  ros::Subscriber imu_sub_, velocity_sub_, info_sub_;
+  ros::Subscriber imu_sub_, info_sub_;
   image_transport::Subscriber image_sub_;
   ros::Timer timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;

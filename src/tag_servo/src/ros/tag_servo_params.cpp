@@ -67,7 +67,6 @@ std::function<bool(const double&)> inRange(double lo, double hi) {
 TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
   TagServoParams p;
   TrackerConfig& tc = p.tracker;
-  FilterConfig& fc = p.filter;
 
   std::string board_file;
   read(pnh, "board_file", &board_file, kAnyString, "path of a board YAML, empty = one tag");
@@ -125,69 +124,15 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
         std::string(e.what()));
   }
 
-  read(pnh, "accel_noise", &fc.accel_noise, kPositive, "must be > 0 (m/s^2/sqrt(Hz))");
-  read(pnh, "pad_accel_std", &fc.pad_accel_std, kNonNegative, "must be >= 0 (m/s^2)");
-  read(pnh, "pad_accel_tau", &fc.pad_accel_tau_s, kPositive, "must be > 0 (s)");
-  read(pnh, "pad_yaw_rate_std", &fc.pad_yaw_rate_std, inRange(0.0, 10.0),
-       "must be in [0, 10] (rad/s)");
-  read(pnh, "pad_yaw_rate_tau", &fc.pad_yaw_rate_tau_s, kPositive, "must be > 0 (s)");
-  // The steady model is the manoeuvring one without its acceleration: both alike otherwise.
-  const double pad_accel_std = fc.pad_accel_std;
-  read<double>(
-      pnh, "maneuver_switch", &fc.maneuver_switch_s,
-      [pad_accel_std](const double& v) {
-        return v == 0.0 || (v > 0.0 && v <= 1e6 && pad_accel_std > 0.0);
-      },
-      "must be 0, or in (0, 1e6] with ~pad_accel_std > 0 (s)");
-  const double accel_noise = fc.accel_noise;
-  const bool mixes = fc.maneuver_switch_s > 0.0;
-  read<double>(
-      pnh, "steady_accel_noise", &fc.steady_accel_noise,
-      [accel_noise, mixes](const double& v) { return v > 0.0 && (!mixes || v <= accel_noise); },
-      "must be > 0, and <= ~accel_noise with ~maneuver_switch > 0 (m/s^2/sqrt(Hz))");
-  read<int>(
-      pnh, "sway_models", &fc.sway_models,
-      [mixes](const int& v) { return v == 0 || (v > 0 && v <= 16 && mixes); },
-      "must be 0, or in [1, 16] with ~maneuver_switch > 0");
-  read(pnh, "sway_period_min", &fc.sway_period_min_s, inRange(0.1, 1000.0),
-       "must be in [0.1, 1000] (s)");
-  const double period_min = fc.sway_period_min_s;
-  read<double>(
-      pnh, "sway_period_max", &fc.sway_period_max_s,
-      [period_min](const double& v) { return v >= period_min && v <= 1000.0; },
-      "must be in [~sway_period_min, 1000] (s)");
-  read(pnh, "sway_accel_std", &fc.sway_accel_std, inRange(1e-3, 100.0),
-       "must be in [0.001, 100] (m/s^2)");
-  read<double>(
-      pnh, "sway_damping", &fc.sway_damping, [](const double& v) { return v > 0.0 && v < 1.0; },
-      "must be in (0, 1)");
-  read(pnh, "initial_velocity_std", &fc.initial_velocity_std, kPositive, "must be > 0 (m/s)");
-  read(pnh, "vehicle_velocity_std", &fc.vehicle_velocity_std, inRange(0.0, 10.0),
-       "must be in [0, 10] (m/s)");
-  read(pnh, "gate_chi2", &fc.gate_chi2, kPositive, "must be > 0");
-  read<int>(
-      pnh, "max_rejections", &fc.max_rejections, [](const int& v) { return v >= 1; },
-      "must be >= 1");
-  read(pnh, "history", &fc.history_s, kPositive, "must be > 0 (s)");
-  const double history = fc.history_s;
-  read(pnh, "reset_timeout", &fc.reset_timeout_s, kPositive, "must be > 0 (s)");
-  read<double>(
-      pnh, "confirm_window", &fc.confirm_window_s,
-      [history](const double& v) { return v >= 0.0 && v <= history; },
-      "must be in [0, ~history] (s)");
-
-  read(pnh, "visibility_timeout", &p.visibility_timeout_s, kPositive, "must be > 0 (s)");
-  read(pnh, "target_rate", &p.target_rate_hz, inRange(30.0, 1000.0), "must be in [30, 1000] (Hz)");
   read(pnh, "base_frame", &p.base_frame, kFrameName, "must not be empty");
   read(pnh, "stabilized_frame", &p.stabilized_frame, kFrameName, "must not be empty");
   read(pnh, "camera_frame", &p.camera_frame, kFrameName, "must not be empty");
   read(pnh, "pad_frame", &p.pad_frame, kFrameName, "must not be empty");
+  read(pnh, "level_axes_frame", &p.level_axes_frame, kFrameName, "must not be empty");
   read(pnh, "publish_stabilized_tf", &p.publish_stabilized_tf, kAnyBool, "bool");
   read(pnh, "input_wait", &p.input_wait_s, inRange(0.0, 1.0), "must be in [0, 1] (s)");
-  read<double>(
-      pnh, "max_future_stamp", &p.max_future_stamp_s,
-      [history](const double& v) { return v > 0.0 && v < history; },
-      "must be in (0, ~history) (s)");
+  read(pnh, "max_future_stamp", &p.max_future_stamp_s, inRange(1e-3, 1.0),
+       "must be in [0.001, 1] (s)");
   read(pnh, "input_max_gap", &p.input_max_gap_s, kPositive, "must be > 0 (s)");
   return p;
 }

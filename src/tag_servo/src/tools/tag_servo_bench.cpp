@@ -22,10 +22,27 @@
 #include "tag_servo/frames.h"
 #include "tag_servo/level_measurement.h"
 #include "tag_servo/pad_tracker.h"
-#include "tag_servo/target_filter.h"
+#include "pad_estimator/target_filter.h"
 
 namespace tag_servo {
 namespace {
+
+using pad_estimator::FilterConfig;
+using pad_estimator::FilterState;
+using pad_estimator::PositionMeasurement;
+using pad_estimator::TargetFilter;
+
+// A level pad pose as the filter takes it (what pad_estimator's nodelet converts).
+PositionMeasurement toFilter(const LevelPadPose& p) {
+  PositionMeasurement m;
+  m.stamp = p.stamp;
+  m.position = p.position;
+  m.covariance = p.covariance;
+  m.has_yaw = p.has_yaw;
+  m.yaw = p.yaw;
+  m.yaw_variance = p.yaw_variance;
+  return m;
+}
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kNoise = 2.0;      // grey levels, the scenario default
@@ -285,7 +302,7 @@ void benchFilter() {
           Eigen::Isometry3d(Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ())) *
           toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
                   scene.simCamera().baseToOptical());
-      in_flight.push_back(levelMeasurement(t, bsTc, r.pad));
+      in_flight.push_back(toFilter(levelMeasurement(t, bsTc, r.pad)));
     }
     while (!in_flight.empty() && in_flight.front().stamp + latency <= now + 1e-9) {
       const auto result = filter.addMeasurement(in_flight.front());
@@ -387,7 +404,7 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz,
       ++*found;
       const Eigen::Isometry3d bsTc = toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
                                              scene.simCamera().baseToOptical());
-      const PositionMeasurement m = levelMeasurement(t, bsTc, r.pad);  // as the nodelet does
+      const PositionMeasurement m = toFilter(levelMeasurement(t, bsTc, r.pad));  // as the nodelets do
       for (auto& queue : in_flight) queue.push_back(m);
     }
     for (std::size_t k = 0; k < kFilters; ++k) {

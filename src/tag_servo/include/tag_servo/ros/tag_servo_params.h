@@ -9,20 +9,17 @@
 
 #include "tag_servo/pad_board.h"
 #include "tag_servo/pad_tracker.h"
-#include "tag_servo/target_filter.h"
 
 namespace tag_servo {
 
 struct TagServoParams {
   PadBoard board;         // ~board_file, or the single ~tag_id / ~tag_size of ~tag_family
   TrackerConfig tracker;  // detector, ROI and pose options
-  FilterConfig filter;    // target filter
-  double visibility_timeout_s = 1.0;
-  double target_rate_hz = 50.0;
   std::string base_frame = "base_link";
   std::string stabilized_frame = "base_stabilized";
   std::string camera_frame = "camera_optical_frame";
   std::string pad_frame = "landing_pad";
+  std::string level_axes_frame = "map";
   bool publish_stabilized_tf = true;
   double input_wait_s = 0.3;
   double max_future_stamp_s = 0.5;

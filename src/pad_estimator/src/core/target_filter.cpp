@@ -1,4 +1,4 @@
-#include "tag_servo/target_filter.h"
+#include "pad_estimator/target_filter.h"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <unsupported/Eigen/MatrixFunctions>
 
-namespace tag_servo {
+namespace pad_estimator {
 namespace {
 
 using MatX = Eigen::Matrix<double, kStates, kStates>;
@@ -647,7 +647,9 @@ void TargetFilter::updateYaw(const PositionMeasurement& m, FilterState* s) const
   s->heading_observed = true;
 }
 
-TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) {
+TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m,
+                                                  Innovation* innovation) {
+  if (innovation) *innovation = Innovation();
   if (!validMeasurement(m)) return Result::kInvalid;
   if (!history_.empty() && m.stamp - lastFusedStamp() > config_.reset_timeout_s) {
     reset();  // a long loss: the old velocity says nothing any more
@@ -662,7 +664,16 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m) 
   if ((pos - 1)->m.stamp == m.stamp) return Result::kDuplicate;
 
   Entry entry{m, {}, false};
-  entry.fused = update(propagate((pos - 1)->posterior, m.stamp), m, &entry.posterior);
+  const Mixture prior = propagate((pos - 1)->posterior, m.stamp);
+  if (innovation) {
+    const FilterState predicted = combine(prior);
+    innovation->innovation = m.position - predicted.x.head<3>();
+    innovation->covariance = predicted.P.topLeftCorner<3, 3>() + m.covariance;
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(innovation->covariance);
+    innovation->nis = innovation->innovation.dot(ldlt.solve(innovation->innovation));
+    innovation->compared = ldlt.info() == Eigen::Success && std::isfinite(innovation->nis);
+  }
+  entry.fused = update(prior, m, &entry.posterior);
   if (!confirmed() && pos == history_.end() &&
       (!entry.fused || m.stamp - history_.front().m.stamp > config_.confirm_window_s)) {
     // One detection that the next does not fit (or none soon enough to tell) was a
@@ -755,4 +766,4 @@ bool TargetFilter::expire(double now) {
   return true;
 }
 
-}  // namespace tag_servo
+}  // namespace pad_estimator

@@ -1,9 +1,9 @@
 // Shared by the target filter's gtests: a detection of the pad at a capture time.
 #pragma once
 
-#include "tag_servo/target_filter.h"
+#include "pad_estimator/target_filter.h"
 
-namespace tag_servo {
+namespace pad_estimator {
 
 inline PositionMeasurement measure(double t, const Eigen::Vector3d& p, double sigma = 0.02) {
   PositionMeasurement m;
@@ -13,4 +13,4 @@ inline PositionMeasurement measure(double t, const Eigen::Vector3d& p, double si
   return m;
 }
 
-}  // namespace tag_servo
+}  // namespace pad_estimator

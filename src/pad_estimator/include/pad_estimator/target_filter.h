@@ -55,7 +55,7 @@
 #include <string>
 #include <vector>
 
-namespace tag_servo {
+namespace pad_estimator {
 
 struct FilterConfig {
   double accel_noise = 0.1;           // m/s^2/sqrt(Hz): white-acceleration density of the pad
@@ -128,6 +128,16 @@ struct FilterState {
   double sway_period_s = 0.0;
 };
 
+// A measurement against the estimate predicted to its stamp (the models' mixture), as
+// pad_estimator/innovations publishes it. For a consistent filter, nis is chi-square with
+// 3 dof (mean 3).
+struct Innovation {
+  bool compared = false;  // false: no estimate to compare with (a start), or refused before
+  Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  // m, measured minus predicted
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // m^2, S = H P H' + R
+  double nis = 0.0;                                      // innovation' S^-1 innovation
+};
+
 class TargetFilter {
  public:
   enum class Result { kFused, kStarted, kRestarted, kGated, kStale, kDuplicate, kInvalid };
@@ -151,8 +161,10 @@ class TargetFilter {
   // kInvalid for a non-finite value, a position beyond 1e6 m, a covariance entry beyond
   // 1e12 m^2, a covariance that is not symmetric positive definite, or a heading (when
   // has_yaw) that is not finite or has a variance outside (0, 1e6]. The heading is fused
-  // after the position (its own 1-dof gate), only when the position was.
-  Result addMeasurement(const PositionMeasurement& m);
+  // after the position (its own 1-dof gate), only when the position was. With
+  // `innovation`, the measurement against the estimate is returned there.
+  Result addMeasurement(const PositionMeasurement& m, Innovation* innovation = nullptr);
+  double gate() const { return config_.gate_chi2; }
 
   // State predicted to time t (>= the last fused capture); false if no estimate.
   bool predict(double t, FilterState* out) const;
@@ -241,4 +253,4 @@ class TargetFilter {
   int track_detections_ = 0;  // fused into the estimate since it (re)started (see confirmed())
 };
 
-}  // namespace tag_servo
+}  // namespace pad_estimator

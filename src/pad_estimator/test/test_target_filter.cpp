@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "filter_test_stream.h"
-#include "tag_servo/target_filter.h"
+#include "pad_estimator/target_filter.h"
 
-namespace tag_servo {
+namespace pad_estimator {
 namespace {
 
 // Pad relative to a hovering vehicle: starts at (1, -0.5, -3), moves at 0.3 m/s along x.
@@ -639,4 +639,4 @@ TEST(TargetFilter, ResetsCleanlyAfterALongLoss) {
 }
 
 }  // namespace
-}  // namespace tag_servo
+}  // namespace pad_estimator

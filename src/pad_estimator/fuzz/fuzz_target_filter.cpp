@@ -18,7 +18,7 @@
 #include <cstring>
 #include <limits>
 
-#include "tag_servo/target_filter.h"
+#include "pad_estimator/target_filter.h"
 
 #ifdef FUZZ_TRACE
 #define TRACE(...) std::fprintf(stderr, __VA_ARGS__)
@@ -28,10 +28,10 @@
 
 namespace {
 
-using tag_servo::FilterConfig;
-using tag_servo::FilterState;
-using tag_servo::PositionMeasurement;
-using tag_servo::TargetFilter;
+using pad_estimator::FilterConfig;
+using pad_estimator::FilterState;
+using pad_estimator::PositionMeasurement;
+using pad_estimator::TargetFilter;
 
 [[noreturn]] void fail(const char* what, double t) {
   std::fprintf(stderr, "fuzz_target_filter: invariant broken at t = %.17g: %s\n", t, what);

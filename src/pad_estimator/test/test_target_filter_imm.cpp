@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "filter_test_stream.h"
-#include "tag_servo/target_filter.h"
+#include "pad_estimator/target_filter.h"
 
-namespace tag_servo {
+namespace pad_estimator {
 namespace {
 
 // m/s per axis, the noise of each of SITL's vehicle velocity samples (landing_sim's
@@ -450,4 +450,4 @@ TEST(TargetFilterImm, HeadingWrapsThroughPiWithoutAJump) {
 }
 
 }  // namespace
-}  // namespace tag_servo
+}  // namespace pad_estimator

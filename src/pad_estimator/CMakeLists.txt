@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(pad_estimator)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  diagnostic_msgs
+  diagnostic_updater
+  geometry_msgs
+  landing_msgs
+  nodelet
+  pluginlib
+  roscpp
+)
+find_package(Eigen3 REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES pad_estimator_core
+  CATKIN_DEPENDS diagnostic_msgs diagnostic_updater geometry_msgs landing_msgs nodelet pluginlib
+    roscpp
+  DEPENDS EIGEN3
+)
+
+include_directories(include ${EIGEN3_INCLUDE_DIR})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
+# ROS-free core: the filter and the ordering of its inputs.
+add_library(pad_estimator_core
+  src/core/pad_estimator.cpp
+  src/core/stamp_guard.cpp
+  src/core/target_filter.cpp
+)
+
+# Thin ROS layer: the nodelet and a node that loads it.
+add_library(pad_estimator_nodelet src/ros/pad_estimator_nodelet.cpp src/ros/pad_estimator_params.cpp)
+target_link_libraries(pad_estimator_nodelet pad_estimator_core ${catkin_LIBRARIES})
+add_dependencies(pad_estimator_nodelet ${catkin_EXPORTED_TARGETS})
+add_executable(pad_estimator_node src/ros/pad_estimator_node.cpp)
+target_link_libraries(pad_estimator_node ${catkin_LIBRARIES})
+
+install(TARGETS pad_estimator_core pad_estimator_nodelet pad_estimator_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_pad_estimator_filter test/test_target_filter.cpp
+    test/test_target_filter_imm.cpp test/test_pad_estimator.cpp)
+  target_link_libraries(test_pad_estimator_filter pad_estimator_core ${GTEST_MAIN_LIBRARIES})
+
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_pad_estimator_nodelet test/pad_estimator_nodelet.test test/test_nodelet.cpp)
+  target_link_libraries(test_pad_estimator_nodelet ${catkin_LIBRARIES})
+  add_dependencies(test_pad_estimator_nodelet pad_estimator_node pad_estimator_nodelet)
+  add_rostest_gtest(test_pad_estimator_params test/params_check.test test/test_params.cpp)
+  target_link_libraries(test_pad_estimator_params pad_estimator_nodelet ${catkin_LIBRARIES})
+endif()

@@ -1,0 +1,143 @@
+#include "pad_estimator/ros/pad_estimator_params.h"
+
+#include <xmlrpcpp/XmlRpcValue.h>
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+
+namespace pad_estimator {
+namespace {
+
+// Whether a parameter server value has the type of T. roscpp's own conversions are too
+// lenient for a flight configuration: getParam() rounds 1.5 to an int, and param()
+// silently keeps the default for a value of the wrong type (`tag_size: "0.5 m"` must not
+// fly 0.38 m).
+bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const int*) {
+  return v.getType() == XmlRpc::XmlRpcValue::TypeInt;
+}
+bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const double*) {
+  return v.getType() == XmlRpc::XmlRpcValue::TypeInt ||
+         v.getType() == XmlRpc::XmlRpcValue::TypeDouble;
+}
+bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const bool*) {
+  return v.getType() == XmlRpc::XmlRpcValue::TypeBoolean;
+}
+bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const std::string*) {
+  return v.getType() == XmlRpc::XmlRpcValue::TypeString;
+}
+
+// Reads ~name into *value when it is set (else *value keeps the documented default).
+// Throws naming the key for a value of the wrong type, or one failing `ok`.
+template <typename T>
+void read(const ros::NodeHandle& pnh, const std::string& name, T* value,
+          const std::function<bool(const T&)>& ok, const char* requirement) {
+  XmlRpc::XmlRpcValue raw;
+  if (pnh.getParam(name, raw)) {
+    if (!hasTypeOf(raw, value) || !pnh.getParam(name, *value)) {
+      throw std::invalid_argument("~" + name + " has the wrong type (" + requirement + ")");
+    }
+  }
+  if (!ok(*value)) {
+    std::ostringstream s;
+    s << "~" << name << " = " << *value << " " << requirement;
+    throw std::invalid_argument(s.str());
+  }
+}
+
+const std::function<bool(const double&)> kPositive = [](const double& v) {
+  return v > 0.0 && std::isfinite(v);
+};
+const std::function<bool(const double&)> kNonNegative = [](const double& v) {
+  return v >= 0.0 && std::isfinite(v);
+};
+const std::function<bool(const std::string&)> kFrameName = [](const std::string& s) {
+  return !s.empty();
+};
+
+std::function<bool(const double&)> inRange(double lo, double hi) {
+  return [lo, hi](const double& v) { return v >= lo && v <= hi; };  // false for NaN
+}
+
+}  // namespace
+
+// The parameter reader is tag_servo's (and landing_fsm's, uwb_localizer's) again: issue
+// 13 makes it one.
+EstimatorConfig loadEstimatorParams(const ros::NodeHandle& pnh, EstimatorNodeParams* node) {
+  EstimatorConfig p;
+  FilterConfig& fc = p.filter;
+  read(pnh, "accel_noise", &fc.accel_noise, kPositive, "must be > 0 (m/s^2/sqrt(Hz))");
+  read(pnh, "pad_accel_std", &fc.pad_accel_std, kNonNegative, "must be >= 0 (m/s^2)");
+  read(pnh, "pad_accel_tau", &fc.pad_accel_tau_s, kPositive, "must be > 0 (s)");
+  read(pnh, "pad_yaw_rate_std", &fc.pad_yaw_rate_std, inRange(0.0, 10.0),
+       "must be in [0, 10] (rad/s)");
+  read(pnh, "pad_yaw_rate_tau", &fc.pad_yaw_rate_tau_s, kPositive, "must be > 0 (s)");
+  // The steady model is the manoeuvring one without its acceleration: both alike otherwise.
+  const double pad_accel_std = fc.pad_accel_std;
+  read<double>(
+      pnh, "maneuver_switch", &fc.maneuver_switch_s,
+      [pad_accel_std](const double& v) {
+        return v == 0.0 || (v > 0.0 && v <= 1e6 && pad_accel_std > 0.0);
+      },
+      "must be 0, or in (0, 1e6] with ~pad_accel_std > 0 (s)");
+  const double accel_noise = fc.accel_noise;
+  const bool mixes = fc.maneuver_switch_s > 0.0;
+  read<double>(
+      pnh, "steady_accel_noise", &fc.steady_accel_noise,
+      [accel_noise, mixes](const double& v) { return v > 0.0 && (!mixes || v <= accel_noise); },
+      "must be > 0, and <= ~accel_noise with ~maneuver_switch > 0 (m/s^2/sqrt(Hz))");
+  read<int>(
+      pnh, "sway_models", &fc.sway_models,
+      [mixes](const int& v) { return v == 0 || (v > 0 && v <= 16 && mixes); },
+      "must be 0, or in [1, 16] with ~maneuver_switch > 0");
+  read(pnh, "sway_period_min", &fc.sway_period_min_s, inRange(0.1, 1000.0),
+       "must be in [0.1, 1000] (s)");
+  const double period_min = fc.sway_period_min_s;
+  read<double>(
+      pnh, "sway_period_max", &fc.sway_period_max_s,
+      [period_min](const double& v) { return v >= period_min && v <= 1000.0; },
+      "must be in [~sway_period_min, 1000] (s)");
+  read(pnh, "sway_accel_std", &fc.sway_accel_std, inRange(1e-3, 100.0),
+       "must be in [0.001, 100] (m/s^2)");
+  read<double>(
+      pnh, "sway_damping", &fc.sway_damping, [](const double& v) { return v > 0.0 && v < 1.0; },
+      "must be in (0, 1)");
+  read(pnh, "initial_velocity_std", &fc.initial_velocity_std, kPositive, "must be > 0 (m/s)");
+  read(pnh, "vehicle_velocity_std", &fc.vehicle_velocity_std, inRange(0.0, 10.0),
+       "must be in [0, 10] (m/s)");
+  read(pnh, "gate_chi2", &fc.gate_chi2, kPositive, "must be > 0");
+  read<int>(
+      pnh, "max_rejections", &fc.max_rejections, [](const int& v) { return v >= 1; },
+      "must be >= 1");
+  read(pnh, "history", &fc.history_s, kPositive, "must be > 0 (s)");
+  const double history = fc.history_s;
+  read(pnh, "reset_timeout", &fc.reset_timeout_s, kPositive, "must be > 0 (s)");
+  read<double>(
+      pnh, "confirm_window", &fc.confirm_window_s,
+      [history](const double& v) { return v >= 0.0 && v <= history; },
+      "must be in [0, ~history] (s)");
+
+  read(pnh, "visibility_timeout", &p.visibility_timeout_s, kPositive, "must be > 0 (s)");
+  read(pnh, "velocity_wait", &p.velocity_wait_s, inRange(0.0, 1.0), "must be in [0, 1] (s)");
+  read(pnh, "input_max_gap", &p.input_max_gap_s, kPositive, "must be > 0 (s)");
+  const double reset_timeout = fc.reset_timeout_s;
+  read<double>(
+      pnh, "prediction_timeout", &p.prediction_timeout_s,
+      [reset_timeout](const double& v) { return v >= reset_timeout && v <= 60.0; },
+      "must be in [~reset_timeout, 60] (s)");
+  if (node) {
+    read(pnh, "target_rate", &node->target_rate_hz, inRange(30.0, 1000.0),
+         "must be in [30, 1000] (Hz)");
+    read(pnh, "level_axes_frame", &node->level_axes_frame, kFrameName, "must not be empty");
+    read<double>(
+        pnh, "max_future_stamp", &node->max_future_stamp_s,
+        [history](const double& v) { return v > 0.0 && v < history; },
+        "must be in (0, ~history) (s)");
+  }
+  const std::string invalid = p.invalidReason();  // what the checks above may have missed
+  if (!invalid.empty()) throw std::invalid_argument("~" + invalid);
+  return p;
+}
+
+}  // namespace pad_estimator
