@@ -34,8 +34,12 @@ class Trial:
         # time series: lists of tuples
         self.vehicle_gt = []   # (t, x, y, z) world
         self.pad_gt = []       # (t, x, y, z, yaw) world
-        self.filtered = []     # (t, x, y, z, visible) pad relative to vehicle, base_stabilized
-        self.raw = []          # (t_capture, x, y, z) pad relative to vehicle, base_stabilized
+        # (t, x, y, z, visible) pad relative to vehicle: pad_estimator/target, level frame
+        # (ENU axes); in bags from before pad_estimator, tag_servo/target in base_stabilized
+        self.filtered = []
+        # (t_capture, x, y, z) pad relative to vehicle, in the filtered estimate's axes:
+        # tag_servo/pad_measurement, or in older bags the detections in base_stabilized
+        self.raw = []
 
     @property
     def sim_time_s(self):
@@ -111,6 +115,7 @@ def read_trial(path, ns):
     pre = "/" + ns.strip("/") + "/" if ns else "/"
     chain = _StaticChain()
     detections = []
+    pad_poses = []
     last_state = None
     start = None
     try:
@@ -161,12 +166,22 @@ def read_trial(path, ns):
                     trial.transitions.append("t=%6.2f s  %s -> %s  (%s)" % (
                         now - start, last_state or "start", msg.state, msg.reason))
                     last_state = msg.state
-            elif topic == "tag_servo/target":
+            elif topic == "pad_estimator/target":
+                if msg.position_valid:
+                    p = msg.position
+                    trial.filtered.append((msg.header.stamp.to_sec(), p.x, p.y, p.z, msg.visible))
+            elif topic == "tag_servo/target":  # bags from before pad_estimator
                 p = msg.position
                 trial.filtered.append((msg.header.stamp.to_sec(), p.x, p.y, p.z, msg.visible))
+            elif topic == "tag_servo/pad_measurement":
+                p = msg.position
+                pad_poses.append((msg.header.stamp.to_sec(), p.x, p.y, p.z))
             elif topic == "tag_servo/detections" and msg.detections:
                 detections.append(msg)
-    _raw_from_detections(trial, chain, detections)
+    if pad_poses:
+        trial.raw = sorted(pad_poses)
+    else:
+        _raw_from_detections(trial, chain, detections)
     _vision_error(trial)
     return trial
 

@@ -29,8 +29,8 @@
 //     `list`, and reporting the same pid over XML-RPC (the .test also marks it
 //     required, so a crash ends the launch);
 //   - the nodelet still loaded keeps publishing while the other one is gone;
-//   - after every reload, tag_servo publishes a visible target of the rendered pad
-//     from the streamed images, and landing_fsm streams setpoints and an IDLE status
+//   - after every reload, tag_servo publishes the pose of the rendered pad
+//     (tag_servo/pad_measurement) from the streamed images, and landing_fsm streams setpoints and an IDLE status
 //     (a new instance) and answers abort and set_parameters;
 //   - a new landing_fsm starts only after its previous instance has begun its
 //     destruction (the order of their log lines), keeps a kp_xy change accepted by the
@@ -45,7 +45,7 @@
 #include <geometry_msgs/TwistStamped.h>
 #include <gtest/gtest.h>
 #include <landing_msgs/LandingStatus.h>
-#include <landing_msgs/LandingTarget.h>
+#include <landing_msgs/PadMeasurement.h>
 #include <landing_msgs/TagDetectionArray.h>
 #include <landing_sim/camera_model.h>
 #include <landing_sim/pad_renderer.h>
@@ -184,7 +184,7 @@ bool callService(const std::string& name, Srv* srv, double* took_s = nullptr) {
 class Observer {
  public:
   Observer(ros::NodeHandle& nh, const std::string& manager) : manager_(manager) {
-    target_sub_ = nh.subscribe("tag_servo/target", 100, &Observer::onTarget, this);
+    target_sub_ = nh.subscribe("tag_servo/pad_measurement", 100, &Observer::onTarget, this);
     detections_sub_ = nh.subscribe("tag_servo/detections", 20, &Observer::onDetections, this);
     cmd_sub_ = nh.subscribe("mavros/setpoint_velocity/cmd_vel", 100, &Observer::onCmd, this);
     status_sub_ = nh.subscribe("landing_fsm/status", 100, &Observer::onStatus, this);
@@ -199,7 +199,7 @@ class Observer {
     return fsm_diag_stamp_ > since && !fsm_state_age_.empty() && fsm_state_age_ != "never";
   }
 
-  landing_msgs::LandingTarget target() const {
+  landing_msgs::PadMeasurement target() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return target_;
   }
@@ -246,7 +246,7 @@ class Observer {
     return -1;
   }
 
-  void onTarget(const landing_msgs::LandingTarget& msg) {
+  void onTarget(const landing_msgs::PadMeasurement& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (msg.header.stamp.toSec() >= target_.header.stamp.toSec()) target_ = msg;
   }
@@ -291,7 +291,7 @@ class Observer {
 
   const std::string manager_;
   mutable std::mutex mutex_;
-  landing_msgs::LandingTarget target_;
+  landing_msgs::PadMeasurement target_;
   landing_msgs::LandingStatus status_;
   double cmd_stamp_ = kNever;
   double fsm_diag_stamp_ = kNever;
@@ -368,11 +368,11 @@ class Stream {
     imu_held_ = false;
   }
 
-  // What tag_servo should report: the pad relative to the vehicle in base_stabilized.
+  // What tag_servo should report: the pad relative to the vehicle in the level frame
+  // (world axes: the vehicle's heading does not enter).
   static void truth(double* x, double* y, double* z) {
-    const double wx = -kBodyX, wy = -kBodyY;  // pad minus vehicle, world axes
-    *x = std::cos(kYaw) * wx + std::sin(kYaw) * wy;
-    *y = -std::sin(kYaw) * wx + std::cos(kYaw) * wy;
+    *x = -kBodyX;
+    *y = -kBodyY;
     *z = -kHeight;
   }
 
@@ -741,10 +741,10 @@ class NodeletUnloadTest : public ::testing::Test {
     return ok;
   }
 
-  // tag_servo: a visible target of the pad, stamped after tag_servo.since.
+  // tag_servo: a pose of the pad, captured after tag_servo.since.
   bool targetSince(double since) const {
-    const landing_msgs::LandingTarget t = observer_.target();
-    return t.header.stamp.toSec() > since && t.visible;
+    const landing_msgs::PadMeasurement t = observer_.target();
+    return t.header.stamp.toSec() > since;
   }
   // landing_fsm: a setpoint and an IDLE status, stamped after landing_fsm.since.
   bool setpointsSince(double since) const {
@@ -809,17 +809,17 @@ class NodeletUnloadTest : public ::testing::Test {
       return targetSince(tag_servo_.since) && setpointsSince(landing_fsm_.since);
     });
     if (!ok) {
-      const landing_msgs::LandingTarget t = observer_.target();
+      const landing_msgs::PadMeasurement t = observer_.target();
       const landing_msgs::LandingStatus s = observer_.status();
       return ::testing::AssertionFailure()
-             << "within " << kWorkTimeoutS << " s: target at " << t.header.stamp.toSec()
-             << " (visible " << int(t.visible) << ", wanted after " << tag_servo_.since
+             << "within " << kWorkTimeoutS << " s: pad pose at " << t.header.stamp.toSec()
+             << " (wanted after " << tag_servo_.since
              << "), setpoint at " << observer_.cmdStamp() << ", status " << s.state << " at "
              << s.header.stamp.toSec() << " (wanted after " << landing_fsm_.since << ")";
     }
     double x = 0.0, y = 0.0, z = 0.0;
     Stream::truth(&x, &y, &z);
-    const landing_msgs::LandingTarget t = observer_.target();
+    const landing_msgs::PadMeasurement t = observer_.target();
     if (std::abs(t.position.x - x) > 0.1 || std::abs(t.position.y - y) > 0.1 ||
         std::abs(t.position.z - z) > 0.2) {
       return ::testing::AssertionFailure()
@@ -958,7 +958,7 @@ TEST_F(NodeletUnloadTest, ReloadsWhileImagesStream) {
           << "no setpoint from landing_fsm after tag_servo's unload";
     } else {
       EXPECT_TRUE(waitWall(kKeepsWorkingTimeoutS, [&] { return targetSince(since); }))
-          << "no target from tag_servo after landing_fsm's unload";
+          << "no pad pose from tag_servo after landing_fsm's unload";
     }
     ASSERT_TRUE(unload(second, &took));
     if (c.tag_servo_first) landing_fsm_took = took;

@@ -1,4 +1,4 @@
-// landing_fsm_bench: latency from a tag_servo/target message to the
+// landing_fsm_bench: latency from a pad_estimator/target message to the
 // mavros/setpoint_velocity/cmd_vel it causes, in process (the nodelet loaded by a
 // nodelet::Loader in this process, intra-process transport), median and p99.
 //
@@ -114,7 +114,7 @@ class Run {
           std::lock_guard<std::mutex> lock(mutex_);
           if (m->state == "TRACKING") tick_sign_[m->header.stamp] = m->error_x > 0 ? 1 : -1;
         });
-    ros::Publisher target_pub = nh.advertise<landing_msgs::LandingTarget>("tag_servo/target", 10);
+    ros::Publisher target_pub = nh.advertise<landing_msgs::LandingTarget>("pad_estimator/target", 10);
     ros::Publisher state_pub = nh.advertise<mavros_msgs::State>("mavros/state", 10);
     ros::Publisher pose_pub =
         nh.advertise<geometry_msgs::PoseStamped>("mavros/local_position/pose", 10);
@@ -167,8 +167,11 @@ class Run {
       const int sign = (k & 1) ? 1 : -1;
       landing_msgs::LandingTarget t;
       t.header.stamp = ros::Time::now();
-      t.header.frame_id = "base_stabilized";
+      t.header.frame_id = "map";
+      t.position_valid = true;
       t.visible = true;
+      t.height_valid = true;
+      t.height = 2.0;
       t.age = 0.0;
       t.position.x = 0.5 * sign;
       t.position.z = -2.0;

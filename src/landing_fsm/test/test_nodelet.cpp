@@ -3,7 +3,7 @@
 // steps: a first-order vehicle that obeys cmd_vel only when armed and in OFFBOARD,
 // serves mavros/set_mode and mavros/cmd/arming like PX4 (OFFBOARD refused without a
 // setpoint stream), publishes mavros/state, local pose/velocity (yawed by 0.5 rad),
-// UWB fixes and an ideal tag_servo/target of a pad moving at 0.3 m/s. It runs in
+// UWB fixes and an ideal pad_estimator/target of a pad moving at 0.3 m/s. It runs in
 // lockstep with the nodelet: at every 30 Hz control tick it waits (bounded) for a
 // setpoint stamped at or after the previous tick, so CPU load slows the test down but
 // never changes what the nodelet sees (the wall-clock version of this test flaked
@@ -92,7 +92,7 @@ class SimWorld {
     imu_pub_ = nh.advertise<sensor_msgs::Imu>("mavros/imu/data", 10);
     uwb_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("uwb/pose", 5);
     pad_pub_ = nh.advertise<geometry_msgs::PoseWithCovarianceStamped>("pad/uwb/pose", 5);
-    target_pub_ = nh.advertise<landing_msgs::LandingTarget>("tag_servo/target", 5);
+    target_pub_ = nh.advertise<landing_msgs::LandingTarget>("pad_estimator/target", 5);
     mode_srv_ = nh.advertiseService("mavros/set_mode", &SimWorld::onSetMode, this);
     arm_srv_ = nh.advertiseService("mavros/cmd/arming", &SimWorld::onArming, this);
     ros::param::param("landing_fsm/max_horizontal_speed", max_h, 2.5);
@@ -417,25 +417,29 @@ class SimWorld {
     }
     if (t_ - last_target_ >= 1.0 / 15.0) {
       last_target_ = t_;
-      const Eigen::Matrix2d R_map_bs = Eigen::Rotation2Dd(kYaw).toRotationMatrix();
-      const Eigen::Vector2d rel = R_map_bs.transpose() * (pad_ - position_).head<2>();
-      const Eigen::Vector2d rel_vel =
-          R_map_bs.transpose() * (Eigen::Vector2d(kPadSpeed, 0.0) - velocity_.head<2>());
+      // pad_estimator's level frame: ENU axes (the vehicle's heading, kYaw, does not enter).
+      const Eigen::Vector2d rel = (pad_ - position_).head<2>();
+      const Eigen::Vector2d rel_vel = Eigen::Vector2d(kPadSpeed, 0.0) - velocity_.head<2>();
       const double h = height();
       const bool in_view =
           !camera_cut && !contact && h > kMinVisibleHeight && rel.norm() < h * std::tan(kHalfFov);
       if (in_view) last_seen_ = t_;
       landing_msgs::LandingTarget target;
       target.header.stamp = stamp;
-      target.header.frame_id = "base_stabilized";
+      target.header.frame_id = "map";
+      target.source = landing_msgs::LandingTarget::SOURCE_TAG;
+      // Once seen, the estimator predicts the pad on (here: exactly) while it is unseen.
+      target.position_valid = last_seen_ >= 0.0;
       target.visible = in_view;
-      target.age = last_seen_ < 0.0 ? 1e3 : t_ - last_seen_;
+      target.age = last_seen_ < 0.0 ? 0.0 : t_ - last_seen_;
+      target.height_valid = target.position_valid;
+      target.height = h;
       target.position.x = rel.x();
       target.position.y = rel.y();
       target.position.z = -h;
       target.velocity.x = rel_vel.x();
       target.velocity.y = rel_vel.y();
-      const Eigen::Vector2d pad_vel = R_map_bs.transpose() * Eigen::Vector2d(kPadSpeed, 0.0);
+      const Eigen::Vector2d pad_vel(kPadSpeed, 0.0);
       target.pad_velocity.x = pad_vel.x();
       target.pad_velocity.y = pad_vel.y();
       target_pub_.publish(target);

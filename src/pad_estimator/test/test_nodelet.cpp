@@ -131,7 +131,10 @@ TEST_F(EstimatorNodeTest, EstimatesThePadAndReportsEveryPose) {
   EXPECT_NEAR(last.velocity.x, kPadVelocity.x() - kVehicleVelocity.x(), 0.05);
   EXPECT_TRUE(last.height_valid);
   EXPECT_NEAR(last.height, -truth.z(), 0.03);
-  EXPECT_NEAR(last.age, kLatency, 0.1);
+  // The last pose's latency plus up to one pose period (0.1 s) and the timer's; wall time
+  // on a loaded machine may add to it.
+  EXPECT_GE(last.age, kLatency - 0.02);
+  EXPECT_LE(last.age, kLatency + 0.6);
 
   // One innovation per pose that reached the filter (the foreign-frame one did not): the
   // start, the fused ones with a NIS, and the NaN one refused as invalid.

@@ -141,7 +141,8 @@ struct Innovation {
 class TargetFilter {
  public:
   enum class Result { kFused, kStarted, kRestarted, kGated, kStale, kDuplicate, kInvalid };
-  static const char* name(Result r);
+  static const char* name(Result r);  // a sentence for the log
+  static const char* key(Result r);   // one word: EstimatorInnovation.result
 
   explicit TargetFilter(const FilterConfig& config);
 

@@ -271,6 +271,26 @@ const char* TargetFilter::name(Result r) {
   return "?";
 }
 
+const char* TargetFilter::key(Result r) {
+  switch (r) {
+    case Result::kFused:
+      return "fused";
+    case Result::kStarted:
+      return "started";
+    case Result::kRestarted:
+      return "restarted";
+    case Result::kGated:
+      return "gated";
+    case Result::kStale:
+      return "stale";
+    case Result::kDuplicate:
+      return "duplicate";
+    case Result::kInvalid:
+      return "invalid";
+  }
+  return "?";
+}
+
 TargetFilter::TargetFilter(const FilterConfig& config) : config_(config) {
   // The generator of the model switches. The pad leaves steady motion at rate
   // 1 / maneuver_switch_s, into any of the moving models alike, and leaves each moving model

@@ -66,7 +66,7 @@ landing_msgs::EstimatorInnovation toMsg(const MeasurementReport& r) {
   landing_msgs::EstimatorInnovation m;
   m.header.stamp = ros::Time(r.stamp);
   m.source = static_cast<uint8_t>(r.source);
-  m.result = TargetFilter::name(r.result);
+  m.result = TargetFilter::key(r.result);
   m.dof = 3;
   m.gate = r.gate;
   m.nis = std::numeric_limits<double>::quiet_NaN();
