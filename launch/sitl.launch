@@ -1,5 +1,5 @@
 <!-- Software-in-the-loop landing: the simulator, the vehicle's and the pad's
-     uwb_localizer, and tag_servo + landing_fsm as nodelets in one manager, all inside
+     uwb_localizer, and tag_servo + pad_estimator + landing_fsm as nodelets in one manager, all inside
      the vehicle namespace `ns` (with its own tf topics, so that several vehicles can
      share a roscore). What the stack knows about the world (anchors, tag family, id,
      size, board) is derived from the scenario file by landing_bringup/scripts/scenario_params; camera

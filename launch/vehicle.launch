@@ -1,6 +1,6 @@
 <!-- The landing stack on a real vehicle, next to the user's own mavros launch.
      Runs inside the vehicle namespace `ns`: uwb_localizer for the vehicle's UWB tag
-     (and, with pad_uwb:=true, a second instance for the pad's tag), tag_servo and
+     (and, with pad_uwb:=true, a second instance for the pad's tag), tag_servo, pad_estimator and
      landing_fsm as nodelets in one manager, and the camera mount as static tf.
      Camera driver and UWB driver are the user's: they must publish
      camera/image_raw + camera/camera_info and uwb/ranges (and pad/uwb/ranges) in `ns`.
@@ -12,7 +12,7 @@
   <arg name="ns" default="uav" doc="vehicle namespace"/>
   <arg name="mavros" default="mavros" doc="namespace of mavros' topics and services (relative to ns, or absolute)"/>
   <arg name="config_dir" default="$(dirname)/config/vehicle" doc="the vehicle's overrides of the package parameter files"/>
-  <arg name="pad_uwb" default="true" doc="localize the pad's own UWB tag (else set landing_fsm ~pad_static_position)"/>
+  <arg name="pad_uwb" default="true" doc="localize the pad's own UWB tag (else set pad_estimator ~pad_static_position)"/>
   <arg name="pad_tag_height" default="0.0" doc="m, height of the pad's UWB tag in frame uwb"/>
   <arg name="controller" default="pid" doc="pid | visp_pbvs"/>
   <arg name="auto_start" default="false" doc="start landing without the landing_fsm/start service"/>

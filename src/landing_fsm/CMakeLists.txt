@@ -35,7 +35,7 @@ add_library(${PROJECT_NAME}_core
   src/core/visp_pbvs_law.cpp
   src/core/velocity_disturbance.cpp
   src/core/velocity_response.cpp
-  src/core/window_velocity.cpp)
+)
 target_link_libraries(${PROJECT_NAME}_core ${VISP_LIBRARIES})
 
 # Thin ROS layer.

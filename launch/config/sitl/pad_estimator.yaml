@@ -36,3 +36,4 @@ maneuver_switch: 10.0
 # the bench's sway stream, where this bank gives 1.93 cm.) The periods, std and damping
 # are the package defaults (config/pad_estimator.yaml); only the bank is switched on here.
 sway_models: 9
+rangefinder_std: 0.01     # the simulator's range noise (landing_sim scenario rangefinder_std)

@@ -30,8 +30,8 @@
 //     required, so a crash ends the launch);
 //   - the nodelet still loaded keeps publishing while the other one is gone;
 //   - after every reload, tag_servo publishes the pose of the rendered pad
-//     (tag_servo/pad_measurement) from the streamed images, and landing_fsm streams setpoints and an IDLE status
-//     (a new instance) and answers abort and set_parameters;
+//     (tag_servo/pad_measurement) from the streamed images, and landing_fsm streams setpoints and
+//     an IDLE status (a new instance) and answers abort and set_parameters;
 //   - a new landing_fsm starts only after its previous instance has begun its
 //     destruction (the order of their log lines), keeps a kp_xy change accepted by the
 //     previous instance, and no service ends up "already advertised".
@@ -741,10 +741,11 @@ class NodeletUnloadTest : public ::testing::Test {
     return ok;
   }
 
-  // tag_servo: a pose of the pad, captured after tag_servo.since.
+  // tag_servo: a pose of the pad (one was received: its frame is set), captured after
+  // tag_servo.since.
   bool targetSince(double since) const {
     const landing_msgs::PadMeasurement t = observer_.target();
-    return t.header.stamp.toSec() > since;
+    return !t.header.frame_id.empty() && t.header.stamp.toSec() > since;
   }
   // landing_fsm: a setpoint and an IDLE status, stamped after landing_fsm.since.
   bool setpointsSince(double since) const {
@@ -813,9 +814,9 @@ class NodeletUnloadTest : public ::testing::Test {
       const landing_msgs::LandingStatus s = observer_.status();
       return ::testing::AssertionFailure()
              << "within " << kWorkTimeoutS << " s: pad pose at " << t.header.stamp.toSec()
-             << " (wanted after " << tag_servo_.since
-             << "), setpoint at " << observer_.cmdStamp() << ", status " << s.state << " at "
-             << s.header.stamp.toSec() << " (wanted after " << landing_fsm_.since << ")";
+             << " (wanted after " << tag_servo_.since << "), setpoint at " << observer_.cmdStamp()
+             << ", status " << s.state << " at " << s.header.stamp.toSec() << " (wanted after "
+             << landing_fsm_.since << ")";
     }
     double x = 0.0, y = 0.0, z = 0.0;
     Stream::truth(&x, &y, &z);

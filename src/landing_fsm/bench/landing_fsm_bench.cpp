@@ -114,7 +114,8 @@ class Run {
           std::lock_guard<std::mutex> lock(mutex_);
           if (m->state == "TRACKING") tick_sign_[m->header.stamp] = m->error_x > 0 ? 1 : -1;
         });
-    ros::Publisher target_pub = nh.advertise<landing_msgs::LandingTarget>("pad_estimator/target", 10);
+    ros::Publisher target_pub =
+        nh.advertise<landing_msgs::LandingTarget>("pad_estimator/target", 10);
     ros::Publisher state_pub = nh.advertise<mavros_msgs::State>("mavros/state", 10);
     ros::Publisher pose_pub =
         nh.advertise<geometry_msgs::PoseStamped>("mavros/local_position/pose", 10);
@@ -218,20 +219,20 @@ class Run {
 Stats coreUpdate(landing_fsm::ControllerType controller) {
   landing_fsm::Params p;
   p.controller = controller;
-  p.pad_static = true;
   p.track_tolerance = 0.05;
   landing_fsm::LandingStateMachine machine(p);
   landing_fsm::Inputs in;
   in.autopilot = {true, 0.0, true, true, "OFFBOARD"};
-  in.pose.received = in.velocity.received = in.vehicle_uwb.received = in.pad_uwb.received = true;
-  in.target.received = in.target.visible = true;
+  in.pose.received = in.velocity.received = true;
+  in.target.received = in.target.valid = in.target.visible = in.target.height_valid = true;
+  in.target.height = 2.0;
+  in.target.uwb_age = 0.0;
   std::string why;
   machine.start(0.0, &why);
   std::vector<double> us;
   for (int k = 0; k < 20000; ++k) {
     in.now = k / 30.0;
-    in.autopilot.stamp = in.pose.stamp = in.velocity.stamp = in.vehicle_uwb.stamp =
-        in.target.stamp = in.now;
+    in.autopilot.stamp = in.pose.stamp = in.velocity.stamp = in.target.stamp = in.now;
     in.target.position = Eigen::Vector3d((k & 1) ? 0.5 : -0.5, 0.1, -2.0);
     const auto t0 = Clock::now();
     machine.update(in);

@@ -14,9 +14,8 @@
 rate_hz: 30.0                  # [20, 200] Hz, setpoint stream / state machine rate
                                #   why: the stack streams setpoints at >= 20 Hz (PX4 leaves OFFBOARD after 0.5 s without one); above 200 Hz no input is newer
 auto_start: false              # start the landing once mavros/state says connected, without landing_fsm/start
-control_on_target: true        # also run a control update (and publish cmd_vel) on every tag_servo/target
+control_on_target: true        # also run a control update (and publish cmd_vel) on every pad_estimator/target
 frame_id: map                  # frame_id of mavros/setpoint_velocity/cmd_vel (ENU local frame)
-# pad_static_position: [0.0, 0.0, 0.0]  # m, uwb frame; when set, pad/uwb/pose is not used
 controller: pid                # tracking law: pid (paper eq. 20-22) | visp_pbvs (ViSP vpServo PBVS)
 reconfigure_lock: descent      # none | descent | flight: dynamic_reconfigure changes are refused (ERROR, values
                                #   kept) in DESCENDING/TOUCHDOWN (descent) or in every active state and HOLD
@@ -38,14 +37,7 @@ target_timeout_s: 0.5          # [0.05, 5] s, pad_estimator/target older than th
 target_max_age_s: 1.2          # [0.1, 5] s, detection age (msg.age + msg age) above this = tag lost; includes
                                #   the camera latency and a few missed frames
                                #   why: must exceed the camera latency (0.37 s in the paper); 5 s old detections are useless
-vision_uwb_gate: 2.0           # [0, 20] m, a visible target further than this from where the UWB
-                               #   fixes put the pad (pad fix minus vehicle fix, both carried to now)
-                               #   is not used (a spoofed target, another tag); 0 = off. The two
-                               #   fixes' horizontal errors (~0.2 m each at 0.1 m range noise) and
-                               #   their carried-forward age (<= uwb_timeout_s x velocity error)
-                               #   stay well below 1 m; a pad misplaced by 2 m is a different one
-                               #   why: 0 = off; below ~1 m UWB noise rejects the real tag; 20 m is wider than a field
-uwb_timeout_s: 1.0             # [0.05, 10] s, uwb/pose and pad/uwb/pose
+uwb_timeout_s: 1.0             # [0.05, 10] s, since pad_estimator's last fused UWB fix (LandingTarget.uwb_age)
                                #   why: UWB fixes come at ~10 Hz
 stale_grace_s: 2.0             # [0, 10] s, stale UWB (in UWB_GUIDANCE) or local pose/velocity: hover in place
                                #   this long (resume when fresh), then HOLD
@@ -56,9 +48,6 @@ velocity_timeout_s: 0.5        # [0.02, 5] s, mavros/local_position/velocity_loc
                                #   why: mavros local velocity comes at 30-50 Hz
 state_timeout_s: 3.0           # [1.5, 30] s, mavros/state
                                #   why: mavros/state follows the 1 Hz heartbeat: below 1.5 s one late heartbeat is a failsafe
-rangefinder_timeout_s: 0.3     # [0.02, 5] s, mavros/distance_sensor/rangefinder
-                               #   why: rangefinders report at 10-100 Hz
-use_rangefinder: true          # prefer the rangefinder (when in range) for the height above the pad
 
 # --- UWB guidance ----------------------------------------------------------------
 cruise_height: 3.0             # [0.5, 20] m above the pad [dyn]
@@ -180,9 +169,10 @@ disarm_max_rel_speed: 0.3      # [0.01, 2] m/s ... and the relative horizontal s
                                #   why: landing gear slides/tips beyond ~1-2 m/s
 touchdown_max_error: 0.2       # [0.01, 2] m, larger (dead-reckoned) error in TOUCHDOWN -> retry [dyn]
                                #   why: beyond the pad's size the touchdown is unsafe
-pad_edge_drop: 0.15            # [0, 5] m, the rangefinder's range rising by more than the vehicle climbed, between
-                               #   two consecutive samples, in DESCENDING / TOUCHDOWN: the beam crossed the edge of a
-                               #   raised pad to the ground, the vehicle is off the pad -> retry (left_the_pad; 0 = off)
+pad_edge_drop: 0.15            # [0, 5] m, the surface under the rangefinder farther than the estimate's pad by more
+                               #   than this (LandingTarget.surface_drop, the range's innovation), in DESCENDING /
+                               #   TOUCHDOWN: the beam crossed the edge of a raised pad to the ground, the vehicle is
+                               #   off the pad -> retry (left_the_pad; 0 = off)
                                #   why: 0 is off; 15x a 1 cm rangefinder's noise, below the height of a pad on a car or trailer
 touchdown_timeout_s: 4.0       # [0.5, 60] s in TOUCHDOWN without a safe disarm -> retry
                                #   why: TOUCHDOWN lasts touch_height/touchdown_rate, ~1-3 s

@@ -7,7 +7,6 @@
 #include "landing_fsm/command_limiter.h"
 #include "landing_fsm/pid_law.h"
 #include "landing_fsm/visp_pbvs_law.h"
-#include "landing_fsm/window_velocity.h"
 
 namespace landing_fsm {
 namespace {
@@ -104,63 +103,6 @@ TEST(VispPbvsLaw, NonFiniteInputGivesZero) {
   const Eigen::Vector3d u = law.update(Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(NAN, 0, 2),
                                        Eigen::Vector3d::Zero(), 0.1);
   EXPECT_TRUE(u.isZero());
-}
-
-TEST(WindowVelocity, FitsTheSlopeOfNoisyUwbFixes) {
-  // 10 Hz fixes with 0.1 m noise of a pad moving at (0.3, -0.2) m/s.
-  std::mt19937 rng(3);
-  std::normal_distribution<double> noise(0.0, 0.1);
-  WindowVelocity v(2.0);
-  double worst = 0.0;
-  for (int k = 0; k < 300; ++k) {
-    const double t = 0.1 * k;
-    v.add(t, Eigen::Vector2d(0.3 * t + noise(rng), -0.2 * t + noise(rng)));
-    if (t >= 2.0) worst = std::max(worst, (v.velocity() - Eigen::Vector2d(0.3, -0.2)).norm());
-  }
-  EXPECT_LT(worst, 0.2);                  // 3 sigma of the fit is ~0.12 m/s per axis
-  v.add(1.0, Eigen::Vector2d(100, 100));  // out of order: ignored
-  EXPECT_LT((v.velocity() - Eigen::Vector2d(0.3, -0.2)).norm(), 0.2);
-}
-
-TEST(WindowVelocity, ZeroUntilTheWindowIsHalfFull) {
-  WindowVelocity v(2.0);
-  for (int k = 0; k < 9; ++k) v.add(0.1 * k, Eigen::Vector2d(k, 0));
-  EXPECT_TRUE(v.velocity().isZero());
-  for (int k = 9; k < 12; ++k) v.add(0.1 * k, Eigen::Vector2d(k, 0));
-  EXPECT_NEAR(v.velocity().x(), 10.0, 1e-9);
-}
-
-TEST(WindowVelocity, VelocityNowFollowsATurningPadWhereTheLineLags) {
-  // random_044's pad: 1.75 m/s on a 3.14 m circle, 10 Hz fixes with 0.1 m noise. The
-  // line's slope is the velocity half a window (1 s, 32 deg of turn) back.
-  const double r = 3.14, speed = 1.75, w = speed / r;
-  std::mt19937 rng(4);
-  std::normal_distribution<double> noise(0.0, 0.1);
-  WindowVelocity v(2.0);
-  double sq_line = 0.0, sq_now = 0.0;
-  int n = 0;
-  for (int k = 0; k < 400; ++k) {
-    const double t = 0.1 * k;
-    v.add(t, Eigen::Vector2d(r * std::sin(w * t) + noise(rng),
-                             r * (1 - std::cos(w * t)) + noise(rng)));
-    if (t < 3.0) continue;
-    const Eigen::Vector2d truth(speed * std::cos(w * t), speed * std::sin(w * t));
-    sq_line += (v.velocity() - truth).squaredNorm();
-    sq_now += (v.velocityNow() - truth).squaredNorm();
-    ++n;
-  }
-  const double line = std::sqrt(sq_line / n), now = std::sqrt(sq_now / n);
-  EXPECT_GT(line, 0.8);  // 2 v sin(16 deg) = 0.97 m/s
-  EXPECT_LT(now, 0.3) << now << " vs the line's " << line;
-}
-
-TEST(WindowVelocity, VelocityNowIsTheLinesUntilFiveSamples) {
-  WindowVelocity v(2.0);
-  for (int k = 0; k < 4; ++k) v.add(0.4 * k, Eigen::Vector2d(0.5 * k, 0));
-  EXPECT_EQ(v.velocityNow(), v.velocity());
-  v.add(1.6, Eigen::Vector2d(2.0, 0));
-  EXPECT_NEAR(v.velocityNow().x(), 1.25, 1e-9);  // a straight track: both exact
-  EXPECT_NEAR(v.velocity().x(), 1.25, 1e-9);
 }
 
 TEST(CommandLimiter, SaturatesHorizontalNormAndVerticalSeparately) {

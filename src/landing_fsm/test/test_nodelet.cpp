@@ -3,7 +3,8 @@
 // steps: a first-order vehicle that obeys cmd_vel only when armed and in OFFBOARD,
 // serves mavros/set_mode and mavros/cmd/arming like PX4 (OFFBOARD refused without a
 // setpoint stream), publishes mavros/state, local pose/velocity (yawed by 0.5 rad),
-// UWB fixes and an ideal pad_estimator/target of a pad moving at 0.3 m/s. It runs in
+// UWB fixes and an ideal pad_estimator/target of a pad moving at 0.3 m/s (its UWB age
+// is that of the fixes: landing_fsm reads UWB only through the estimate). It runs in
 // lockstep with the nodelet: at every 30 Hz control tick it waits (bounded) for a
 // setpoint stamped at or after the previous tick, so CPU load slows the test down but
 // never changes what the nodelet sees (the wall-clock version of this test flaked
@@ -116,7 +117,6 @@ class SimWorld {
              cmd_sub_.getNumPublishers() > 0 && status_sub_.getNumPublishers() > 0 &&
              target_pub_.getNumSubscribers() > 0 && state_pub_.getNumSubscribers() > 0 &&
              pose_pub_.getNumSubscribers() > 0 && vel_pub_.getNumSubscribers() > 0 &&
-             uwb_pub_.getNumSubscribers() > 0 && pad_pub_.getNumSubscribers() > 0 &&
              clock_pub_.getNumSubscribers() > 0;
     });
     if (!up) return false;
@@ -149,16 +149,15 @@ class SimWorld {
     // Stream (IDLE) until the nodelet ticks steadily.
     run(1.5, [&] { return false; });
     if (cmd_stamps.size() < 30) return false;
-    // A pad/uwb/pose in a wrong frame is dropped with a WARN (a kind of its own, not
-    // counted by any scenario); once one reaches /rosout the link is up. Lines logged
+    // A pad_estimator/target in a wrong frame is dropped with a WARN (a kind of its own,
+    // not counted by any scenario); once one reaches /rosout the link is up. Lines logged
     // before our subscription connected are lost, hence the retry, 2.1 s of simulated
     // time apart (the log limiter's period).
     for (int attempt = 0; attempt < 10; ++attempt) {
-      geometry_msgs::PoseWithCovarianceStamped probe;
+      landing_msgs::LandingTarget probe;
       probe.header.stamp = ros::Time(t_);
       probe.header.frame_id = "rosout_probe";
-      probe.pose.pose.orientation.w = 1.0;
-      pad_pub_.publish(probe);
+      target_pub_.publish(probe);
       if (waitForLog("rosout_probe", 1.0)) return true;
       run(2.1, [] { return false; });
     }
@@ -405,6 +404,7 @@ class SimWorld {
       fix.header.frame_id = "uwb";
       fix.pose.pose.orientation.w = 1.0;
       if (!uwb_cut) {
+        last_fix_ = t_;
         fix.pose.pose.position.x = position_.x();
         fix.pose.pose.position.y = position_.y();
         fix.pose.pose.position.z = position_.z();
@@ -428,12 +428,15 @@ class SimWorld {
       target.header.stamp = stamp;
       target.header.frame_id = "map";
       target.source = landing_msgs::LandingTarget::SOURCE_TAG;
-      // Once seen, the estimator predicts the pad on (here: exactly) while it is unseen.
-      target.position_valid = last_seen_ >= 0.0;
+      // pad_estimator's estimate: from the UWB fixes (exact here) before the tag is seen,
+      // predicted on (exactly) after it is lost.
+      target.position_valid = last_fix_ >= 0.0 || last_seen_ >= 0.0;
       target.visible = in_view;
       target.age = last_seen_ < 0.0 ? 0.0 : t_ - last_seen_;
       target.height_valid = target.position_valid;
       target.height = h;
+      target.uwb_age = last_fix_ < 0.0 ? std::numeric_limits<double>::infinity() : t_ - last_fix_;
+      target.surface_drop = std::numeric_limits<double>::quiet_NaN();
       target.position.x = rel.x();
       target.position.y = rel.y();
       target.position.z = -h;
@@ -516,7 +519,7 @@ class SimWorld {
   std::string manager_;
   double t_ = kClockStart;
   double last_cmd_stamp_ = -1.0, last_state_ = -1.0, last_pose_ = -1.0, last_uwb_ = -1.0,
-         last_target_ = -1.0, last_seen_ = -1.0;
+         last_target_ = -1.0, last_seen_ = -1.0, last_fix_ = -1.0;
   Eigen::Vector3d position_{-3.0, 2.0, 3.0}, velocity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d pad_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d cmd_ = Eigen::Vector3d::Zero();

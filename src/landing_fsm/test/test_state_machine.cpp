@@ -42,7 +42,12 @@ struct World {
   // visibility timeout, the detection's age growing from last_capture).
   bool detections = true;
   double last_capture = 0.0;
+  // UWB: both tags' fixes reach the estimator (either dead: no relative fix).
   bool uwb_alive = true, pad_alive = true, pose_alive = true, velocity_alive = true;
+  double last_uwb = -std::numeric_limits<double>::infinity();  // s, the estimator's last fix
+  bool ever_seen = false;
+  // m, pad_estimator's LandingTarget.surface_drop (NaN: no recent range)
+  double surface_drop = std::numeric_limits<double>::quiet_NaN();
   bool imu_alive = false;  // mavros/imu/data: off unless a test feeds the acceleration
   bool autopilot_alive = true;
   // m/s, ENU: the pad's velocity relative to the vehicle. The target's pad velocity is it
@@ -55,7 +60,6 @@ struct World {
     in.autopilot.armed = true;
     in.autopilot.mode = "OFFBOARD";
     in.pose.yaw = 0.0;
-    in.pad_uwb.position = Eigen::Vector3d(5.0, 5.0, 0.0);
   }
   // Refreshes the stamps of every live input to `in.now`.
   void refresh() {
@@ -70,12 +74,14 @@ struct World {
     stamp(pose_alive, &in.pose.received, &in.pose.stamp);
     stamp(velocity_alive, &in.velocity.received, &in.velocity.stamp);
     stamp(imu_alive, &in.acceleration.received, &in.acceleration.stamp);
-    stamp(uwb_alive, &in.vehicle_uwb.received, &in.vehicle_uwb.stamp);
-    stamp(pad_alive, &in.pad_uwb.received, &in.pad_uwb.stamp);
-    in.vehicle_uwb.position =
-        in.pad_uwb.position + Eigen::Vector3d(-relative.x(), -relative.y(), height);
-    in.pose.position =
-        Eigen::Vector3d(in.vehicle_uwb.position.x(), in.vehicle_uwb.position.y(), height);
+    in.pose.position = Eigen::Vector3d(-relative.x(), -relative.y(), height);
+    if (uwb_alive && pad_alive) last_uwb = t;
+    in.target.uwb_age = t - last_uwb;
+    in.target.surface_drop = surface_drop;
+    ever_seen |= target_visible;
+    // pad_estimator publishes while it has an estimate: from UWB, or predicted on after
+    // the tag was lost.
+    const bool estimate = std::isfinite(last_uwb) || (estimating && ever_seen);
     if (target_visible) {
       if (detections) last_capture = t;
       in.target.received = true;
@@ -89,7 +95,10 @@ struct World {
       if (consistent_pad_velocity) {
         in.target.pad_velocity = relative_velocity + in.velocity.velocity.head<2>();
       }
-    } else if (estimating && in.target.received && in.target.valid) {
+    } else if (estimating && estimate) {
+      in.target.received = true;
+      in.target.valid = true;
+      in.target.height_valid = true;
       in.target.stamp = t;
       in.target.visible = false;
       in.target.detection_age = t - last_capture;
@@ -214,10 +223,10 @@ const TransitionRow kRows[] = {
     {"uwb_gap_hovers", uwb, [](World* w) { w->uwb_alive = false; }, 40, State::kUwbGuidance,
      "uwb_stale, hovering", 0},
     {"pad_uwb_gap_hovers", uwb, [](World* w) { w->pad_alive = false; }, 40, State::kUwbGuidance,
-     "pad_uwb_stale, hovering", 0},
+     "uwb_stale, hovering", 0},
     {"uwb_stale", uwb, [](World* w) { w->uwb_alive = false; }, 100, State::kHold, "uwb_stale", 0},
-    {"pad_uwb_stale", uwb, [](World* w) { w->pad_alive = false; }, 100, State::kHold,
-     "pad_uwb_stale", 0},
+    {"pad_uwb_stale", uwb, [](World* w) { w->pad_alive = false; }, 100, State::kHold, "uwb_stale",
+     0},
     {"aligned_after_dwell", tracking,
      [](World* w) {
        w->relative = {0.1, 0.05};
@@ -405,8 +414,9 @@ TEST_F(StateMachineTest, RetriesSpentFollowsThePadOnUwbByDefault) {
   // (a visible tag in FOLLOW does not start another attempt on its own).
   world.target_visible = true;
   for (int k = 0; k < 90; ++k) {
-    world.in.pad_uwb.position.x() += 1.0 * kDt;
     world.relative = {4.0, 0.0};
+    world.consistent_pad_velocity = false;
+    world.in.target.pad_velocity = {1.0, 0.0};  // the estimator's
     out = step();
     ASSERT_EQ(out.state, State::kFollow);
   }
@@ -627,8 +637,8 @@ TEST_F(StateMachineTest, DisarmTimeoutHolds) {
 
 TEST_F(StateMachineTest, LandedDetectionDisarmsWithoutAHeight) {
   toTouchdown();
-  // Tag lost and no rangefinder: height dead-reckoned from local z says 0.3 m,
-  // but the vehicle stopped moving down: it sits on the pad.
+  // Tag lost: the estimator's height says 0.3 m (above disarm_height), but the vehicle
+  // stopped moving down: it sits on the pad.
   world.target_visible = false;
   world.in.velocity.velocity = Eigen::Vector3d::Zero();
   Output out;
@@ -810,61 +820,47 @@ TEST_F(StateMachineTest, TheFedForwardPadVelocityIsTheEstimatorsNotAnotherSum) {
 // Without an estimate (none published, or stale) TOUCHDOWN has nothing to land on.
 TEST_F(StateMachineTest, TouchdownWithoutAnEstimateRetries) {
   toTouchdown();
-  world.estimating = false;
+  world.estimating = false;  // and no UWB: pad_estimator publishes nothing
+  world.uwb_alive = false;
   lose_tag(&world);
-  const Output out = step(int(machine.params().target_timeout_s / kDt) + 2);
+  const Output out =
+      stepUntil(State::kUwbGuidance, int(machine.params().target_timeout_s / kDt) + 2);
   EXPECT_EQ(out.state, State::kUwbGuidance);
   EXPECT_EQ(out.reason, "touchdown_no_estimate");
 }
 
-// A pad raised 0.4 m (a car roof): while the vehicle is over it the rangefinder reads the
-// height above the pad; past its edge it reads the ground, 0.4 m further, while the
-// vehicle's own z moves smoothly. Whatever the (blind, dead-reckoned) estimate says, the
-// vehicle is beside the pad: no descent may go on there.
-TEST_F(StateMachineTest, RangefinderOverThePadsEdgeEndsTheDescentInARetry) {
-  auto range = [this](double r) {
-    world.in.rangefinder = RangeInput{true, world.in.now + kDt, true, r};
-  };
+// A pad raised 0.4 m (a car roof): past its edge the rangefinder reads the ground, 0.4 m
+// farther than the estimate's pad, which pad_estimator reports as LandingTarget.
+// surface_drop. Whatever the (blind) estimate says, the vehicle is beside the pad: no
+// descent may go on there.
+TEST_F(StateMachineTest, ASurfaceDropOverThePadsEdgeEndsTheDescentInARetry) {
   toDescending();
-  // Its own climb is not a drop: the vehicle rises 0.3 m in one sample, the range too.
-  world.height += 0.3;
-  range(world.height);
-  ASSERT_EQ(step().state, State::kDescending);
-  world.height += 0.3;
-  range(world.height);
-  ASSERT_EQ(step().state, State::kDescending);
+  world.surface_drop = 0.0;
   world.height = 0.3;
-  range(world.height);
   ASSERT_EQ(step().state, State::kTouchdown);
   for (int k = 0; k < 5; ++k) {  // descending over the pad, the range a little noisy
     world.height -= 0.01;
-    range(world.height + (k % 2 ? 0.01 : -0.01));
+    world.surface_drop = k % 2 ? 0.01 : -0.01;
     ASSERT_EQ(step().state, State::kTouchdown) << k;
   }
-  world.height -= 0.01;
-  range(world.height + 0.4);  // the beam passed the edge
+  world.surface_drop = 0.4;  // the beam passed the edge
   const Output out = step();
   EXPECT_EQ(out.state, State::kUwbGuidance);
   EXPECT_EQ(out.reason, "left_the_pad");
   EXPECT_GT(step(15).velocity_enu.z(), 0.0);  // climbing back (slewed at max_accel)
 }
 
-TEST_F(StateMachineTest, RangefinderDropBelowTheThresholdOrOffKeepsDescending) {
-  auto range = [this](double r) {
-    world.in.rangefinder = RangeInput{true, world.in.now + kDt, true, r};
-  };
+TEST_F(StateMachineTest, ASurfaceDropBelowTheThresholdOrOffOrUnknownKeepsDescending) {
   toDescending();
   world.height = 1.0;
-  range(world.height);
-  step();
-  range(world.height + 0.1);  // a step of a ground-level pad's rim: below pad_edge_drop
+  world.surface_drop = 0.1;  // a step of a ground-level pad's rim: below pad_edge_drop
+  EXPECT_EQ(step().state, State::kDescending);
+  world.surface_drop = std::numeric_limits<double>::quiet_NaN();  // no recent range
   EXPECT_EQ(step().state, State::kDescending);
   Params p = machine.params();
   p.pad_edge_drop = 0.0;  // off
   machine.setParams(p);
-  range(world.height);
-  step();
-  range(world.height + 0.4);
+  world.surface_drop = 0.4;
   EXPECT_EQ(step().state, State::kDescending);
 }
 
@@ -988,8 +984,7 @@ TEST_F(StateMachineTest, UwbGapHoversInPlaceThenResumesOrHolds) {
   out = stepUntil(State::kHold, 200);
   EXPECT_EQ(out.state, State::kHold);
   EXPECT_EQ(out.reason, "uwb_stale");
-  EXPECT_NEAR(world.in.now - world.in.vehicle_uwb.stamp, p.uwb_timeout_s + p.stale_grace_s,
-              2 * kDt);
+  EXPECT_NEAR(world.in.now - world.last_uwb, p.uwb_timeout_s + p.stale_grace_s, 2 * kDt);
   out = step(30);
   EXPECT_NEAR(out.velocity_enu.head<2>().norm(), 0.0, 1e-9);
 }
@@ -1026,15 +1021,14 @@ TEST_F(StateMachineTest, TelemetryGapStopsInPlaceThenResumes) {
   EXPECT_GT(out.velocity_enu.head<2>().norm(), 0.1);
 }
 
-TEST_F(StateMachineTest, UwbGuidanceFeedsThePadVelocityForward) {
+// The pad's velocity is the estimator's (from its UWB fixes and the vehicle's velocity):
+// flown on top of the guidance at once, nothing fitted here.
+TEST_F(StateMachineTest, UwbGuidanceFeedsTheEstimatorsPadVelocityForward) {
   toUwbGuidance();
   world.relative = {0.0, 0.0};
-  Output out;
-  for (int k = 0; k < 60; ++k) {
-    world.in.pad_uwb.position.x() += 0.9 * kDt;
-    world.in.vehicle_uwb.position.x() += 0.9 * kDt;
-    out = step();
-  }
+  world.consistent_pad_velocity = false;
+  world.in.target.pad_velocity = {0.9, 0.0};
+  const Output out = step(60);
   EXPECT_NEAR(out.velocity_enu.x(), 0.9, 0.01);
 }
 
@@ -1048,32 +1042,6 @@ TEST_F(StateMachineTest, TrackingFliesTheLevelFrameEstimateWhateverTheHeading) {
   EXPECT_GT(out.velocity_enu.y(), 0.5);
   EXPECT_NEAR(out.velocity_enu.x(), 0.0, 0.05);
   EXPECT_NEAR(out.error_x, 1.0, 1e-9);  // status error stays in base_stabilized
-}
-
-// The spoof the bad-input probe found: a fake tag_servo/target 2 m away while UWB put
-// the pad 9 m away made the vehicle descend onto the ground. The target is gated against
-// UWB: never followed, reported; a consistent one is.
-TEST_F(StateMachineTest, SpoofedTargetFarFromUwbIsNotFollowed) {
-  toUwbGuidance();
-  world.relative = Eigen::Vector2d(9.0, 0.0);  // UWB: the pad 9 m east
-  world.target_visible = true;
-  Output out;
-  for (int k = 0; k < 60; ++k) {
-    world.in.now += kDt;
-    world.refresh();
-    world.in.target.position = Eigen::Vector3d(-2.0, 0.5, -3.0);  // the spoof
-    out = machine.update(world.in);
-    check(out);
-    ASSERT_EQ(out.state, State::kUwbGuidance) << "followed the spoofed target at tick " << k;
-    ASSERT_TRUE(out.target_rejected);
-  }
-  EXPECT_NEAR(out.vision_uwb_distance, std::hypot(11.0, 0.5), 1e-6);
-  EXPECT_GT(out.velocity_enu.x(), 0.5) << "UWB guidance flies to the UWB pad";
-  // The same target within ~vision_uwb_gate of the UWB pad is the pad.
-  world.relative = Eigen::Vector2d(1.0, 0.0);
-  out = step();
-  EXPECT_FALSE(out.target_rejected);
-  EXPECT_EQ(out.state, State::kTracking);
 }
 
 TEST_F(StateMachineTest, TrackingFeedsThePadVelocityForward) {
@@ -1375,14 +1343,15 @@ TEST_F(StateMachineTest, DescentSlowsBeforeItAborts) {
   EXPECT_NEAR(half, full / 2, 1e-3);
 }
 
-TEST_F(StateMachineTest, RangefinderIsPreferredForHeight) {
+// The height is the estimator's (it fuses the rangefinder): none without an estimate.
+TEST_F(StateMachineTest, TheHeightIsTheEstimatorsAndUnknownWithoutOne) {
   toTracking();
-  world.in.rangefinder = RangeInput{true, world.in.now, true, 1.7};
-  world.in.rangefinder.stamp = world.in.now + kDt;
-  const Output out = step();
-  EXPECT_NEAR(out.height, 1.7, 1e-9);
-  world.in.rangefinder.in_range = false;
-  EXPECT_NEAR(step().height, 2.0, 1e-9);
+  world.height = 1.7;
+  EXPECT_NEAR(step().height, 1.7, 1e-9);
+  world.in.target.height_valid = false;
+  world.target_visible = false;
+  world.estimating = false;
+  EXPECT_TRUE(std::isnan(step(int(machine.params().target_timeout_s / kDt) + 2).height));
 }
 
 TEST_F(StateMachineTest, VispPbvsControllerLandsTheSameWay) {

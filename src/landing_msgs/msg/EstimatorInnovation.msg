@@ -3,8 +3,9 @@
 # estimator_innovations. Published for every measurement, fused or not.
 std_msgs/Header header            # stamp = the measurement's (capture) stamp
 uint8 source                      # LandingTarget.SOURCE_*
-string result                     # fused, started, restarted, gated, stale, duplicate, invalid
-uint32 dof                        # measured components
+string result                     # fused, started, restarted, gated, stale, duplicate, invalid,
+                                  # no_estimate (a height before any estimate)
+uint32 dof                        # measured components: 3 (tag pose, UWB fix), 1 (height)
 float64[] innovation              # measurement minus the filter's prediction at the stamp
 float64[] innovation_variance     # diagonal of the innovation covariance S
 float64 nis                       # innovation' S^-1 innovation (NaN when not compared: a start)

@@ -1,7 +1,9 @@
 # pad_estimator (PadEstimatorNodelet): the one estimate of the landing pad relative to the
 # vehicle. Every parameter with its unit and default; a bad value refuses the start-up,
-# naming its key. Inputs: tag_servo/pad_measurement (tag poses, level frame) and
-# mavros/local_position/velocity_local (the vehicle's velocity, ENU). Outputs:
+# naming its key. Inputs: tag_servo/pad_measurement (tag poses, level frame),
+# mavros/local_position/velocity_local (the vehicle's velocity, ENU), uwb/pose and
+# pad/uwb/pose (uwb_localizer's fixes), mavros/distance_sensor/rangefinder and
+# mavros/imu/data (the beam's tilt). Outputs:
 # pad_estimator/target (landing_msgs/LandingTarget, predicted to each tick) and
 # pad_estimator/innovations (landing_msgs/EstimatorInnovation, one per measurement).
 
@@ -58,6 +60,28 @@ confirm_window: 0.5       # s in [0, history]: a new estimate is published once 
                           # acquired it, UWB refused it, a retry was spent); 0.5 s = two frames at
                           # 5 Hz with one missed; relative speeds up to sqrt(gate_chi2) x
                           # initial_velocity_std (4 m/s) confirm
+
+# --- UWB relative fixes (the pad's fix minus the vehicle's) --------------------------------
+uwb_bias_std: 0.5         # m in [0, 100], steady-state std of the relative fix's bias per axis (a state:
+                          # the anchors' geometry and multipath make it decimetres that drift over tens
+                          # of seconds). The tag poses measure it; a tag pose further than ~4 of it from
+                          # where UWB puts the pad is gated, and while UWB keeps vouching for the
+                          # estimate such poses never restart it (a spoof, a wrong tag: the 2 m the
+                          # landing_fsm gate used to allow). 0 = the fixes are unbiased
+uwb_bias_tau: 30.0        # s, over which the bias's variance grows by 2 uwb_bias_std^2 (a random walk)
+uwb_gate_chi2: 16.27      # Mahalanobis gate on the fix's 3-dof innovation (99.9 %)
+uwb_pair_max_gap: 0.3     # s in [0.001, 2]: a vehicle fix is paired with the newest pad fix this close
+pad_static_position: []   # [x, y, z] m in the uwb frame: the pad stands there (no pad UWB tag); [] = it
+                          # carries one (pad/uwb/pose)
+uwb_frame: uwb            # frame_id of uwb/pose and pad/uwb/pose (ENU axes, as map's)
+
+# --- rangefinder (height over the pad) ---------------------------------------------------
+use_rangefinder: true     # fuse mavros/distance_sensor/rangefinder (its beam along the body's -z,
+                          # tilted with the IMU attitude)
+rangefinder_std: 0.02     # m in [0.0001, 10], 1-sigma of one range
+height_gate_chi2: 10.83   # gate on a range's 1-dof innovation (99.9 %): the ground beside a raised pad
+                          # is not taken for the pad (LandingTarget.surface_drop reports it)
+height_timeout: 0.3       # s, LandingTarget.surface_drop is NaN when the newest range is older
 
 # --- output --------------------------------------------------------------------------
 visibility_timeout: 1.0   # s, LandingTarget.visible while the last fused tag capture is younger

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "pad_estimator/pad_estimator.h"
@@ -115,7 +116,7 @@ TEST(PadEstimator, InnovationsAreReportedAndConsistent) {
     e.addTagPose(pose(t, truth + Eigen::Vector3d(n(rng), n(rng), n(rng)), noise), t);
     for (const MeasurementReport& r : e.takeReports()) {
       EXPECT_EQ(r.source, Source::kTag);
-      EXPECT_DOUBLE_EQ(r.gate, e.filter().gate());
+      EXPECT_DOUBLE_EQ(r.innovation.gate, e.filter().gate(PositionMeasurement::kTag));
       if (k < 20 || !r.innovation.compared) continue;  // the start-up transient
       nis += r.innovation.nis;
       ++compared;
@@ -130,7 +131,7 @@ TEST(PadEstimator, InnovationsAreReportedAndConsistent) {
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_EQ(reports[0].result, R::kGated);
   ASSERT_TRUE(reports[0].innovation.compared);
-  EXPECT_GT(reports[0].innovation.nis, reports[0].gate);
+  EXPECT_GT(reports[0].innovation.nis, reports[0].innovation.gate);
   EXPECT_NEAR(reports[0].innovation.innovation.x(), 0.0, 0.05);  // 7 - (1 + 0.2 x 30)
   EXPECT_NEAR(reports[0].innovation.innovation.y(), 2.0, 0.05);
 }
@@ -170,6 +171,215 @@ TEST(PadEstimator, ABlindEstimateIsPredictedUntilThePredictionTimeout) {
   EXPECT_FALSE(e.estimate(0.9 + 6.1).position_valid);
   EXPECT_TRUE(e.takeExpired());
   EXPECT_FALSE(e.takeExpired());
+}
+
+// --- UWB fixes and ranges ---------------------------------------------------------------
+
+// A pad driving east at 0.5 m/s, 4 m north-east of a vehicle hovering 3 m above it; its UWB
+// relative fix is off by a constant bias and 5 cm of white noise per axis.
+struct UwbWorld {
+  Eigen::Vector3d bias{0.3, -0.25, 0.2};
+  double white = 0.05;
+  std::mt19937 rng{11};
+  Eigen::Vector3d pad(double t) const { return {4.0 + 0.5 * t, 4.0, 0.0}; }
+  Eigen::Vector3d vehicle(double) const { return {0.0, 0.0, 3.0}; }
+  Eigen::Vector3d relative(double t) const { return pad(t) - vehicle(t); }
+  // One 10 Hz epoch: the vehicle's fix (noise-free) and the pad's (bias and noise), each
+  // with half the white variance, or `std` per axis when given.
+  void fixes(double t, PadEstimator* e, double std = 0.0) {
+    std::normal_distribution<double> n(0.0, white);
+    const Eigen::Matrix3d cov =
+        Eigen::Matrix3d::Identity() * (std > 0.0 ? std * std : white * white) / 2.0;
+    e->addPadFix(t, pad(t) + bias + Eigen::Vector3d(n(rng), n(rng), n(rng)), cov);
+    e->addVehicleFix(t, vehicle(t), cov, t);
+  }
+};
+
+TEST(PadEstimator, UwbFixesAloneGiveAnEstimateOfThePadAndItsVelocity) {
+  PadEstimator e(config());
+  UwbWorld w;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.1 * k;
+    e.addVehicleVelocity(t, Eigen::Vector3d::Zero());
+    w.fixes(t, &e);
+  }
+  const PadEstimate s = e.estimate(10.0);
+  ASSERT_TRUE(s.position_valid);
+  EXPECT_EQ(s.source, Source::kUwb);
+  EXPECT_FALSE(s.visible);
+  EXPECT_TRUE(std::isinf(s.age));
+  EXPECT_NEAR(s.uwb_age, 0.0, 1e-9);
+  // Where UWB puts the pad (its bias is not observable without a tag), within its noise.
+  EXPECT_LT((s.position - (w.relative(10.0) + w.bias)).norm(), 0.1);
+  EXPECT_LT((s.pad_velocity - Eigen::Vector3d(0.5, 0.0, 0.0)).norm(), 0.1);
+  // ... and as unsure as the bias is (0.5 m per axis).
+  EXPECT_GT(std::sqrt(s.covariance(0, 0)), 0.4);
+}
+
+// Tag and UWB disagree by the fix's bias: the tag is the estimate, and the bias a state it
+// measures, so that a blind prediction is not pulled towards the fixes. Against the same
+// fixes fused as unbiased (uwb_bias_std 0) with a covariance that covers the bias (0.5 m),
+// which drag the blind estimate towards them.
+TEST(PadEstimator, TagPosesMeasureTheUwbBiasAndTheBlindEstimateKeepsToThem) {
+  const auto fly = [](double bias_std) {
+    EstimatorConfig c = config();
+    c.filter.uwb_bias_std = bias_std;
+    PadEstimator e(c);
+    UwbWorld w;
+    std::normal_distribution<double> n(0.0, 0.002);
+    std::mt19937 rng(5);
+    for (int k = 0; k <= 120; ++k) {  // 12 s: tags for 8 s, then 4 s blind
+      const double t = 0.1 * k;
+      e.addVehicleVelocity(t, Eigen::Vector3d::Zero());
+      w.fixes(t, &e, bias_std > 0.0 ? 0.0 : 0.5);
+      if (t <= 8.0 + 1e-9) {
+        e.addTagPose(pose(t, w.relative(t) + Eigen::Vector3d(n(rng), n(rng), n(rng)), 0.002), t);
+      }
+      if (std::abs(t - 8.0) < 1e-9) {
+        const PadEstimate seen = e.estimate(t);
+        EXPECT_LT((seen.position - w.relative(t)).norm(), 0.01) << "bias std " << bias_std;
+      }
+    }
+    return (e.estimate(12.0).position - w.relative(12.0)).norm();
+  };
+  const double with_bias = fly(0.5), unbiased = fly(0.0);
+  std::printf("blind 4 s: %.3f m off with the bias a state, %.3f m fused as unbiased\n", with_bias,
+              unbiased);
+  EXPECT_LT(with_bias, 0.1);
+  EXPECT_GT(unbiased, 2.0 * with_bias);
+}
+
+// A tag seen 3 m from where UWB puts the pad, frame after frame and consistent with itself
+// (a spoof, another tag): gated, and never the estimate while UWB vouches for it.
+TEST(PadEstimator, ConsistentTagPosesFarFromUwbNeverTakeTheEstimate) {
+  PadEstimator e(config());
+  UwbWorld w;
+  int gated = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const double t = 0.1 * k;
+    e.addVehicleVelocity(t, Eigen::Vector3d::Zero());
+    w.fixes(t, &e);
+    if (k >= 20) e.addTagPose(pose(t, w.relative(t) + Eigen::Vector3d(3.0, 0.0, 0.0)), t);
+    for (const auto& r : e.takeReports()) {
+      if (r.source != Source::kTag) continue;
+      EXPECT_NE(r.result, R::kFused);
+      EXPECT_NE(r.result, R::kRestarted);
+      gated += r.result == R::kGated;
+    }
+  }
+  EXPECT_EQ(gated, 81);
+  const PadEstimate s = e.estimate(10.0);
+  EXPECT_FALSE(s.visible);
+  EXPECT_LT((s.position - (w.relative(10.0) + w.bias)).norm(), 0.15);
+}
+
+// Without UWB the same jump, consistent over max_rejections poses, restarts the estimate on
+// the tag (the pad was swapped, the vehicle relocalised).
+TEST(PadEstimator, WithoutUwbConsistentTagPosesRestartTheEstimate) {
+  PadEstimator e(config());
+  for (int k = 0; k < 10; ++k) e.addTagPose(pose(0.1 * k, {1.0, 0.0, -3.0}), 0.1 * k);
+  bool restarted = false;
+  for (int k = 10; k < 20; ++k) {
+    e.addTagPose(pose(0.1 * k, {4.0, 0.0, -3.0}), 0.1 * k);
+    for (const auto& r : e.takeReports()) restarted |= r.result == R::kRestarted;
+  }
+  EXPECT_TRUE(restarted);
+  EXPECT_NEAR(e.estimate(1.9).position.x(), 4.0, 0.01);
+}
+
+// A range corrects the height of an estimate, never starts one.
+TEST(PadEstimator, ARangeAloneIsNoEstimate) {
+  PadEstimator e(config());
+  e.addRange(0.0, 2.0, 1.0, 0.0);
+  const auto reports = e.takeReports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].source, Source::kRangefinder);
+  EXPECT_EQ(reports[0].result, R::kNoEstimate);
+  EXPECT_FALSE(e.estimate(0.0).position_valid);
+}
+
+// A blind descent on a vehicle velocity whose vertical part is 5 cm/s off: the ranges keep
+// the height where it is; without them it drifts with the integrated error. A tilted beam
+// reads the range over cos(tilt).
+TEST(PadEstimator, RangesHoldTheHeightOfABlindDescent) {
+  const auto descend = [](bool ranges) {
+    PadEstimator e(config());
+    double height = 2.0;
+    const double rate = 0.3, tilt = 0.2;  // m/s down; rad
+    for (int k = 0; k <= 400; ++k) {      // 4 s at 100 Hz: a hover seen for 1 s, then 3 s blind
+      const double t = 0.01 * k;
+      const bool descending = t > 1.0;
+      if (descending) height -= rate * 0.01;
+      e.addVehicleVelocity(t, Eigen::Vector3d(0.0, 0.0, descending ? -rate + 0.05 : 0.0));
+      if (k % 10 == 0 && t <= 1.0) e.addTagPose(pose(t, {0.2, 0.1, -height}, 0.003), t);
+      if (ranges && k % 5 == 0) e.addRange(t, height / std::cos(tilt), std::cos(tilt), t);
+    }
+    return std::abs(e.estimate(4.0).height - height);
+  };
+  EXPECT_LT(descend(true), 0.02);
+  EXPECT_GT(descend(false), 0.1);  // 3 s x 5 cm/s
+}
+
+// The ground beside a pad raised 0.4 m reads 0.4 m more: not the pad (gated), and reported.
+TEST(PadEstimator, TheGroundBesideARaisedPadIsGatedAndReportedAsASurfaceDrop) {
+  PadEstimator e(config());
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.1 * k;
+    e.addTagPose(pose(t, {0.0, 0.0, -1.0}, 0.003), t);
+    e.addRange(t + 0.05, 1.0, 1.0, t + 0.05);
+  }
+  EXPECT_NEAR(e.estimate(1.06).surface_drop, 0.0, 0.03);
+  e.takeReports();
+  e.addRange(1.1, 1.4, 1.0, 1.1);
+  const auto reports = e.takeReports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].result, R::kGated);
+  const PadEstimate s = e.estimate(1.1);
+  EXPECT_NEAR(s.surface_drop, 0.4, 0.03);
+  EXPECT_NEAR(s.height, 1.0, 0.03);                       // the estimate kept the pad
+  EXPECT_TRUE(std::isnan(e.estimate(1.5).surface_drop));  // older than height_timeout_s
+}
+
+// Late tag poses among UWB fixes and ranges (out of sequence): fused at their stamps, the
+// later measurements replayed, so the estimate is the in-order one.
+TEST(PadEstimator, LateTagPosesAmongOtherSourcesGiveTheInOrderEstimate) {
+  struct Event {
+    double arrival;
+    int kind;  // 0 tag, 1 range, 2 fixes
+    double stamp;
+  };
+  std::vector<Event> events;
+  for (int k = 0; k < 30; ++k) {
+    events.push_back({0.1 * k + 0.45, 0, 0.1 * k + 0.1});  // tags 0.35 s late
+    events.push_back({0.1 * k + 0.05, 1, 0.1 * k + 0.05});
+    events.push_back({0.1 * k + 0.02, 2, 0.1 * k + 0.02});
+  }
+  const auto run = [&](bool by_arrival) {
+    std::vector<Event> order = events;
+    std::stable_sort(order.begin(), order.end(), [&](const Event& a, const Event& b) {
+      return by_arrival ? a.arrival < b.arrival : a.stamp < b.stamp;
+    });
+    PadEstimator e(config());
+    const auto rel = [](double t) { return Eigen::Vector3d(1.0 + 0.3 * t, 0.5, -2.0); };
+    for (const Event& ev : order) {
+      const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * 0.01;
+      if (ev.kind == 0) e.addTagPose(pose(ev.stamp, rel(ev.stamp), 0.003), ev.arrival);
+      if (ev.kind == 1) e.addRange(ev.stamp, -rel(ev.stamp).z(), 1.0, ev.arrival);
+      if (ev.kind == 2) {
+        e.addPadFix(ev.stamp, rel(ev.stamp) + Eigen::Vector3d(0.2, 0.0, 0.0), cov);
+        e.addVehicleFix(ev.stamp, Eigen::Vector3d::Zero(), cov, ev.arrival);
+      }
+      for (const auto& r : e.takeReports()) {
+        EXPECT_NE(r.result, R::kStale);
+        EXPECT_NE(r.result, R::kDuplicate);
+      }
+    }
+    return e.estimate(3.3);
+  };
+  const PadEstimate late = run(true), in_order = run(false);
+  ASSERT_TRUE(late.position_valid && in_order.position_valid);
+  EXPECT_LT((late.position - in_order.position).norm(), 1e-6);
+  EXPECT_LT((late.velocity - in_order.velocity).norm(), 1e-6);
 }
 
 TEST(EstimatorConfig, RefusesAPredictionTimeoutBelowTheResetTimeout) {

@@ -63,21 +63,16 @@ struct Params {
   // s, detection age above which the tag counts as lost; it includes the camera
   // latency (0.37 s in the paper) and must ride over a missed frame or two at 8 Hz
   double target_max_age_s = 1.2;
-  // m, a visible target further than this (horizontally) from where the UWB fixes put
-  // the pad is not used (0 = no check); see config/landing_fsm.yaml for its derivation
-  double vision_uwb_gate = 2.0;
-  double uwb_timeout_s = 1.0;  // s, vehicle and pad UWB fixes
-  // s, after its timeout a stale UWB fix (vehicle or pad, in UWB_GUIDANCE) or local
+  // s, pad_estimator's last fused UWB fix (LandingTarget.uwb_age): older, UWB is stale
+  double uwb_timeout_s = 1.0;
+  // s, after its timeout a stale UWB fix (in UWB_GUIDANCE and FOLLOW) or local
   // pose / velocity (any active state) first hovers in place (zero horizontal
   // velocity) this long, resuming when fresh; only then HOLD. A node that falls
   // behind for a moment must not end the mission (0 = HOLD at once)
   double stale_grace_s = 2.0;
-  double pose_timeout_s = 0.5;         // s, mavros/local_position/pose
-  double velocity_timeout_s = 0.5;     // s, mavros/local_position/velocity_local
-  double state_timeout_s = 3.0;        // s, mavros/state
-  double rangefinder_timeout_s = 0.3;  // s
-  bool use_rangefinder = true;         // prefer the rangefinder for the height above the pad
-  bool pad_static = false;             // pad_uwb holds a static position (never stale)
+  double pose_timeout_s = 0.5;      // s, mavros/local_position/pose
+  double velocity_timeout_s = 0.5;  // s, mavros/local_position/velocity_local
+  double state_timeout_s = 3.0;     // s, mavros/state
 
   // UWB guidance.
   double cruise_height = 3.0;        // m above the pad

@@ -29,7 +29,6 @@
 #include "landing_fsm/types.h"
 #include "landing_fsm/velocity_disturbance.h"
 #include "landing_fsm/velocity_response.h"
-#include "landing_fsm/window_velocity.h"
 
 namespace landing_fsm {
 
@@ -60,14 +59,12 @@ class LandingStateMachine {
  private:
   // Freshness of every input at this tick. `estimate`: pad_estimator has a current
   // estimate of the pad (seen or predicted blind); `target`: the tag counts as seen.
+  // `uwb`: the estimate has a UWB fix within uwb_timeout_s.
   struct Freshness {
-    bool autopilot = false, pose = false, velocity = false, acceleration = false,
-         vehicle_uwb = false, pad = false, rangefinder = false, estimate = false,
-         target = false;
+    bool autopilot = false, pose = false, velocity = false, acceleration = false, estimate = false,
+         target = false, uwb = false;
     // target, and a detection is coming in: the error is measured, not only predicted.
     bool target_seen = false;
-    bool target_rejected = false;      // visible, but inconsistent with UWB (see freshness)
-    double vision_uwb_distance = 0.0;  // m, when both are known
   };
 
   void transition(State next, const std::string& reason, double now);
@@ -76,13 +73,10 @@ class LandingStateMachine {
   Freshness freshness(const Inputs& in) const;
   // The estimator's pad acceleration, bounded (zero when it has none).
   Eigen::Vector2d padAcceleration(const Inputs& in) const;
-  void updatePadUwbVelocity(const Inputs& in);
-  double estimateHeight(const Inputs& in, const Freshness& fresh);
-  // How far the surface under the rangefinder dropped between its last two samples
-  // (the range's rise minus the vehicle's climb), held until the next sample.
-  void updateSurfaceDrop(const Inputs& in, const Freshness& fresh);
+  // m above the pad, the estimator's (NaN without one).
+  double estimateHeight(const Inputs& in, const Freshness& fresh) const;
   // The rangefinder saw the pad's edge: the vehicle is over the ground below a raised pad.
-  bool leftThePad() const;
+  bool leftThePad(const Inputs& in, const Freshness& fresh) const;
   // Relative pad position (ENU) now, the estimator's; false when it has none.
   bool padRelative(const Inputs& in, const Freshness& fresh, Eigen::Vector2d* relative) const;
   // Returns false when the machine left the state (a failsafe fired).
@@ -157,16 +151,6 @@ class LandingStateMachine {
   bool land_requested_ = false;  // retries_spent_action land: HOLD asks for land_mode
   double last_land_request_ = -1e9;
 
-  // Height anchor for dead reckoning with the autopilot's local z.
-  bool height_anchor_valid_ = false;
-  double height_anchor_ = 0.0, height_anchor_z_ = 0.0, height_anchor_stamp_ = 0.0;
-  // The last rangefinder sample (range, the vehicle's local z then, its stamp) and the
-  // drop of the surface under it at the newest one.
-  double surface_range_ = 0.0, surface_z_ = 0.0;
-  double surface_stamp_ = -std::numeric_limits<double>::infinity();
-  double surface_drop_ = 0.0;
-  // Pad velocity from its UWB fixes (feed-forward in UWB guidance).
-  WindowVelocity pad_uwb_velocity_;
   DetectionRhythm detections_;
 };
 

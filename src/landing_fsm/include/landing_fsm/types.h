@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 namespace landing_fsm {
@@ -34,7 +35,7 @@ struct TargetInput {
   bool valid = false;          // the estimator has an estimate (LandingTarget.position_valid)
   bool visible = false;        // a tag pose was fused within the estimator's visibility timeout
   double detection_age = 0.0;  // s since the last fused tag capture, at `stamp`
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, pad minus vehicle, ENU (z < 0)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();      // m, pad minus vehicle, ENU (z < 0)
   Eigen::Vector2d pad_velocity = Eigen::Vector2d::Zero();  // m/s, the pad's own, ENU
   // m/s^2, the pad's own acceleration, ENU, when the estimator estimates it (else zero)
   bool acceleration_estimated = false;
@@ -42,6 +43,10 @@ struct TargetInput {
   bool height_valid = false;
   double height = 0.0;        // m, the vehicle above the pad
   double position_std = 0.0;  // m, 1-sigma of the horizontal position (larger axis)
+  // s since the estimator's last fused UWB relative fix (inf: none): UWB guidance needs it
+  double uwb_age = std::numeric_limits<double>::infinity();
+  // m, the surface under the rangefinder farther than the pad (NaN: no recent range)
+  double surface_drop = std::numeric_limits<double>::quiet_NaN();
 };
 
 // tag_servo/board_visibility: from which heights the camera sees the board.
@@ -50,13 +55,6 @@ struct BoardInput {
   double fit_height = 0.0;            // m: below it no tag is sure to fit the image
   double detect_height = 0.0;         // m: above it no tag is decodable
   double footprint_half_per_m = 0.0;  // half the narrower image side on the ground per m
-};
-
-// A position fix in the uwb frame (ENU), from uwb_localizer or a static parameter.
-struct FixInput {
-  bool received = false;
-  double stamp = 0.0;                                  // s
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m
 };
 
 // mavros/local_position/pose: position in map (ENU) and heading (yaw about +z).
@@ -83,14 +81,6 @@ struct AccelerationInput {
   Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();  // m/s^2
 };
 
-// Downward rangefinder (sensor_msgs/Range); `range` is only used when in_range.
-struct RangeInput {
-  bool received = false;
-  double stamp = 0.0;
-  bool in_range = false;  // min_range <= range <= max_range
-  double range = 0.0;     // m
-};
-
 // mavros/state.
 struct AutopilotInput {
   bool received = false;
@@ -101,14 +91,11 @@ struct AutopilotInput {
 };
 
 struct Inputs {
-  double now = 0.0;  // s, clock of every stamp above
-  TargetInput target;
-  FixInput vehicle_uwb;
-  FixInput pad_uwb;  // the pad's own UWB tag, or the static pad position (see Params)
+  double now = 0.0;    // s, clock of every stamp above
+  TargetInput target;  // every estimate of the pad: pad_estimator's (UWB, tag, rangefinder)
   PoseInput pose;
   VelocityInput velocity;
   AccelerationInput acceleration;
-  RangeInput rangefinder;
   AutopilotInput autopilot;
   BoardInput board;
 };
@@ -154,10 +141,6 @@ struct Output {
   double height = 0.0;  // m above the pad (NaN when unknown)
   unsigned retries = 0;
   double time_in_state = 0.0;  // s
-  // The target was visible but further than vision_uwb_gate from where UWB puts the pad
-  // (a spoofed target, a wrong tag, a reflection): it was not used.
-  bool target_rejected = false;
-  double vision_uwb_distance = 0.0;  // m, horizontal, NaN when not both known
   Derived derived;
 };
 

@@ -14,11 +14,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Longest control step integrated at once: a stalled caller must not make the
 // slew limiter or the PID jump.
 constexpr double kMaxDt = 0.2;
-// How long the height may be dead-reckoned from the autopilot's local z after the
-// last rangefinder / vision height (the autopilot's z drifts slowly).
-constexpr double kHeightDeadReckoningS = 5.0;
-// Window of the pad's UWB velocity fit.
-constexpr double kPadVelocityWindowS = 2.0;
 // The largest pad acceleration fed forward (the estimator's, m/s^2): a diverging estimate
 // must not become a command.
 constexpr double kMaxPadAcceleration = 3.0;
@@ -99,10 +94,7 @@ bool isActive(State state) {
          state == State::kTouchdown || state == State::kFollow;
 }
 
-LandingStateMachine::LandingStateMachine(const Params& params)
-    : pad_uwb_velocity_(kPadVelocityWindowS) {
-  setParams(params);
-}
+LandingStateMachine::LandingStateMachine(const Params& params) { setParams(params); }
 
 void LandingStateMachine::setParams(const Params& params) {
   const bool new_law = !law_ || params.controller != params_.controller;
@@ -213,40 +205,12 @@ LandingStateMachine::Freshness LandingStateMachine::freshness(const Inputs& in) 
   // The IMU comes faster than the velocity; its age is bounded as the velocity's is.
   f.acceleration =
       fresh(in.acceleration.received, in.acceleration.stamp, now, params_.velocity_timeout_s);
-  f.vehicle_uwb = fresh(in.vehicle_uwb.received, in.vehicle_uwb.stamp, now, params_.uwb_timeout_s);
-  f.pad = params_.pad_static
-              ? in.pad_uwb.received
-              : fresh(in.pad_uwb.received, in.pad_uwb.stamp, now, params_.uwb_timeout_s);
-  f.rangefinder =
-      params_.use_rangefinder && in.rangefinder.in_range &&
-      fresh(in.rangefinder.received, in.rangefinder.stamp, now, params_.rangefinder_timeout_s);
   const TargetInput& t = in.target;
   f.estimate = fresh(t.received, t.stamp, now, params_.target_timeout_s) && t.valid &&
                t.position.allFinite();
   f.target = f.estimate && t.visible &&
              t.detection_age + std::max(0.0, now - t.stamp) <= params_.target_max_age_s;
-  // One gate per source: the vision target must agree with UWB, which measures the same
-  // relative position independently (the pad's fix minus the vehicle's, each carried to
-  // now with its velocity). A target far from it is a spoof or the wrong tag, and
-  // following it lands the vehicle beside the pad.
-  if (f.target && f.pose && f.vehicle_uwb && f.pad) {
-    const Eigen::Vector2d pad_velocity =
-        params_.pad_static ? Eigen::Vector2d::Zero() : pad_uwb_velocity_.velocityNow();
-    const Eigen::Vector2d vehicle_velocity =
-        f.velocity ? Eigen::Vector2d(in.velocity.velocity.head<2>()) : Eigen::Vector2d::Zero();
-    const double pad_age = params_.pad_static ? 0.0 : std::max(0.0, now - in.pad_uwb.stamp);
-    const double vehicle_age = std::max(0.0, now - in.vehicle_uwb.stamp);
-    const Eigen::Vector2d uwb =
-        (in.pad_uwb.position.head<2>() + pad_velocity * pad_age) -
-        (in.vehicle_uwb.position.head<2>() + vehicle_velocity * vehicle_age);
-    f.vision_uwb_distance = (t.position.head<2>() - uwb).norm();
-    if (params_.vision_uwb_gate > 0.0 && !(f.vision_uwb_distance <= params_.vision_uwb_gate)) {
-      f.target = f.estimate = false;
-      f.target_rejected = true;
-    }
-  } else {
-    f.vision_uwb_distance = std::numeric_limits<double>::quiet_NaN();
-  }
+  f.uwb = f.estimate && t.uwb_age + std::max(0.0, now - t.stamp) <= params_.uwb_timeout_s;
   f.target_seen = f.target && detections_.seen(now, params_.target_timeout_s);
   return f;
 }
@@ -259,58 +223,17 @@ Eigen::Vector2d LandingStateMachine::padAcceleration(const Inputs& in) const {
   return a;
 }
 
-void LandingStateMachine::updatePadUwbVelocity(const Inputs& in) {
-  if (params_.pad_static || !in.pad_uwb.received) return;
-  pad_uwb_velocity_.add(in.pad_uwb.stamp, in.pad_uwb.position.head<2>());
+double LandingStateMachine::estimateHeight(const Inputs& in, const Freshness& f) const {
+  // pad_estimator's: the rangefinder, the tag, UWB and the vehicle's climb in one filter.
+  return f.estimate && in.target.height_valid ? in.target.height : kNaN;
 }
 
-double LandingStateMachine::estimateHeight(const Inputs& in, const Freshness& f) {
-  double measured = kNaN;
-  if (f.rangefinder) {
-    measured = in.rangefinder.range;
-  } else if (f.target && in.target.height_valid) {
-    measured = in.target.height;
-  }
-  if (std::isfinite(measured)) {
-    if (f.pose) {
-      height_anchor_valid_ = true;
-      height_anchor_ = measured;
-      height_anchor_z_ = in.pose.position.z();
-      height_anchor_stamp_ = in.now;
-    }
-    return measured;
-  }
-  if (height_anchor_valid_ && f.pose && in.now - height_anchor_stamp_ <= kHeightDeadReckoningS) {
-    return height_anchor_ + (in.pose.position.z() - height_anchor_z_);
-  }
-  if (f.vehicle_uwb && f.pad) return in.vehicle_uwb.position.z() - in.pad_uwb.position.z();
-  return kNaN;
-}
-
-void LandingStateMachine::updateSurfaceDrop(const Inputs& in, const Freshness& f) {
-  if (!f.rangefinder || !f.pose) {
-    surface_drop_ = 0.0;
-    surface_stamp_ = -std::numeric_limits<double>::infinity();  // a gap: no pair to compare
-    return;
-  }
-  const double stamp = in.rangefinder.stamp;
-  // No new sample (or one out of order): the last pair's drop stands until the next one,
-  // so a transition on the sample's own tick does not hide it from the next state.
-  if (!(stamp > surface_stamp_)) return;
-  surface_drop_ = 0.0;
-  // Consecutive samples only: over a longer gap the vehicle may have moved anywhere.
-  if (stamp - surface_stamp_ <= params_.rangefinder_timeout_s) {
-    surface_drop_ = (in.rangefinder.range - surface_range_) - (in.pose.position.z() - surface_z_);
-  }
-  surface_range_ = in.rangefinder.range;
-  surface_z_ = in.pose.position.z();
-  surface_stamp_ = stamp;
-}
-
-bool LandingStateMachine::leftThePad() const {
-  // A descent cannot make the range rise; the local z takes the vehicle's own climb
-  // out, so what is left is the surface falling away: the edge of a raised pad.
-  return params_.pad_edge_drop > 0.0 && surface_drop_ > params_.pad_edge_drop;
+bool LandingStateMachine::leftThePad(const Inputs& in, const Freshness& f) const {
+  // The surface under the rangefinder farther than the estimate's pad (its range's
+  // innovation, the vehicle's own climb in the prediction): the ground past the edge of a
+  // raised pad. NaN (no recent range) is not a drop.
+  return params_.pad_edge_drop > 0.0 && f.estimate &&
+         in.target.surface_drop > params_.pad_edge_drop;
 }
 
 bool LandingStateMachine::padRelative(const Inputs& in, const Freshness& f,
@@ -540,41 +463,33 @@ Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshnes
   const Eigen::Vector3d measurement(-relative.x(), -relative.y(), z);
   const Eigen::Vector3d setpoint(0.0, 0.0, setpoint_z);
   Eigen::Vector3d feedforward = Eigen::Vector3d::Zero();
-  feedforward.head<2>() = params_.feedforward_gain *
-                          (in.target.pad_velocity + derived_.lead_s * padAcceleration(in));
+  feedforward.head<2>() =
+      params_.feedforward_gain * (in.target.pad_velocity + derived_.lead_s * padAcceleration(in));
   return law_->update(setpoint, measurement, feedforward, dt);
 }
 
 Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshness& f,
                                                  double height) {
-  // A stale fix first hovers for stale_grace_s (a localizer behind for a moment,
-  // a few lost epochs), then HOLD.
-  const auto beyond_grace = [&](const FixInput& fix) {
-    return beyondGrace(fix.received, fix.stamp, params_.uwb_timeout_s, in.now);
-  };
-  const char* stale = nullptr;
-  if (!f.vehicle_uwb) {
-    if (beyond_grace(in.vehicle_uwb)) {
+  // UWB stale (no fix fused by the estimator within uwb_timeout_s: a localizer behind for a
+  // moment, a few lost epochs, the pad's tag out of range) first hovers for stale_grace_s,
+  // then HOLD. Only UWB: a tag in view is the estimate too, but guidance must find the pad
+  // without one.
+  const bool acquire = state_ == State::kUwbGuidance;
+  if (!f.uwb) {
+    const TargetInput& t = in.target;
+    const bool ever = t.received && std::isfinite(t.uwb_age);
+    if (beyondGrace(ever, t.stamp - t.uwb_age, params_.uwb_timeout_s, in.now)) {
       transition(State::kHold, "uwb_stale", in.now);
       return hold(in.now);
     }
-    stale = "uwb_stale";
   }
-  if (!f.pad) {
-    if (params_.pad_static || beyond_grace(in.pad_uwb)) {
-      transition(State::kHold, "pad_uwb_stale", in.now);
-      return hold(in.now);
-    }
-    if (!stale) stale = "pad_uwb_stale";
-  }
-  const bool acquire = state_ == State::kUwbGuidance;
   if (acquire && f.target) {
     transition(State::kTracking, "tag_acquired", in.now);
     return limiter_.last();
   }
-  if (stale) {
+  if (!f.uwb) {
     uwb_hovering_ = true;
-    reason_ = std::string(stale) + ", hovering";
+    reason_ = "uwb_stale, hovering";
     Eigen::Vector3d command = Eigen::Vector3d::Zero();
     if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (derived_.search_height - height);
     return command;
@@ -587,8 +502,9 @@ Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshne
     uwb_hovering_ = false;
     reason_ = "uwb_resumed";
   }
-  // uwb and map share ENU axes (docs/integration.md), so this is a map-frame error.
-  const Eigen::Vector2d error = (in.pad_uwb.position - in.vehicle_uwb.position).head<2>();
+  // The estimate's relative position (the level frame has map's ENU axes): the UWB fixes'
+  // difference with their bias, smoothed with the vehicle's velocity and predicted to now.
+  const Eigen::Vector2d error = in.target.position.head<2>();
   const double distance = error.norm();
   // Over the pad (inside the camera's footprint at the search height) and still no
   // detection: the tag is not where UWB says, or not decodable; retry, bounded.
@@ -606,12 +522,9 @@ Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshne
                          std::min(1.0, distance / std::max(params_.uwb_slowdown_radius, 1e-6));
     command.head<2>() = error / distance * speed;
   }
-  if (f.pad && !params_.pad_static) {
-    command.head<2>() += params_.feedforward_gain * pad_uwb_velocity_.velocityNow();
-  }
-  const double h =
-      std::isfinite(height) ? height : in.vehicle_uwb.position.z() - in.pad_uwb.position.z();
-  command.z() = params_.uwb_kp_z * (derived_.search_height - h);
+  // The pad's own velocity (the estimator's) is flown on top, so a moving pad is caught.
+  command.head<2>() += params_.feedforward_gain * in.target.pad_velocity;
+  if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (derived_.search_height - height);
   return command;
 }
 
@@ -627,8 +540,8 @@ Eigen::Vector3d LandingStateMachine::track(const Inputs& in, const Freshness& f,
   if (align_budget_ < 0.0) {
     // The time to align: close the initial error at the speed the vehicle has beyond
     // the pad's, then settle within align_settle_responses response times.
-    const double closing = std::max(
-        params_.max_horizontal_speed - in.target.pad_velocity.norm(), kMinClosingSpeed);
+    const double closing =
+        std::max(params_.max_horizontal_speed - in.target.pad_velocity.norm(), kMinClosingSpeed);
     align_budget_ = params_.track_dwell_s + 2.0 * relative.norm() / closing +
                     params_.align_settle_responses * std::max(derived_.lead_s, 0.05);
   }
@@ -663,7 +576,7 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
       return hold(in.now);
     }
   }
-  if (leftThePad()) {
+  if (leftThePad(in, f)) {
     fallBack("left_the_pad", in.now);
     return hold(in.now);
   }
@@ -727,7 +640,7 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
     return command;
   }
 
-  if (leftThePad()) {
+  if (leftThePad(in, f)) {
     // Whatever the estimate says: the rangefinder is over the ground beside the pad.
     fallBack("left_the_pad", now);
     return hold(now);
@@ -753,8 +666,7 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   // counts. A hover paused for alignment is still too, in the air.
   const bool pushed =
       heldFor(-command.z() >= 2.0 * params_.landed_speed, now, pushTime(), &pushing_since_);
-  const double relative_speed =
-      (in.target.pad_velocity - in.velocity.velocity.head<2>()).norm();
+  const double relative_speed = (in.target.pad_velocity - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
   const bool landed = heldFor(still && pushed, now, params_.landed_time_s, &landed_since_);
   const bool low = landed || (std::isfinite(height) && height <= params_.disarm_height);
@@ -810,10 +722,8 @@ Output LandingStateMachine::update(const Inputs& in) {
     detections_.add(now, in.target.stamp - in.target.detection_age);
   }
   const Freshness f = freshness(in);
-  updatePadUwbVelocity(in);
   const double height = estimateHeight(in, f);
   last_height_ = height;
-  updateSurfaceDrop(in, f);
 
   Eigen::Vector3d desired = Eigen::Vector3d::Zero();
   const bool flying = isActive(state_) && checkAutopilot(in, f, height, &out);
@@ -880,18 +790,11 @@ Output LandingStateMachine::update(const Inputs& in) {
   out.retries = retries_;
   out.time_in_state = now - state_since_;
   out.height = height;
-  out.target_rejected = f.target_rejected;
-  out.vision_uwb_distance = f.vision_uwb_distance;
   out.derived = derived_;
 
-  // The error shown is the one the current state acts on.
+  // The error shown is the one the states act on: the estimate's.
   Eigen::Vector2d relative;
-  const bool vision = f.target || tracksPad(state_);
-  bool known = vision && padRelative(in, f, &relative);
-  if (!known && f.vehicle_uwb && f.pad) {
-    relative = (in.pad_uwb.position - in.vehicle_uwb.position).head<2>();
-    known = true;
-  }
+  const bool known = padRelative(in, f, &relative);
   if (known && f.pose) {
     const Eigen::Vector2d error_bs = yawRotation(in.pose.yaw).transpose() * relative;
     out.error_x = error_bs.x();

@@ -82,12 +82,6 @@ void LandingFsmNodelet::onInit() {
     if (!checkRange("rate_hz", options_.rate_hz).empty()) options_.rate_hz = NodeOptions().rate_hz;
   }
   machine_.setParams(params_);
-  if (params_.pad_static) {
-    inputs_.pad_uwb.received = true;
-    inputs_.pad_uwb.position =
-        Eigen::Vector3d(options_.pad_static_position[0], options_.pad_static_position[1],
-                        options_.pad_static_position[2]);
-  }
   auto_start_pending_ = options_.auto_start && params_error_.empty();
 
   worker_ = std::make_unique<ServiceWorker>();
@@ -98,10 +92,6 @@ void LandingFsmNodelet::onInit() {
 
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   target_sub_ = nh.subscribe("pad_estimator/target", 5, &LandingFsmNodelet::onTarget, this, hints);
-  uwb_sub_ = nh.subscribe("uwb/pose", 5, &LandingFsmNodelet::onVehicleUwb, this, hints);
-  if (!params_.pad_static) {
-    pad_uwb_sub_ = nh.subscribe("pad/uwb/pose", 5, &LandingFsmNodelet::onPadUwb, this, hints);
-  }
   state_sub_ = nh.subscribe("mavros/state", 5, &LandingFsmNodelet::onState, this, hints);
   pose_sub_ =
       nh.subscribe("mavros/local_position/pose", 5, &LandingFsmNodelet::onPose, this, hints);
@@ -109,8 +99,6 @@ void LandingFsmNodelet::onInit() {
                                &LandingFsmNodelet::onVelocity, this, hints);
   // Only the disturbance observer reads it (velocity_disturbance.h).
   imu_sub_ = nh.subscribe("mavros/imu/data", 10, &LandingFsmNodelet::onImu, this, hints);
-  range_sub_ = nh.subscribe("mavros/distance_sensor/rangefinder", 5, &LandingFsmNodelet::onRange,
-                            this, hints);
   board_sub_ = nh.subscribe("tag_servo/board_visibility", 1, &LandingFsmNodelet::onBoardVisibility,
                             this, hints);
   start_srv_ = nh.advertiseService("landing_fsm/start", &LandingFsmNodelet::onStart, this);
@@ -187,9 +175,9 @@ void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& ms
   TargetInput& t = inputs_.target;
   if (msg->position_valid &&
       (!finite(msg->position) || !finite(msg->pad_velocity) || !finite(msg->acceleration) ||
-       !std::isfinite(msg->height) || !std::isfinite(msg->age) || msg->age < 0.0)) {
+       !std::isfinite(msg->height) || std::isnan(msg->age) || msg->age < 0.0)) {
     reject("pad_estimator/target", "non-finite",
-           "non-finite position/pad_velocity/acceleration/height or bad age");
+           "non-finite position/pad_velocity/acceleration/height or bad age (NaN, < 0)");
     return;
   }
   // The estimate is a vector in the axes of map (ENU), which this machine flies in.
@@ -213,46 +201,13 @@ void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& ms
                        : Eigen::Vector2d(Eigen::Vector2d::Zero());
   t.height_valid = msg->height_valid;
   t.height = msg->height;
+  t.uwb_age = std::isnan(msg->uwb_age) ? std::numeric_limits<double>::infinity() : msg->uwb_age;
+  t.surface_drop = msg->surface_drop;
   // The larger horizontal variance; NaN / negative (unknown) leaves the tolerance alone.
   const double variance = std::max(msg->covariance[0], msg->covariance[10]);
   t.position_std = std::isfinite(variance) && variance > 0.0 ? std::sqrt(variance) : 0.0;
   // A new target acts at once instead of waiting up to a timer period.
   if (options_.control_on_target) tick(ros::Time::now());
-}
-
-void LandingFsmNodelet::onVehicleUwb(
-    const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  FixInput& fix = inputs_.vehicle_uwb;
-  if (!finite(msg->pose.pose.position)) {
-    return reject("uwb/pose", "non-finite", "non-finite position");
-  }
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != "uwb") {
-    return reject("uwb/pose", "frame", "frame " + msg->header.frame_id + " is not uwb");
-  }
-  double stamp = 0.0;
-  if (!acceptStamp("uwb/pose", msg->header.stamp, fix.stamp, fix.received, &stamp)) return;
-  fix.received = true;
-  fix.stamp = stamp;
-  const auto& p = msg->pose.pose.position;
-  fix.position = Eigen::Vector3d(p.x, p.y, p.z);
-}
-
-void LandingFsmNodelet::onPadUwb(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  FixInput& fix = inputs_.pad_uwb;
-  if (!finite(msg->pose.pose.position)) {
-    return reject("pad/uwb/pose", "non-finite", "non-finite position");
-  }
-  if (!msg->header.frame_id.empty() && msg->header.frame_id != "uwb") {
-    return reject("pad/uwb/pose", "frame", "frame " + msg->header.frame_id + " is not uwb");
-  }
-  double stamp = 0.0;
-  if (!acceptStamp("pad/uwb/pose", msg->header.stamp, fix.stamp, fix.received, &stamp)) return;
-  fix.received = true;
-  fix.stamp = stamp;
-  const auto& p = msg->pose.pose.position;
-  fix.position = Eigen::Vector3d(p.x, p.y, p.z);
 }
 
 void LandingFsmNodelet::onState(const mavros_msgs::State::ConstPtr& msg) {
@@ -326,22 +281,6 @@ void LandingFsmNodelet::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   a.acceleration = (attitude * body).head<2>();
 }
 
-void LandingFsmNodelet::onRange(const sensor_msgs::Range::ConstPtr& msg) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  RangeInput& r = inputs_.rangefinder;
-  double stamp = 0.0;
-  if (!acceptStamp("mavros/distance_sensor/rangefinder", msg->header.stamp, r.stamp, r.received,
-                   &stamp)) {
-    return;
-  }
-  r.received = true;
-  r.stamp = stamp;
-  // Out-of-range readings (incl. +-inf, NaN) are "no height", not an error.
-  r.in_range =
-      std::isfinite(msg->range) && msg->range >= msg->min_range && msg->range <= msg->max_range;
-  r.range = r.in_range ? msg->range : 0.0;
-}
-
 void LandingFsmNodelet::onBoardVisibility(const landing_msgs::BoardVisibility::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   const bool usable = std::isfinite(msg->fit_height) && msg->fit_height > 0.0 &&
@@ -395,7 +334,10 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
   status.retries = out.retries;
   status.time_in_state = out.time_in_state;
   status.target_age = age(inputs_.target.received, inputs_.target.stamp, inputs_.now);
-  status.uwb_age = age(inputs_.vehicle_uwb.received, inputs_.vehicle_uwb.stamp, inputs_.now);
+  // The estimator's last fused UWB fix, aged to now (NaN: none yet).
+  status.uwb_age = inputs_.target.received && std::isfinite(inputs_.target.uwb_age)
+                       ? inputs_.target.uwb_age + (inputs_.now - inputs_.target.stamp)
+                       : std::numeric_limits<double>::quiet_NaN();
   status.command = cmd.twist.linear;
   status.search_height = out.derived.search_height;
   status.hover_height = out.derived.hover_height;
@@ -441,15 +383,6 @@ void LandingFsmNodelet::tick(const ros::Time& now) {
     const std::string transition = std::string(stateName(last_output_.state)) + " -> " +
                                    stateName(out.state) + " (" + out.reason + ")";
     logLimited(ros::console::levels::Info, "transition " + transition, transition);
-  }
-  if (out.target_rejected) {
-    ++targets_rejected_;
-    char text[160];
-    std::snprintf(text, sizeof(text),
-                  "pad_estimator/target %.2f m from where UWB puts the pad (> ~vision_uwb_gate "
-                  "%.2f m): not used",
-                  out.vision_uwb_distance, params_.vision_uwb_gate);
-    logLimited(ros::console::levels::Warn, "target inconsistent with UWB", text);
   }
   if (out.request_offboard) requestMode(params_.offboard_mode);
   if (out.request_land) requestMode(params_.land_mode);
@@ -580,10 +513,6 @@ void LandingFsmNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
   const Age ages[] = {
       {"pad_estimator/target", inputs_.target.received, inputs_.target.stamp, p.target_timeout_s,
        false},
-      {"uwb/pose", inputs_.vehicle_uwb.received, inputs_.vehicle_uwb.stamp, p.uwb_timeout_s,
-       last_output_.state == State::kUwbGuidance},
-      {"pad/uwb/pose", inputs_.pad_uwb.received && !p.pad_static, inputs_.pad_uwb.stamp,
-       p.uwb_timeout_s, last_output_.state == State::kUwbGuidance && !p.pad_static},
       {"mavros/state", inputs_.autopilot.received, inputs_.autopilot.stamp, p.state_timeout_s,
        active},
       {"mavros/local_position/pose", inputs_.pose.received, inputs_.pose.stamp, p.pose_timeout_s,
@@ -592,8 +521,6 @@ void LandingFsmNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
        p.velocity_timeout_s, active},
       {"mavros/imu/data", inputs_.acceleration.received, inputs_.acceleration.stamp,
        p.velocity_timeout_s, false},
-      {"mavros/distance_sensor/rangefinder", inputs_.rangefinder.received,
-       inputs_.rangefinder.stamp, p.rangefinder_timeout_s, false},
   };
   std::string stale;
   for (const Age& a : ages) {
@@ -609,8 +536,8 @@ void LandingFsmNodelet::diagnose(diagnostic_updater::DiagnosticStatusWrapper& st
                                          std::to_string(c.second.suppressed) + " not logged)");
   }
   status.add("log lines suppressed", logs_.totalSuppressed());
-  status.add("targets rejected (inconsistent with UWB)", targets_rejected_);
-  status.add("vision - UWB distance (m)", last_output_.vision_uwb_distance);
+  status.add("s since the estimate's last UWB fix",
+             inputs_.target.received ? inputs_.target.uwb_age : -1.0);
   status.add("velocity disturbance source",
              last_output_.disturbance_from_acceleration ? "IMU acceleration" : "velocity");
   status.add("accelerometer bias (m/s^2)", last_output_.acceleration_bias.norm());

@@ -24,7 +24,6 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
   ok &= read(pnh, "auto_start", &o->auto_start, error);
   ok &= read(pnh, "control_on_target", &o->control_on_target, error);
   ok &= read(pnh, "frame_id", &o->frame_id, error);
-  ok &= read(pnh, "pad_static_position", &o->pad_static_position, error);
 
   std::string controller = "pid";
   ok &= read(pnh, "controller", &controller, error);
@@ -53,14 +52,11 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
   ok &= read(pnh, "handshake_timeout_s", &p->handshake_timeout_s, error);
   ok &= read(pnh, "target_timeout_s", &p->target_timeout_s, error);
   ok &= read(pnh, "target_max_age_s", &p->target_max_age_s, error);
-  ok &= read(pnh, "vision_uwb_gate", &p->vision_uwb_gate, error);
   ok &= read(pnh, "uwb_timeout_s", &p->uwb_timeout_s, error);
   ok &= read(pnh, "stale_grace_s", &p->stale_grace_s, error);
   ok &= read(pnh, "pose_timeout_s", &p->pose_timeout_s, error);
   ok &= read(pnh, "velocity_timeout_s", &p->velocity_timeout_s, error);
   ok &= read(pnh, "state_timeout_s", &p->state_timeout_s, error);
-  ok &= read(pnh, "rangefinder_timeout_s", &p->rangefinder_timeout_s, error);
-  ok &= read(pnh, "use_rangefinder", &p->use_rangefinder, error);
   ok &= read(pnh, "landed_speed", &p->landed_speed, error);
   ok &= read(pnh, "landed_time_s", &p->landed_time_s, error);
   ok &= read(pnh, "touchdown_timeout_s", &p->touchdown_timeout_s, error);
@@ -105,13 +101,13 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
     const std::string rate = checkRange("rate_hz", o->rate_hz);
     if (!rate.empty()) *error = rate;
   }
-  p->pad_static = !o->pad_static_position.empty();
-  if (error->empty() && p->pad_static && o->pad_static_position.size() != 3) {
-    *error = "~pad_static_position must be [x, y, z] (m, uwb frame)";
-  }
-  if (error->empty()) {
-    for (double v : o->pad_static_position) {
-      if (!std::isfinite(v)) *error = "~pad_static_position must be finite";
+  // The estimate's inputs moved to pad_estimator with the estimate: a key left here would
+  // be ignored, so it is refused, naming where it went.
+  for (const char* moved : {"pad_static_position", "vision_uwb_gate", "use_rangefinder"}) {
+    if (error->empty() && pnh.hasParam(moved)) {
+      *error = std::string("~") + moved +
+               " is pad_estimator's now (the estimate's inputs and gates are its own): set it "
+               "there (pad_static_position, uwb_bias_std, use_rangefinder)";
     }
   }
   if (error->empty()) *error = validate(*p);

@@ -1,10 +1,13 @@
 // The landing pad relative to the vehicle, as one estimate: the filter (target_filter.h)
 // and the ordering of its inputs. ROS-free; PadEstimatorNodelet only converts messages.
 //
+// Sources: tag poses (tag_servo), the pad's and the vehicle's UWB fixes (uwb_localizer; or
+// a pad standing at a known position), the rangefinder's height over the pad, and the
+// vehicle's velocity (the prediction's input, eq. 13) and tilt (the rangefinder's beam).
 // The tag poses come late (the camera's latency, 0.37 s in the paper) and the filter fuses
-// each at its capture stamp, integrating the vehicle's velocity samples up to it (eq. 13).
-// A pose that overtook the velocity sample of its capture (they travel on connections of
-// their own) is held until that sample arrives, or velocity_wait_s after the pose did, so
+// each measurement at its own stamp, integrating the vehicle's velocity samples up to it.
+// A measurement that overtook the velocity sample of its stamp (they travel on connections
+// of their own) is held until that sample arrives, or velocity_wait_s after it did, so
 // that the filter never integrates a held velocity where a measured one was on its way.
 //
 // The estimate handed on (PadEstimate) is everything landing_fsm uses about the pad: no
@@ -13,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <deque>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -33,18 +37,32 @@ struct EstimatorConfig {
   // descent below the height at which the board fits the image is flown on it: up to
   // landing_fsm's touchdown_timeout_s (4 s) plus the blind descent and its pauses.
   double prediction_timeout_s = 10.0;
+  // UWB: a vehicle fix is paired with the newest pad fix within this (s); the pad fix is
+  // carried to the vehicle fix's stamp with the estimate's pad velocity.
+  double uwb_pair_max_gap_s = 0.3;
+  // A pad that stands at a known position (uwb frame, m) instead of carrying a UWB tag.
+  bool pad_static = false;
+  Eigen::Vector3d pad_static_position = Eigen::Vector3d::Zero();
+  double rangefinder_std = 0.02;      // m, 1-sigma of one range along the beam
+  double height_timeout_s = 0.3;      // s, PadEstimate::surface_drop is NaN for older ranges
   std::string invalidReason() const;  // empty when valid
 };
 
 // Which source last corrected the estimate (landing_msgs/LandingTarget SOURCE_*).
-enum class Source { kNone = 0, kTag = 1 };
+enum class Source { kNone = 0, kTag = 1, kUwb = 2, kRangefinder = 3 };
+Source sourceOf(PositionMeasurement::Kind kind);
 
 // The estimate at one time, in the level frame (the vehicle's origin, ENU axes).
 struct PadEstimate {
   double stamp = 0.0;           // s, the time it is valid for
   bool position_valid = false;  // a confirmed estimate exists; nothing below is set otherwise
   bool visible = false;         // a tag pose fused within visibility_timeout_s
-  double age = 0.0;             // s from the last fused tag capture to stamp
+  double age = 0.0;             // s from the last fused tag capture to stamp (inf: none)
+  double uwb_age = 0.0;         // s from the last fused UWB fix to stamp (inf: none)
+  // m, how much farther the surface under the rangefinder is than the estimate's pad: the
+  // newest range's innovation, fused or gated (the ground beside a raised pad reads the
+  // pad's height more). NaN without a range within height_timeout_s.
+  double surface_drop = 0.0;
   Source source = Source::kNone;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      // m, pad minus vehicle
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // m/s, relative
@@ -63,13 +81,13 @@ struct PadEstimate {
   double sway_period_s = 0.0;
 };
 
-// One measurement as the filter met it (pad_estimator/innovations).
+// One measurement as the filter met it (pad_estimator/innovations); innovation.gate is
+// the source's gate on innovation.nis.
 struct MeasurementReport {
   Source source = Source::kTag;
   double stamp = 0.0;  // s, capture
   TargetFilter::Result result = TargetFilter::Result::kInvalid;
   Innovation innovation;
-  double gate = 0.0;  // the source's gate on innovation.nis
 };
 
 class PadEstimator {
@@ -83,8 +101,17 @@ class PadEstimator {
   void clearVehicleVelocity();
 
   // A tag pose (level frame) that arrived at `now`: fused at once when the velocity is known
-  // at its capture (or no velocity was ever received), else held.
+  // at its capture (or no velocity was ever received), else held. As are the fixes below.
   void addTagPose(const PositionMeasurement& m, double now);
+  // The vehicle's UWB fix (uwb frame: ENU axes, m) and its covariance: paired with the pad's
+  // fix (or static position) into the relative fix the filter fuses.
+  void addVehicleFix(double stamp, const Eigen::Vector3d& p, const Eigen::Matrix3d& cov,
+                     double now);
+  // The pad's UWB fix (ignored with pad_static).
+  void addPadFix(double stamp, const Eigen::Vector3d& p, const Eigen::Matrix3d& cov);
+  // A rangefinder reading (m along the beam) and the cosine of the beam's angle from the
+  // vertical (the vehicle's tilt): the height over the surface under it.
+  void addRange(double stamp, double range, double cos_tilt, double now);
 
   // Fuses the held poses that waited velocity_wait_s, drops an estimate whose last tag
   // capture is older than prediction_timeout_s, and returns the estimate at now.
@@ -92,7 +119,7 @@ class PadEstimator {
 
   // The measurements met since the last call, in the order they were fused.
   std::vector<MeasurementReport> takeReports();
-  // Tag poses held for their velocity sample now.
+  // Measurements held for their velocity sample now.
   std::size_t heldPoses() const { return held_.size(); }
   // True once when estimate() dropped a lost estimate (the ROS layer logs it).
   bool takeExpired() {
@@ -108,7 +135,14 @@ class PadEstimator {
     PositionMeasurement m;
     double arrived = 0.0;  // s
   };
+  struct Fix {
+    bool valid = false;
+    double stamp = 0.0;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  };
   bool velocityKnownAt(double t) const;
+  void add(const PositionMeasurement& m, double now);
   void fuse(const PositionMeasurement& m);
   // Fuses the held poses from the oldest while `release` says so.
   template <typename Release>
@@ -121,6 +155,10 @@ class PadEstimator {
   std::vector<MeasurementReport> reports_;
   Source last_source_ = Source::kNone;
   bool expired_ = false;
+  Fix pad_fix_;
+  Eigen::Vector3d pad_velocity_ = Eigen::Vector3d::Zero();  // of the last valid estimate
+  double surface_drop_ = std::numeric_limits<double>::quiet_NaN();
+  double surface_drop_stamp_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace pad_estimator

@@ -48,9 +48,22 @@
 // Measurements arrive late and possibly out of order: each is fused at its capture time and the
 // later ones are replayed (the history is short), so the state predicted to the
 // present is what a zero-latency filter would give.
+//
+// Three kinds of measurement, each with its own gate (PositionMeasurement::Kind):
+//  - tag poses: the relative position (and the pad's heading); they alone weigh the models,
+//    start, confirm and restart the estimate, and make it "seen";
+//  - UWB relative fixes (the pad's fix minus the vehicle's): the relative position plus a
+//    bias, a state (kBias). A fix is off by what the anchors' geometry and multipath make of
+//    the ranges, a few decimetres that change over tens of seconds, not by white noise; with
+//    the bias a state, the tag poses measure it and a blind prediction keeps the pad where
+//    the tag put it, instead of being pulled by the bias towards the fix (uwb_bias_std,
+//    uwb_bias_tau_s). Without a tag the fixes alone give an estimate (UWB guidance);
+//  - heights over the pad (a rangefinder): the relative z only. A reading off the estimate
+//    by more than its gate (the ground beside a raised pad) is not fused.
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <deque>
 #include <string>
 #include <vector>
@@ -95,15 +108,27 @@ struct FilterConfig {
   // SITL's is 0.02 m/s). The displacement integrated from the samples carries it into the
   // predicted relative position; 0 = the velocity is exact.
   double vehicle_velocity_std = 0.02;
+  // The UWB relative fix's bias (see above): its std per axis at the start (m), and the
+  // time (s) over which its variance grows by twice that (a random walk: a bias changes as
+  // the geometry does, slowly). 0 = the fixes are unbiased (their covariance is all).
+  double uwb_bias_std = 0.5;
+  double uwb_bias_tau_s = 30.0;
+  double uwb_gate_chi2 = 16.27;     // gate on the UWB fix's 3-dof innovation (99.9 %)
+  double height_gate_chi2 = 10.83;  // gate on a height's 1-dof innovation (99.9 %)
   std::string invalidReason() const;
   // Period of sway model k in [0, sway_models), s.
   double swayPeriod(int k) const;
 };
 
 struct PositionMeasurement {
-  double stamp = 0.0;          // capture time, s
-  Eigen::Vector3d position;    // pad minus vehicle, level frame, m
-  Eigen::Matrix3d covariance;  // m^2
+  // kTag: a tag pose; kUwb: a UWB relative fix (its bias not removed); kHeight: the pad's z
+  // only, position.z() = minus the height over the pad, covariance(2, 2) its variance (the
+  // other entries unused).
+  enum Kind { kTag, kUwb, kHeight };
+  Kind kind = kTag;
+  double stamp = 0.0;                                    // capture time, s
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();    // pad minus vehicle, level frame, m
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // m^2
   // The pad's heading (its x axis in the level frame, rad), when the pose gives it.
   bool has_yaw = false;
   double yaw = 0.0;
@@ -112,7 +137,17 @@ struct PositionMeasurement {
 
 // Indices into FilterState::x.
 // kJerk: the pad's jerk, a state of the sway models only (zero and fixed in the others).
-enum StateIndex { kPos = 0, kVel = 3, kAcc = 6, kYaw = 9, kYawRate = 10, kJerk = 11, kStates = 14 };
+// kBias: the UWB relative fix's bias (zero and fixed with uwb_bias_std 0).
+enum StateIndex {
+  kPos = 0,
+  kVel = 3,
+  kAcc = 6,
+  kYaw = 9,
+  kYawRate = 10,
+  kJerk = 11,
+  kBias = 14,
+  kStates = 17
+};
 
 struct FilterState {
   double stamp = 0.0;
@@ -130,17 +165,30 @@ struct FilterState {
 
 // A measurement against the estimate predicted to its stamp (the models' mixture), as
 // pad_estimator/innovations publishes it. For a consistent filter, nis is chi-square with
-// 3 dof (mean 3).
+// dof degrees of freedom (mean dof).
 struct Innovation {
   bool compared = false;  // false: no estimate to compare with (a start), or refused before
+  int dof = 3;            // measured components: 3 (tag, UWB), 1 (height)
   Eigen::Vector3d innovation = Eigen::Vector3d::Zero();  // m, measured minus predicted
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // m^2, S = H P H' + R
   double nis = 0.0;                                      // innovation' S^-1 innovation
+  double gate = 0.0;                                     // the kind's gate on nis
 };
 
 class TargetFilter {
  public:
-  enum class Result { kFused, kStarted, kRestarted, kGated, kStale, kDuplicate, kInvalid };
+  // kNoEstimate: a height, with no estimate to correct.
+  enum class Result {
+    kFused,
+    kStarted,
+    kRestarted,
+    kGated,
+    kStale,
+    kDuplicate,
+    kInvalid,
+    kNoEstimate
+  };
+  static constexpr int kResults = 8;
   static const char* name(Result r);  // a sentence for the log
   static const char* key(Result r);   // one word: EstimatorInnovation.result
 
@@ -165,7 +213,7 @@ class TargetFilter {
   // after the position (its own 1-dof gate), only when the position was. With
   // `innovation`, the measurement against the estimate is returned there.
   Result addMeasurement(const PositionMeasurement& m, Innovation* innovation = nullptr);
-  double gate() const { return config_.gate_chi2; }
+  double gate(PositionMeasurement::Kind kind) const;
 
   // State predicted to time t (>= the last fused capture); false if no estimate.
   bool predict(double t, FilterState* out) const;
@@ -177,7 +225,7 @@ class TargetFilter {
   // yaw_rate x the pad's horizontal velocity.
   Eigen::Vector3d padAcceleration(const FilterState& s) const;
 
-  // Drops the estimate when the last fused detection is older than reset_timeout_s.
+  // Drops the estimate when the last fused tag pose or UWB fix is older than reset_timeout_s.
   // Returns true when it did.
   bool expire(double now);
   void reset();
@@ -185,8 +233,10 @@ class TargetFilter {
   bool initialised() const { return !history_.empty(); }
   // Two detections that fit one motion are behind the estimate (see confirm_window_s):
   // before that, one detection says where a tag was decoded, not that it is the pad.
+  // A UWB fix vouches for an estimate as a second detection does (it is no false decode).
   bool confirmed() const {
-    return !history_.empty() && (config_.confirm_window_s == 0.0 || track_detections_ >= 2);
+    return !history_.empty() &&
+           (config_.confirm_window_s == 0.0 || track_detections_ >= 2 || uwb_fused_);
   }
   // The pad's acceleration is estimated (the Singer state or the turn), not held at zero.
   bool estimatesAcceleration() const { return config_.pad_accel_std > 0.0 || estimatesHeading(); }
@@ -196,7 +246,13 @@ class TargetFilter {
   // (maneuver_switch_s > 0).
   bool mixesModels() const { return config_.maneuver_switch_s > 0.0; }
 
+  // Capture stamp of the newest fused tag pose; -inf when none.
   double lastFusedStamp() const;
+  // Stamp of the newest fused tag pose or UWB fix (what keeps the estimate horizontally);
+  // -inf when none.
+  double lastCorrectionStamp() const;
+  // Stamp of the newest fused measurement of `kind`; -inf when none.
+  double lastFused(PositionMeasurement::Kind kind) const;
 
  private:
   // The models, in the order of Mixture::model: the pad keeps its velocity (turning with
@@ -215,7 +271,7 @@ class TargetFilter {
     Mixture posterior;  // after this measurement (or the prediction if it was gated)
     bool fused = false;
   };
-  FilterState start(const PositionMeasurement& m) const;
+  FilterState start(const PositionMeasurement& m) const;  // on a tag pose or a UWB fix
   Mixture startMixture(const FilterState& s) const;
   FilterState propagate(const FilterState& s, double t, int model = kManeuvering) const;
   // The IMM's interaction and prediction: each model starts the step from its own mix of
@@ -224,13 +280,14 @@ class TargetFilter {
   Mixture propagate(const Mixture& s, double t) const;
   // The mixture as one estimate (its mean and covariance, spread included).
   FilterState combine(const Mixture& s) const;
-  // Returns true if the position was fused, false if gated (the heading is fused or gated
-  // on its own after it). With `log_likelihood`: the innovation's Gaussian log-likelihood is
-  // returned there, and the update is made whatever the gate says (the mixture gates).
+  // Returns true if the measurement was fused, false if gated (a tag's heading is fused or
+  // gated on its own after its position). With `log_likelihood`: the innovation's Gaussian
+  // log-likelihood is returned there, and the update is made whatever the gate says (the
+  // mixture gates).
   bool update(const FilterState& prior, const PositionMeasurement& m, FilterState* out,
               double* log_likelihood = nullptr) const;
-  // Every model updated and reweighted; false (and the prediction kept) when every model
-  // gates the position.
+  // Every model updated, and reweighted on a tag pose; false (and the prediction kept) when
+  // every model gates the measurement.
   bool update(const Mixture& prior, const PositionMeasurement& m, Mixture* out) const;
   void updateYaw(const PositionMeasurement& m, FilterState* s) const;
   Eigen::Vector3d velocityAt(double t) const;
@@ -238,7 +295,9 @@ class TargetFilter {
   // s, the mean interval of the kept vehicle velocity samples; +inf with one, 0 with none
   // (no sample: the vehicle is taken as still, exactly).
   double velocitySampleInterval() const;
-  // A new estimate on `m` alone, unconfirmed; the old one (if any) is dropped.
+  // A UWB fix fused within reset_timeout_s of t: the estimate is where UWB puts the pad.
+  bool uwbVouches(double t) const;
+  // A new estimate on `m` alone (a tag pose: unconfirmed); the old one (if any) is dropped.
   Result startOn(const PositionMeasurement& m);
   // Fuses a gated detection (the newest) into the restart hypothesis; true when
   // max_rejections consecutive gated detections fit it.
@@ -251,7 +310,11 @@ class TargetFilter {
   std::deque<std::pair<double, Eigen::Vector3d>> velocity_;
   FilterState candidate_;     // restart hypothesis built from the gated detections
   int candidate_count_ = 0;   // consecutive gated detections that fit it (0: none)
-  int track_detections_ = 0;  // fused into the estimate since it (re)started (see confirmed())
+  int track_detections_ = 0;  // tag poses fused since it (re)started (see confirmed())
+  bool uwb_fused_ = false;    // a UWB fix was fused since it (re)started
+  // Newest fused stamp of each kind since it (re)started (pruning keeps them).
+  std::array<double, 3> last_fused_{};
+  void noteFused(const Entry& e);
 };
 
 }  // namespace pad_estimator

@@ -5,6 +5,23 @@
 
 namespace pad_estimator {
 
+namespace {
+// A beam more than 60 deg from the vertical (cos 0.5) reads no height worth fusing.
+constexpr double kMinCosTilt = 0.5;
+}  // namespace
+
+Source sourceOf(PositionMeasurement::Kind kind) {
+  switch (kind) {
+    case PositionMeasurement::kTag:
+      return Source::kTag;
+    case PositionMeasurement::kUwb:
+      return Source::kUwb;
+    case PositionMeasurement::kHeight:
+      return Source::kRangefinder;
+  }
+  return Source::kNone;
+}
+
 std::string EstimatorConfig::invalidReason() const {
   const std::string f = filter.invalidReason();
   if (!f.empty()) return f;
@@ -14,6 +31,13 @@ std::string EstimatorConfig::invalidReason() const {
   if (!(prediction_timeout_s >= filter.reset_timeout_s && prediction_timeout_s <= 60.0)) {
     return "prediction_timeout must be in [reset_timeout, 60]";
   }
+  if (!(uwb_pair_max_gap_s > 0.0 && uwb_pair_max_gap_s <= 2.0)) {
+    return "uwb_pair_max_gap must be in (0, 2]";
+  }
+  if (pad_static && !pad_static_position.allFinite()) return "pad_static_position must be finite";
+  if (!(rangefinder_std > 0.0 && rangefinder_std <= 10.0))
+    return "rangefinder_std must be in (0, 10]";
+  if (!(height_timeout_s > 0.0)) return "height_timeout must be > 0";
   return "";
 }
 
@@ -36,8 +60,51 @@ bool PadEstimator::velocityKnownAt(double t) const {
 }
 
 void PadEstimator::addTagPose(const PositionMeasurement& m, double now) {
-  // Behind a held pose, a pose waits its turn: the filter fuses in capture order best
-  // (an older pose after a newer one is replayed, which costs, but is right too).
+  PositionMeasurement tag = m;
+  tag.kind = PositionMeasurement::kTag;
+  add(tag, now);
+}
+
+void PadEstimator::addPadFix(double stamp, const Eigen::Vector3d& p, const Eigen::Matrix3d& cov) {
+  if (config_.pad_static || !std::isfinite(stamp) || !p.allFinite() || !cov.allFinite()) return;
+  if (pad_fix_.valid && stamp <= pad_fix_.stamp) return;  // the newest only
+  pad_fix_ = {true, stamp, p, cov};
+}
+
+void PadEstimator::addVehicleFix(double stamp, const Eigen::Vector3d& p, const Eigen::Matrix3d& cov,
+                                 double now) {
+  PositionMeasurement m;
+  m.kind = PositionMeasurement::kUwb;
+  m.stamp = stamp;
+  if (config_.pad_static) {
+    m.position = config_.pad_static_position - p;
+    m.covariance = cov;
+  } else {
+    if (!pad_fix_.valid || !(std::abs(stamp - pad_fix_.stamp) <= config_.uwb_pair_max_gap_s)) {
+      return;  // no pad fix of this epoch: nothing relative to fuse
+    }
+    // The pad fix carried to the vehicle fix's stamp (10 Hz epochs of two tags need not
+    // coincide: 0.05 s at 1.5 m/s is 7.5 cm).
+    m.position = pad_fix_.p + pad_velocity_ * (stamp - pad_fix_.stamp) - p;
+    m.covariance = pad_fix_.cov + cov;
+  }
+  add(m, now);  // invalid values (NaN, an indefinite covariance): the filter refuses them
+}
+
+void PadEstimator::addRange(double stamp, double range, double cos_tilt, double now) {
+  if (!std::isfinite(range) || !std::isfinite(cos_tilt) || cos_tilt < kMinCosTilt) return;
+  PositionMeasurement m;
+  m.kind = PositionMeasurement::kHeight;
+  m.stamp = stamp;
+  // The beam along the body's -z: the surface cos_tilt x range below (a level pad).
+  m.position.z() = -range * std::min(cos_tilt, 1.0);
+  m.covariance(2, 2) = std::pow(config_.rangefinder_std * cos_tilt, 2);
+  add(m, now);
+}
+
+void PadEstimator::add(const PositionMeasurement& m, double now) {
+  // Behind a held measurement, one waits its turn: the filter fuses in stamp order best
+  // (an older one after a newer one is replayed, which costs, but is right too).
   if (held_.empty() && velocityKnownAt(m.stamp)) return fuse(m);
   const auto pos = std::upper_bound(held_.begin(), held_.end(), m.stamp,
                                     [](double t, const Held& h) { return t < h.m.stamp; });
@@ -56,14 +123,19 @@ void PadEstimator::releaseHeld(Release release) {
 
 void PadEstimator::fuse(const PositionMeasurement& m) {
   MeasurementReport r;
-  r.source = Source::kTag;
+  r.source = sourceOf(m.kind);
   r.stamp = m.stamp;
   r.result = filter_.addMeasurement(m, &r.innovation);
-  r.gate = filter_.gate();
   reports_.push_back(r);
   using R = TargetFilter::Result;
   if (r.result == R::kFused || r.result == R::kStarted || r.result == R::kRestarted) {
-    last_source_ = Source::kTag;
+    last_source_ = r.source;
+  }
+  if (m.kind == PositionMeasurement::kHeight && r.innovation.compared &&
+      m.stamp >= surface_drop_stamp_) {
+    // innovation = -range - predicted z: the surface is farther than the pad by its negative.
+    surface_drop_ = -r.innovation.innovation.x();
+    surface_drop_stamp_ = m.stamp;
   }
 }
 
@@ -77,23 +149,28 @@ PadEstimate PadEstimator::estimate(double now) {
   releaseHeld([&](const Held& h) {
     return velocityKnownAt(h.m.stamp) || now - h.arrived >= config_.velocity_wait_s;
   });
-  if (filter_.initialised() && now - filter_.lastFusedStamp() > config_.prediction_timeout_s) {
+  if (filter_.initialised() && now - filter_.lastCorrectionStamp() > config_.prediction_timeout_s) {
     filter_.reset();
     expired_ = true;
     last_source_ = Source::kNone;
   }
   PadEstimate e;
   e.stamp = now;
+  e.age = now - filter_.lastFusedStamp();  // inf without a tag pose
+  e.uwb_age = now - filter_.lastFused(PositionMeasurement::kUwb);
+  e.surface_drop = now - surface_drop_stamp_ <= config_.height_timeout_s
+                       ? surface_drop_
+                       : std::numeric_limits<double>::quiet_NaN();
   FilterState s;
   // Unconfirmed, the estimate may be one false detection: not a target yet.
   if (!filter_.confirmed() || !filter_.predict(now, &s)) return e;
   e.position_valid = true;
   e.source = last_source_;
-  e.age = now - filter_.lastFusedStamp();
   e.visible = e.age <= config_.visibility_timeout_s;
   e.position = s.x.segment<3>(kPos);
   e.velocity = s.x.segment<3>(kVel);
   e.pad_velocity = filter_.padVelocity(s);
+  pad_velocity_ = e.pad_velocity;
   e.acceleration_valid = filter_.estimatesAcceleration();
   if (e.acceleration_valid) e.acceleration = filter_.padAcceleration(s);
   e.heading_valid = s.heading_observed;  // only ever set when the filter estimates it

@@ -11,6 +11,36 @@ namespace {
 
 using MatX = Eigen::Matrix<double, kStates, kStates>;
 using VecX = Eigen::Matrix<double, kStates, 1>;
+// A measurement's model, z = H x + noise of covariance R: up to three rows (fixed maximum
+// sizes, so no allocation).
+using MatH = Eigen::Matrix<double, Eigen::Dynamic, kStates, Eigen::RowMajor, 3, kStates>;
+using MatS = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+using VecZ = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+using MatK = Eigen::Matrix<double, kStates, Eigen::Dynamic, 0, kStates, 3>;
+struct Observation {
+  MatH H;
+  VecZ z;
+  MatS R;
+};
+
+// Tag pose: the relative position. UWB fix: the relative position plus the fix's bias.
+// Height: the relative z.
+Observation observation(const PositionMeasurement& m) {
+  Observation o;
+  if (m.kind == PositionMeasurement::kHeight) {
+    o.H = MatH::Zero(1, kStates);
+    o.H(0, kPos + 2) = 1.0;
+    o.z = VecZ::Constant(1, m.position.z());
+    o.R = MatS::Constant(1, 1, m.covariance(2, 2));
+    return o;
+  }
+  o.H = MatH::Zero(3, kStates);
+  o.H.block<3, 3>(0, kPos).setIdentity();
+  if (m.kind == PositionMeasurement::kUwb) o.H.block<3, 3>(0, kBias).setIdentity();
+  o.z = m.position;
+  o.R = m.covariance;
+  return o;
+}
 
 // Gate on the 1-dof heading innovation (chi-square, 99.9 %), as gate_chi2 is on the
 // position's 3 dof.
@@ -33,6 +63,11 @@ constexpr double kMaxVehicleSpeed = 1e3;  // m/s, per axis
 // positive-definite covariance. A positive diagonal is not enough: an indefinite covariance
 // would make the Joseph update's K R K^T term, and so the state's variances, negative.
 bool validMeasurement(const PositionMeasurement& m) {
+  if (m.kind == PositionMeasurement::kHeight) {
+    const double z = m.position.z(), var = m.covariance(2, 2);
+    return std::isfinite(m.stamp) && std::isfinite(z) && std::abs(z) <= kMaxPosition &&
+           std::isfinite(var) && var > 0.0 && var <= kMaxVariance;
+  }
   if (!std::isfinite(m.stamp) || !m.position.allFinite() || !m.covariance.allFinite()) {
     return false;
   }
@@ -44,8 +79,9 @@ bool validMeasurement(const PositionMeasurement& m) {
   if (!((m.covariance - m.covariance.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * scale)) {
     return false;
   }
-  if (m.has_yaw && !(std::isfinite(m.yaw) && std::abs(m.yaw) <= kMaxYaw && m.yaw_variance > 0.0 &&
-                     m.yaw_variance <= kMaxYawVariance)) {
+  if (m.kind == PositionMeasurement::kTag && m.has_yaw &&
+      !(std::isfinite(m.yaw) && std::abs(m.yaw) <= kMaxYaw && m.yaw_variance > 0.0 &&
+        m.yaw_variance <= kMaxYawVariance)) {
     return false;
   }
   const Eigen::LLT<Eigen::Matrix3d> llt(m.covariance);
@@ -241,6 +277,10 @@ std::string FilterConfig::invalidReason() const {
   if (!(confirm_window_s >= 0.0) || !(confirm_window_s <= history_s)) {
     return "confirm_window_s must be in [0, history_s]";
   }
+  if (!(uwb_bias_std >= 0.0 && uwb_bias_std <= 100.0)) return "uwb_bias_std must be in [0, 100] m";
+  if (!(uwb_bias_tau_s > 0.0)) return "uwb_bias_tau_s must be > 0";
+  if (!(uwb_gate_chi2 > 0.0)) return "uwb_gate_chi2 must be > 0";
+  if (!(height_gate_chi2 > 0.0)) return "height_gate_chi2 must be > 0";
   return "";
 }
 
@@ -267,6 +307,8 @@ const char* TargetFilter::name(Result r) {
     case Result::kInvalid:
       return "invalid (non-finite or absurd value, or covariance not symmetric positive "
              "definite)";
+    case Result::kNoEstimate:
+      return "no estimate to correct (a height before any tag pose or UWB fix)";
   }
   return "?";
 }
@@ -287,11 +329,14 @@ const char* TargetFilter::key(Result r) {
       return "duplicate";
     case Result::kInvalid:
       return "invalid";
+    case Result::kNoEstimate:
+      return "no_estimate";
   }
   return "?";
 }
 
 TargetFilter::TargetFilter(const FilterConfig& config) : config_(config) {
+  last_fused_.fill(-std::numeric_limits<double>::infinity());
   // The generator of the model switches. The pad leaves steady motion at rate
   // 1 / maneuver_switch_s, into any of the moving models alike, and leaves each moving model
   // at that rate back to steady motion, and at that rate again into another moving one (a
@@ -321,13 +366,32 @@ void TargetFilter::reset() {
   history_.clear();
   candidate_count_ = 0;
   track_detections_ = 0;
+  uwb_fused_ = false;
+  last_fused_.fill(-std::numeric_limits<double>::infinity());
 }
 
-double TargetFilter::lastFusedStamp() const {
-  for (auto it = history_.rbegin(); it != history_.rend(); ++it) {
-    if (it->fused) return it->m.stamp;
+double TargetFilter::lastFused(PositionMeasurement::Kind kind) const { return last_fused_[kind]; }
+
+void TargetFilter::noteFused(const Entry& e) {
+  if (e.fused) last_fused_[e.m.kind] = std::max(last_fused_[e.m.kind], e.m.stamp);
+}
+
+double TargetFilter::lastFusedStamp() const { return lastFused(PositionMeasurement::kTag); }
+
+double TargetFilter::lastCorrectionStamp() const {
+  return std::max(lastFused(PositionMeasurement::kTag), lastFused(PositionMeasurement::kUwb));
+}
+
+double TargetFilter::gate(PositionMeasurement::Kind kind) const {
+  switch (kind) {
+    case PositionMeasurement::kTag:
+      return config_.gate_chi2;
+    case PositionMeasurement::kUwb:
+      return config_.uwb_gate_chi2;
+    case PositionMeasurement::kHeight:
+      return config_.height_gate_chi2;
   }
-  return -std::numeric_limits<double>::infinity();
+  return config_.gate_chi2;
 }
 
 void TargetFilter::addVehicleVelocity(double stamp, const Eigen::Vector3d& v) {
@@ -395,6 +459,16 @@ FilterState TargetFilter::start(const PositionMeasurement& m) const {
   s.x.head<3>() = m.position;
   s.P.setZero();
   s.P.topLeftCorner<3, 3>() = m.covariance;
+  // The UWB fix's bias is unknown at the start (zero-mean, its steady-state spread). A fix
+  // measures position + bias: the position it gives is off by minus the bias.
+  const double bias_var = config_.uwb_bias_std * config_.uwb_bias_std;
+  const Eigen::Matrix3d B = Eigen::Matrix3d::Identity() * bias_var;
+  s.P.block<3, 3>(kBias, kBias) = B;
+  if (m.kind == PositionMeasurement::kUwb) {
+    s.P.topLeftCorner<3, 3>() += B;
+    s.P.block<3, 3>(kPos, kBias) = -B;
+    s.P.block<3, 3>(kBias, kPos) = -B;
+  }
   s.P.block<3, 3>(3, 3) =
       Eigen::Matrix3d::Identity() * config_.initial_velocity_std * config_.initial_velocity_std;
   s.P.block<3, 3>(kAcc, kAcc) =
@@ -402,9 +476,10 @@ FilterState TargetFilter::start(const PositionMeasurement& m) const {
   if (estimatesHeading()) {
     // An unseen heading is anywhere: its variance covers the circle, and the first
     // measured one replaces it.
-    s.heading_observed = m.has_yaw;
-    s.x(kYaw) = m.has_yaw ? m.yaw : 0.0;
-    s.P(kYaw, kYaw) = m.has_yaw ? m.yaw_variance : M_PI * M_PI;
+    const bool yaw = m.kind == PositionMeasurement::kTag && m.has_yaw;
+    s.heading_observed = yaw;
+    s.x(kYaw) = yaw ? m.yaw : 0.0;
+    s.P(kYaw, kYaw) = yaw ? m.yaw_variance : M_PI * M_PI;
     s.P(kYawRate, kYawRate) = config_.pad_yaw_rate_std * config_.pad_yaw_rate_std;
   }
   return s;
@@ -476,6 +551,8 @@ FilterState TargetFilter::propagate(const FilterState& s, double t, int model) c
   o.x.segment<3>(kJerk) = c.M(1, 0) * a + c.M(1, 1) * jerk;
   o.x(kYaw) = s.x(kYaw) + theta;
   o.x(kYawRate) = decay_w * s.x(kYawRate);
+  // The UWB fix's bias: a random walk, independent of the rest (its estimate does not
+  // drift back to zero over a blind second, which would pull the pad towards the fixes).
 
   MatX A = MatX::Identity();
   A.block<3, 3>(kPos, kVel) = Phi;
@@ -493,6 +570,7 @@ FilterState TargetFilter::propagate(const FilterState& s, double t, int model) c
     A(kYaw, kYawRate) = cw;
     A(kYawRate, kYawRate) = decay_w;
   }
+
   // Discrete white-acceleration noise on [p v] (the paper's model), plus the acceleration
   // chain's driving noise, exact for any dt.
   // The steady and sway models take the quiet white acceleration, the Singer model the
@@ -536,6 +614,10 @@ FilterState TargetFilter::propagate(const FilterState& s, double t, int model) c
     const double jw = 2.0 * config_.pad_yaw_rate_std * config_.pad_yaw_rate_std / tau_w;
     Q.block<2, 2>(kYaw, kYaw) = gaussMarkovNoise(dt, tau_w, jw);
   }
+  // Its spread grows by 2 std^2 per correlation time (as a Gauss-Markov process of that std
+  // and time does at first).
+  Q.block<3, 3>(kBias, kBias) =
+      I * (2.0 * config_.uwb_bias_std * config_.uwb_bias_std / config_.uwb_bias_tau_s * dt);
   o.P = A * s.P * A.transpose() + Q;
   return o;
 }
@@ -594,9 +676,18 @@ bool TargetFilter::update(const Mixture& prior, const PositionMeasurement& m, Mi
   if (!mixesModels()) {
     return update(prior.model[kManeuvering], m, &out->model[kManeuvering]);
   }
+  const int n = models();
+  if (m.kind != PositionMeasurement::kTag) {
+    // The models differ in how the pad moves horizontally, which only the tag poses see
+    // well: a UWB fix (decimetres) or a height (the vertical) would weigh them on noise.
+    // Each model takes it or gates it on its own; the weights stay.
+    bool inside = false;
+    for (int j = 0; j < n; ++j) inside |= update(prior.model[j], m, &out->model[j]);
+    if (!inside) *out = prior;
+    return inside;
+  }
   // Fused when any model accepts it; then all take it (one that would have gated it loses
   // its weight instead), and each is reweighted by its likelihood.
-  const int n = models();
   std::vector<double> log_likelihood(n, -std::numeric_limits<double>::infinity());
   bool inside = false;
   for (int j = 0; j < n; ++j) {
@@ -624,29 +715,29 @@ bool TargetFilter::update(const Mixture& prior, const PositionMeasurement& m, Mi
 
 bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m, FilterState* out,
                           double* log_likelihood) const {
-  // Eq. 19: Y = H X + R with H = [I 0].
-  const Eigen::Vector3d innovation = m.position - prior.x.head<3>();
-  const Eigen::Matrix3d S = prior.P.topLeftCorner<3, 3>() + m.covariance;
-  const Eigen::LDLT<Eigen::Matrix3d> ldlt(S);
+  // Eq. 19: Y = H X + R; for a tag pose H = [I 0] (observation()).
+  const Observation o = observation(m);
+  const VecZ innovation = o.z - o.H * prior.x;
+  const MatK PHt = prior.P * o.H.transpose();
+  const MatS S = o.H * PHt + o.R;
+  const Eigen::LDLT<MatS> ldlt(S);
   *out = prior;
   if (ldlt.info() != Eigen::Success) return false;
   const double chi2 = innovation.dot(ldlt.solve(innovation));
   if (!std::isfinite(chi2)) return false;  // an overflow: nothing to fuse
-  const bool inside = chi2 <= config_.gate_chi2;
+  const bool inside = chi2 <= gate(m.kind);
   if (log_likelihood) {
     // Up to the constant the models share: -1/2 (chi2 + ln det S).
     *log_likelihood = -0.5 * (chi2 + std::log(ldlt.vectorD().prod()));
   } else if (!inside) {
     return false;
   }
-  const Eigen::Matrix<double, kStates, 3> PHt = prior.P.leftCols<3>();
-  const Eigen::Matrix<double, kStates, 3> K = ldlt.solve(PHt.transpose()).transpose();
+  const MatK K = ldlt.solve(PHt.transpose()).transpose();
   out->x = prior.x + K * innovation;
   // Joseph form keeps P symmetric positive definite.
-  MatX IKH = MatX::Identity();
-  IKH.leftCols<3>() -= K;
-  out->P = IKH * prior.P * IKH.transpose() + K * m.covariance * K.transpose();
-  updateYaw(m, out);
+  const MatX IKH = MatX::Identity() - K * o.H;
+  out->P = IKH * prior.P * IKH.transpose() + K * o.R * K.transpose();
+  if (m.kind == PositionMeasurement::kTag) updateYaw(m, out);
   return inside;
 }
 
@@ -669,32 +760,47 @@ void TargetFilter::updateYaw(const PositionMeasurement& m, FilterState* s) const
 
 TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m,
                                                   Innovation* innovation) {
-  if (innovation) *innovation = Innovation();
+  if (innovation) {
+    *innovation = Innovation();
+    innovation->dof = m.kind == PositionMeasurement::kHeight ? 1 : 3;
+    innovation->gate = gate(m.kind);
+  }
   if (!validMeasurement(m)) return Result::kInvalid;
-  if (!history_.empty() && m.stamp - lastFusedStamp() > config_.reset_timeout_s) {
+  const bool tag = m.kind == PositionMeasurement::kTag;
+  if (!history_.empty() && m.kind != PositionMeasurement::kHeight &&
+      m.stamp - lastCorrectionStamp() > config_.reset_timeout_s) {
     reset();  // a long loss: the old velocity says nothing any more
   }
-  if (history_.empty()) return startOn(m);
+  if (history_.empty()) {
+    if (m.kind == PositionMeasurement::kHeight) return Result::kNoEstimate;
+    return startOn(m);
+  }
   const double newest = history_.back().m.stamp;
   if (m.stamp < newest - config_.history_s || m.stamp < history_.front().m.stamp) {
     return Result::kStale;
   }
   auto pos = std::upper_bound(history_.begin(), history_.end(), m.stamp,
                               [](double t, const Entry& e) { return t < e.m.stamp; });
-  if ((pos - 1)->m.stamp == m.stamp) return Result::kDuplicate;
+  // Two sources may share a stamp (a lockstep simulator); one source may not.
+  for (auto it = pos; it != history_.begin() && (it - 1)->m.stamp == m.stamp; --it) {
+    if ((it - 1)->m.kind == m.kind) return Result::kDuplicate;
+  }
 
   Entry entry{m, {}, false};
   const Mixture prior = propagate((pos - 1)->posterior, m.stamp);
   if (innovation) {
     const FilterState predicted = combine(prior);
-    innovation->innovation = m.position - predicted.x.head<3>();
-    innovation->covariance = predicted.P.topLeftCorner<3, 3>() + m.covariance;
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(innovation->covariance);
-    innovation->nis = innovation->innovation.dot(ldlt.solve(innovation->innovation));
+    const Observation o = observation(m);
+    const VecZ y = o.z - o.H * predicted.x;
+    const MatS S = o.H * predicted.P * o.H.transpose() + o.R;
+    const Eigen::LDLT<MatS> ldlt(S);
+    innovation->nis = y.dot(ldlt.solve(y));
     innovation->compared = ldlt.info() == Eigen::Success && std::isfinite(innovation->nis);
+    innovation->innovation.head(y.size()) = y;
+    innovation->covariance.topLeftCorner(S.rows(), S.cols()) = S;
   }
   entry.fused = update(prior, m, &entry.posterior);
-  if (!confirmed() && pos == history_.end() &&
+  if (tag && !confirmed() && pos == history_.end() &&
       (!entry.fused || m.stamp - history_.front().m.stamp > config_.confirm_window_s)) {
     // One detection that the next does not fit (or none soon enough to tell) was a
     // decoded texture or a mismatched board tag as likely as the pad: a tag16h5 false
@@ -702,30 +808,44 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m,
     // fused into it turned the jump into a 2 m/s velocity. Start over on the newer one.
     return startOn(m);
   }
-  if (entry.fused) {
+  if (tag && entry.fused) {
     candidate_count_ = 0;  // the track is confirmed: what was gated were outliers
     ++track_detections_;
-  } else if (pos == history_.end() && trackCandidate(m)) {
+  } else if (tag && pos == history_.end() && trackCandidate(m) && !uwbVouches(m.stamp)) {
     // The gated detections agree with one another, not with the estimate: the estimate,
     // not the measurements, is wrong (the pad was swapped, the vehicle relocalised).
+    // Unless a UWB fix fused within reset_timeout_s says the estimate is where the pad
+    // is: then they are the spoof or the wrong tag, however consistent (a pad 2 m from
+    // where UWB puts it, followed, lands the vehicle beside the pad).
     reset();  // keeps candidate_ (only its count is cleared)
     history_.push_back({m, startMixture(candidate_), true});
+    noteFused(history_.back());
     track_detections_ = config_.max_rejections;  // as many detections as fit candidate_
     return Result::kRestarted;
   }
+  if (m.kind == PositionMeasurement::kUwb && entry.fused) uwb_fused_ = true;
+  noteFused(entry);
   pos = history_.insert(pos, entry);
   // Replay every later measurement from the corrected state.
   for (auto it = pos + 1; it != history_.end(); ++it) {
     it->fused = update(propagate((it - 1)->posterior, it->m.stamp), it->m, &it->posterior);
+    noteFused(*it);
   }
   prune();
   return entry.fused ? Result::kFused : Result::kGated;
 }
 
+bool TargetFilter::uwbVouches(double t) const {
+  return t - lastFused(PositionMeasurement::kUwb) <= config_.reset_timeout_s;
+}
+
 TargetFilter::Result TargetFilter::startOn(const PositionMeasurement& m) {
   reset();
   history_.push_back({m, startMixture(start(m)), true});
-  track_detections_ = 1;
+  noteFused(history_.back());
+  const bool tag = m.kind == PositionMeasurement::kTag;
+  track_detections_ = tag ? 1 : 0;
+  uwb_fused_ = !tag;
   return Result::kStarted;
 }
 
@@ -781,7 +901,7 @@ Eigen::Vector3d TargetFilter::padAcceleration(const FilterState& s) const {
 }
 
 bool TargetFilter::expire(double now) {
-  if (history_.empty() || now - lastFusedStamp() <= config_.reset_timeout_s) return false;
+  if (history_.empty() || now - lastCorrectionStamp() <= config_.reset_timeout_s) return false;
   reset();
   return true;
 }

@@ -1,15 +1,20 @@
-// Thin ROS layer over pad_estimator_core: tag poses (tag_servo/pad_measurement) and the
-// vehicle's velocity in; the one estimate of the pad (pad_estimator/target, at a fixed
-// rate, predicted to each tick) and each measurement's innovation
+// Thin ROS layer over pad_estimator_core: tag poses (tag_servo/pad_measurement), the
+// vehicle's and the pad's UWB fixes (uwb/pose, pad/uwb/pose), the rangefinder, the
+// vehicle's velocity and attitude in; the one estimate of the pad (pad_estimator/target,
+// at a fixed rate, predicted to each tick) and each measurement's innovation
 // (pad_estimator/innovations) out. It converts and wires; the estimator decides.
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <landing_msgs/EstimatorInnovation.h>
 #include <landing_msgs/LandingTarget.h>
 #include <landing_msgs/PadMeasurement.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/Range.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -24,7 +29,7 @@ namespace pad_estimator {
 namespace {
 
 constexpr double kThrottle = 2.0;  // s between repeats of one warning
-constexpr int kResults = 7;        // TargetFilter::Result values
+constexpr int kResults = TargetFilter::kResults;
 
 void toMsg(const Eigen::Vector3d& v, geometry_msgs::Vector3* out) {
   out->x = v.x();
@@ -40,6 +45,8 @@ landing_msgs::LandingTarget toMsg(const PadEstimate& e, const std::string& frame
   t.position_valid = e.position_valid;
   t.visible = e.visible;
   t.age = e.age;
+  t.uwb_age = e.uwb_age;
+  t.surface_drop = e.surface_drop;
   t.position.x = e.position.x();
   t.position.y = e.position.y();
   t.position.z = e.position.z();
@@ -67,12 +74,12 @@ landing_msgs::EstimatorInnovation toMsg(const MeasurementReport& r) {
   m.header.stamp = ros::Time(r.stamp);
   m.source = static_cast<uint8_t>(r.source);
   m.result = TargetFilter::key(r.result);
-  m.dof = 3;
-  m.gate = r.gate;
+  m.dof = static_cast<uint32_t>(r.innovation.dof);
+  m.gate = r.innovation.gate;
   m.nis = std::numeric_limits<double>::quiet_NaN();
   if (r.innovation.compared) {
     m.nis = r.innovation.nis;
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < r.innovation.dof; ++i) {
       m.innovation.push_back(r.innovation.innovation(i));
       m.innovation_variance.push_back(r.innovation.covariance(i, i));
     }
@@ -103,8 +110,17 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
         nh.advertise<landing_msgs::EstimatorInnovation>("pad_estimator/innovations", 50);
     velocity_sub_ = nh.subscribe("mavros/local_position/velocity_local", 50,
                                  &PadEstimatorNodelet::onVelocity, this);
-    measurement_sub_ = nh.subscribe("tag_servo/pad_measurement", 20,
-                                    &PadEstimatorNodelet::onMeasurement, this);
+    measurement_sub_ =
+        nh.subscribe("tag_servo/pad_measurement", 20, &PadEstimatorNodelet::onMeasurement, this);
+    vehicle_fix_sub_ = nh.subscribe("uwb/pose", 20, &PadEstimatorNodelet::onVehicleFix, this);
+    if (!config.pad_static) {
+      pad_fix_sub_ = nh.subscribe("pad/uwb/pose", 20, &PadEstimatorNodelet::onPadFix, this);
+    }
+    if (node_.use_rangefinder) {
+      range_sub_ = nh.subscribe("mavros/distance_sensor/rangefinder", 20,
+                                &PadEstimatorNodelet::onRange, this);
+      imu_sub_ = nh.subscribe("mavros/imu/data", 20, &PadEstimatorNodelet::onImu, this);
+    }
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh);
     diagnostics_->setHardwareID("pad_estimator");
     diagnostics_->add("pad estimate", this, &PadEstimatorNodelet::diagnose);
@@ -140,8 +156,8 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
     m.yaw = msg->yaw;
     m.yaw_variance = msg->yaw_variance;
     if (!msg->header.frame_id.empty() && msg->header.frame_id != node_.level_axes_frame) {
-      return problem("pad measurement in " + msg->header.frame_id + " axes, not ~level_axes_frame " +
-                     node_.level_axes_frame + "; ignored");
+      return problem("pad measurement in " + msg->header.frame_id +
+                     " axes, not ~level_axes_frame " + node_.level_axes_frame + "; ignored");
     }
     const ros::Time now = ros::Time::now();
     if (!now.isZero() && (msg->header.stamp - now).toSec() > node_.max_future_stamp_s) {
@@ -153,18 +169,91 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
     publishReports();
   }
 
+  // A UWB fix (uwb frame: the level frame's ENU axes), its position covariance.
+  bool readFix(const geometry_msgs::PoseWithCovarianceStamped& msg, const char* topic,
+               Eigen::Vector3d* p, Eigen::Matrix3d* cov) {
+    if (!msg.header.frame_id.empty() && msg.header.frame_id != node_.uwb_frame) {
+      problem(std::string(topic) + " in frame " + msg.header.frame_id + ", not ~uwb_frame " +
+              node_.uwb_frame + "; ignored");
+      return false;
+    }
+    const auto& q = msg.pose.pose.position;
+    *p = Eigen::Vector3d(q.x, q.y, q.z);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) (*cov)(i, j) = msg.pose.covariance[6 * i + j];
+    }
+    if (!p->allFinite() || !cov->allFinite()) {
+      problem(std::string(topic) + " not finite; ignored");
+      return false;
+    }
+    return true;
+  }
+
+  void onVehicleFix(const geometry_msgs::PoseWithCovarianceStampedConstPtr& msg) {
+    Eigen::Vector3d p;
+    Eigen::Matrix3d cov;
+    if (!readFix(*msg, "uwb/pose", &p, &cov) || future(msg->header.stamp, "uwb/pose")) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    estimator_->addVehicleFix(msg->header.stamp.toSec(), p, cov, ros::Time::now().toSec());
+    publishReports();
+  }
+
+  void onPadFix(const geometry_msgs::PoseWithCovarianceStampedConstPtr& msg) {
+    Eigen::Vector3d p;
+    Eigen::Matrix3d cov;
+    if (!readFix(*msg, "pad/uwb/pose", &p, &cov) || future(msg->header.stamp, "pad/uwb/pose")) {
+      return;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    estimator_->addPadFix(msg->header.stamp.toSec(), p, cov);
+  }
+
+  void onImu(const sensor_msgs::ImuConstPtr& msg) {
+    const auto& o = msg->orientation;
+    const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+    if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 0.1) return;
+    // The body's z axis in the level frame: its vertical component is the beam's cosine.
+    const double cos_tilt = q.normalized().toRotationMatrix()(2, 2);
+    std::lock_guard<std::mutex> lock(mutex_);
+    cos_tilt_ = cos_tilt;
+  }
+
+  void onRange(const sensor_msgs::RangeConstPtr& msg) {
+    // Out-of-range readings (incl. +-inf, NaN) are "no height", not an error.
+    if (!(std::isfinite(msg->range) && msg->range >= msg->min_range &&
+          msg->range <= msg->max_range)) {
+      return;
+    }
+    if (future(msg->header.stamp, "rangefinder")) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    estimator_->addRange(msg->header.stamp.toSec(), msg->range, cos_tilt_,
+                         ros::Time::now().toSec());
+    publishReports();
+  }
+
+  // A stamp further ahead of now than ~max_future_stamp: refused (a clock jump).
+  bool future(const ros::Time& stamp, const char* input) {
+    const ros::Time now = ros::Time::now();
+    if (now.isZero() || (stamp - now).toSec() <= node_.max_future_stamp_s) return false;
+    problem(std::string(input) + " stamped in the future; ignored",
+            std::to_string((stamp - now).toSec()) + " s ahead");
+    return true;
+  }
+
   // With mutex_ held: every measurement the estimator met, on the innovations topic; the
   // refused ones also in the log.
   void publishReports() {
     for (const MeasurementReport& r : estimator_->takeReports()) {
-      ++results_[static_cast<int>(r.result)];
+      const int source = static_cast<int>(r.source);
+      ++results_[source][static_cast<int>(r.result)];
       if (r.innovation.compared) {
-        nis_sum_ += r.innovation.nis;
-        ++nis_count_;
+        nis_sum_[source] += r.innovation.nis;
+        ++nis_count_[source];
       }
       innovations_pub_.publish(toMsg(r));
       using R = TargetFilter::Result;
-      if (r.result != R::kFused && r.result != R::kStarted) {
+      // A gated range is the pad's edge or the ground before the pad is found: expected.
+      if (r.result != R::kFused && r.result != R::kStarted && r.source == Source::kTag) {
         pending_problem_ = std::string("tag pose ") + TargetFilter::name(r.result);
       }
     }
@@ -216,7 +305,8 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
       last_ = e;
     }
     if (!pending.empty()) problem(pending);
-    if (expired) NODELET_INFO("pad_estimator: pad lost for longer than ~reset_timeout; estimate dropped");
+    if (expired)
+      NODELET_INFO("pad_estimator: pad lost for longer than ~reset_timeout; estimate dropped");
     // Published while an estimate exists (position_valid); an invalid one is news only once.
     if (e.position_valid || published_valid_) target_pub_.publish(toMsg(e, node_.level_axes_frame));
     published_valid_ = e.position_valid;
@@ -239,13 +329,22 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
                    last_.position_valid ? (last_.visible ? "tracking" : "predicting (tag unseen)")
                                         : "no estimate");
     }
-    for (int i = 0; i < kResults; ++i) {
-      stat.add(std::string("tag poses ") + TargetFilter::name(static_cast<TargetFilter::Result>(i)),
-               results_[i]);
+    static const char* kSourceNames[kSources] = {"", "tag poses", "UWB fixes", "ranges"};
+    static const char* kDof[kSources] = {"", "3", "3", "1"};
+    for (int src = 1; src < kSources; ++src) {
+      for (int i = 0; i < kResults; ++i) {
+        if (results_[src][i] == 0) continue;
+        stat.add(std::string(kSourceNames[src]) + " " +
+                     TargetFilter::key(static_cast<TargetFilter::Result>(i)),
+                 results_[src][i]);
+      }
+      stat.add(
+          std::string("mean NIS of ") + kSourceNames[src] + " (" + kDof[src] + " when consistent)",
+          nis_count_[src] > 0 ? nis_sum_[src] / nis_count_[src]
+                              : std::numeric_limits<double>::quiet_NaN());
     }
-    stat.add("mean NIS of tag poses (3 when consistent)",
-             nis_count_ > 0 ? nis_sum_ / nis_count_ : std::numeric_limits<double>::quiet_NaN());
-    stat.add("tag poses held for their velocity sample", estimator_->heldPoses());
+    stat.add("measurements held for their velocity sample", estimator_->heldPoses());
+    stat.add("s since the last fused UWB fix", last_.uwb_age);
     if (estimator_->filter().mixesModels()) {
       stat.add("manoeuvring model probability", last_.maneuver_probability);
       stat.add("sway model probability", last_.sway_probability);
@@ -260,9 +359,11 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
   std::mutex mutex_;  // estimator_ and the counters below
   std::unique_ptr<PadEstimator> estimator_;
   PadEstimate last_;
-  int results_[kResults] = {};
-  double nis_sum_ = 0.0;
-  long nis_count_ = 0;
+  static constexpr int kSources = 4;  // Source values
+  int results_[kSources][kResults] = {};
+  double nis_sum_[kSources] = {};
+  long nis_count_[kSources] = {};
+  double cos_tilt_ = 1.0;  // the newest IMU attitude's (level until one arrives)
   int refused_velocity_ = 0, clock_resets_ = 0;
   std::string pending_problem_;
   bool published_valid_ = false;  // timer only
@@ -271,7 +372,8 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
   ros::WallTime last_problem_wall_;
 
   ros::Publisher target_pub_, innovations_pub_;
-  ros::Subscriber velocity_sub_, measurement_sub_;
+  ros::Subscriber velocity_sub_, measurement_sub_, vehicle_fix_sub_, pad_fix_sub_, range_sub_,
+      imu_sub_;
   ros::Timer timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
 };

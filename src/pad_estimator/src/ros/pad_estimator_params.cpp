@@ -49,6 +49,7 @@ void read(const ros::NodeHandle& pnh, const std::string& name, T* value,
 const std::function<bool(const double&)> kPositive = [](const double& v) {
   return v > 0.0 && std::isfinite(v);
 };
+const std::function<bool(const bool&)> kAnyBool = [](const bool&) { return true; };
 const std::function<bool(const double&)> kNonNegative = [](const double& v) {
   return v >= 0.0 && std::isfinite(v);
 };
@@ -126,7 +127,38 @@ EstimatorConfig loadEstimatorParams(const ros::NodeHandle& pnh, EstimatorNodePar
       pnh, "prediction_timeout", &p.prediction_timeout_s,
       [reset_timeout](const double& v) { return v >= reset_timeout && v <= 60.0; },
       "must be in [~reset_timeout, 60] (s)");
+  read(pnh, "uwb_bias_std", &fc.uwb_bias_std, inRange(0.0, 100.0), "must be in [0, 100] (m)");
+  read(pnh, "uwb_bias_tau", &fc.uwb_bias_tau_s, kPositive, "must be > 0 (s)");
+  read(pnh, "uwb_gate_chi2", &fc.uwb_gate_chi2, kPositive, "must be > 0");
+  read(pnh, "height_gate_chi2", &fc.height_gate_chi2, kPositive, "must be > 0");
+  read(pnh, "uwb_pair_max_gap", &p.uwb_pair_max_gap_s, inRange(1e-3, 2.0),
+       "must be in [0.001, 2] (s)");
+  read(pnh, "rangefinder_std", &p.rangefinder_std, inRange(1e-4, 10.0),
+       "must be in [0.0001, 10] (m)");
+  read(pnh, "height_timeout", &p.height_timeout_s, kPositive, "must be > 0 (s)");
+  XmlRpc::XmlRpcValue pad;
+  if (pnh.getParam("pad_static_position", pad)) {
+    // [x, y, z] in the uwb frame (m); unset or empty = the pad carries a UWB tag.
+    if (pad.getType() != XmlRpc::XmlRpcValue::TypeArray || (pad.size() != 0 && pad.size() != 3)) {
+      throw std::invalid_argument("~pad_static_position must be [x, y, z] (m, uwb frame) or []");
+    }
+    for (int i = 0; i < pad.size(); ++i) {
+      const auto type = pad[i].getType();
+      if (type != XmlRpc::XmlRpcValue::TypeDouble && type != XmlRpc::XmlRpcValue::TypeInt) {
+        throw std::invalid_argument("~pad_static_position must be [x, y, z] (m, uwb frame)");
+      }
+      p.pad_static_position(i) = type == XmlRpc::XmlRpcValue::TypeInt
+                                     ? static_cast<double>(static_cast<int>(pad[i]))
+                                     : static_cast<double>(pad[i]);
+    }
+    p.pad_static = pad.size() == 3;
+    if (p.pad_static && !p.pad_static_position.allFinite()) {
+      throw std::invalid_argument("~pad_static_position must be finite");
+    }
+  }
   if (node) {
+    read(pnh, "uwb_frame", &node->uwb_frame, kFrameName, "must not be empty");
+    read(pnh, "use_rangefinder", &node->use_rangefinder, kAnyBool, "bool");
     read(pnh, "target_rate", &node->target_rate_hz, inRange(30.0, 1000.0),
          "must be in [30, 1000] (Hz)");
     read(pnh, "level_axes_frame", &node->level_axes_frame, kFrameName, "must not be empty");

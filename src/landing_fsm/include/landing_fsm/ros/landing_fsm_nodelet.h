@@ -6,7 +6,6 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/PoseStamped.h>
-#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TwistStamped.h>
 #include <landing_msgs/BoardVisibility.h>
 #include <landing_msgs/LandingTarget.h>
@@ -14,7 +13,6 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
-#include <sensor_msgs/Range.h>
 #include <std_srvs/Trigger.h>
 
 #include <map>
@@ -39,13 +37,10 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   void onInit() override;
 
   void onTarget(const landing_msgs::LandingTarget::ConstPtr& msg);
-  void onVehicleUwb(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
-  void onPadUwb(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& msg);
   void onState(const mavros_msgs::State::ConstPtr& msg);
   void onPose(const geometry_msgs::PoseStamped::ConstPtr& msg);
   void onVelocity(const geometry_msgs::TwistStamped::ConstPtr& msg);
   void onImu(const sensor_msgs::Imu::ConstPtr& msg);
-  void onRange(const sensor_msgs::Range::ConstPtr& msg);
   void onBoardVisibility(const landing_msgs::BoardVisibility::ConstPtr& msg);
   void onTimer(const ros::TimerEvent& event);
   bool onStart(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
@@ -88,11 +83,9 @@ class LandingFsmNodelet : public nodelet::Nodelet {
   // s (ROS time) between two log lines of one kind.
   static constexpr double kLogPeriodS = 2.0;
   LogLimiter logs_{kLogPeriodS};
-  unsigned long targets_rejected_ = 0;  // tag_servo/target inconsistent with UWB
 
   ros::Publisher cmd_pub_, status_pub_;
-  ros::Subscriber target_sub_, uwb_sub_, pad_uwb_sub_, state_sub_, pose_sub_, velocity_sub_,
-      imu_sub_, range_sub_, board_sub_;
+  ros::Subscriber target_sub_, state_sub_, pose_sub_, velocity_sub_, imu_sub_, board_sub_;
   ros::ServiceServer start_srv_, abort_srv_;
   ros::ServiceClient set_mode_client_, arming_client_;
   ros::Timer timer_;

@@ -14,11 +14,10 @@ namespace landing_fsm {
 
 // Options of the ROS layer itself (not of the state machine).
 struct NodeOptions {
-  double rate_hz = 30.0;                    // Hz, setpoint stream and state machine rate
-  bool auto_start = false;                  // start the landing without a landing_fsm/start call
-  bool control_on_target = true;            // also run a control update on every new target
-  std::vector<double> pad_static_position;  // [x, y, z] m in uwb; empty = pad/uwb/pose
-  std::string frame_id = "map";             // frame of the cmd_vel setpoint
+  double rate_hz = 30.0;          // Hz, setpoint stream and state machine rate
+  bool auto_start = false;        // start the landing without a landing_fsm/start call
+  bool control_on_target = true;  // also run a control update on every new target
+  std::string frame_id = "map";   // frame of the cmd_vel setpoint
   // States in which dynamic_reconfigure changes are refused (none | descent | flight).
   // Not itself reconfigurable: a lock that a reconfigure could lift would be none.
   ReconfigureLock reconfigure_lock = ReconfigureLock::kDescent;

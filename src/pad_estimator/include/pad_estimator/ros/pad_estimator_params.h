@@ -16,6 +16,8 @@ struct EstimatorNodeParams {
   double target_rate_hz = 50.0;
   std::string level_axes_frame = "map";
   double max_future_stamp_s = 0.5;
+  std::string uwb_frame = "uwb";  // frame_id of uwb/pose and pad/uwb/pose (ENU axes)
+  bool use_rangefinder = true;    // fuse mavros/distance_sensor/rangefinder
 };
 
 // Reads every parameter of `pnh` (unset ones keep the documented default). Throws
