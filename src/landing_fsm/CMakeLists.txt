@@ -30,6 +30,7 @@ add_library(${PROJECT_NAME}_core
   src/core/params.cpp
   src/core/pid.cpp
   src/core/pid_law.cpp
+  src/core/guidance_law.cpp
   src/core/state_machine.cpp
   src/core/tracking_law.cpp
   src/core/visp_pbvs_law.cpp

@@ -1,9 +1,9 @@
 // Every landing message survives a serialize/deserialize round trip unchanged,
 // including the fixed-size arrays whose layout consumers index into.
 #include <gtest/gtest.h>
+#include <landing_msgs/EstimatorInnovation.h>
 #include <landing_msgs/LandingResult.h>
 #include <landing_msgs/LandingStatus.h>
-#include <landing_msgs/EstimatorInnovation.h>
 #include <landing_msgs/LandingTarget.h>
 #include <landing_msgs/PadMeasurement.h>
 #include <landing_msgs/TagDetectionArray.h>

@@ -70,6 +70,12 @@ uwb_bias_std: 0.5         # m in [0, 100], steady-state std of the relative fix'
                           # landing_fsm gate used to allow). 0 = the fixes are unbiased
 uwb_bias_tau: 30.0        # s, over which the bias's variance grows by 2 uwb_bias_std^2 (a random walk)
 uwb_gate_chi2: 16.27      # Mahalanobis gate on the fix's 3-dof innovation (99.9 %)
+uwb_tag_holdoff: 3.0      # s in [0, 60]: fixes this soon after a fused tag pose correct only their bias
+                          # (innovations topic: held_off), not the pad. Blind after the tag (the final descent below the
+                          # board's fit height), the prediction from millimetre poses beats decimetre fixes
+                          # near the ground, which the models' conservative spread let pull it:
+                          # narrow_camera_sway 10 trials 3.62 / 10.04 cm mean / max with them fused
+                          # (docs/results.md, 2026-12-24). 0 = always fused
 uwb_pair_max_gap: 0.3     # s in [0.001, 2]: a vehicle fix is paired with the newest pad fix this close
 pad_static_position: []   # [x, y, z] m in the uwb frame: the pad stands there (no pad UWB tag); [] = it
                           # carries one (pad/uwb/pose)

@@ -21,7 +21,7 @@ namespace {
 
 const Eigen::Vector3d kVehicleVelocity(0.5, 0.0, 0.0);  // m/s, ENU
 const Eigen::Vector3d kPadVelocity(0.0, 0.3, 0.0);      // m/s, ENU
-constexpr double kLatency = 0.2;                         // s, capture -> publication
+constexpr double kLatency = 0.2;                        // s, capture -> publication
 
 class EstimatorNodeTest : public ::testing::Test {
  protected:

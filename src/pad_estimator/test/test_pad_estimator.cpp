@@ -249,6 +249,44 @@ TEST(PadEstimator, TagPosesMeasureTheUwbBiasAndTheBlindEstimateKeepsToThem) {
   EXPECT_GT(unbiased, 2.0 * with_bias);
 }
 
+// Blind for 2 s after the last tag pose (a final descent below the board's fit height),
+// over fixes whose noise is 20 cm per axis (UWB near the ground): within uwb_tag_holdoff_s
+// the fixes correct their bias only, and the estimate is the tag's prediction (the same as
+// without any fix); fused in full (holdoff 0) they pull it by their noise.
+TEST(PadEstimator, WithinTheHoldoffUwbFixesDoNotPullABlindEstimate) {
+  const auto fly = [](double holdoff, bool uwb) {
+    EstimatorConfig c = config();
+    c.filter.uwb_tag_holdoff_s = holdoff;
+    PadEstimator e(c);
+    UwbWorld w;
+    w.white = 0.2;
+    std::normal_distribution<double> n(0.0, 0.002);
+    std::mt19937 rng(9);              // the tags' own: the same poses with and without fixes
+    for (int k = 0; k <= 100; ++k) {  // 10 s: tags for 8 s, then 2 s blind
+      const double t = 0.1 * k;
+      e.addVehicleVelocity(t, Eigen::Vector3d::Zero());
+      if (uwb) w.fixes(t, &e);
+      if (t <= 8.0 + 1e-9) {
+        e.addTagPose(pose(t, w.relative(t) + Eigen::Vector3d(n(rng), n(rng), n(rng)), 0.002), t);
+      }
+    }
+    int held = 0;
+    for (const auto& r : e.takeReports()) held += r.result == R::kHeldOff;
+    const PadEstimate s = e.estimate(10.0);
+    if (uwb) EXPECT_LT(s.uwb_age, 0.11) << "the held-off fixes still say UWB is alive";
+    return std::make_pair((s.position - w.relative(10.0)).head<2>().norm(), held);
+  };
+  const auto tag_only = fly(3.0, false), held = fly(3.0, true), fused = fly(0.0, true);
+  std::printf(
+      "blind 2 s: %.3f m off with the holdoff (%d fixes held off), %.3f m without it, %.3f m "
+      "without fixes\n",
+      held.first, held.second, fused.first, tag_only.first);
+  EXPECT_EQ(held.second, 100);  // every fix but the first (which started the estimate)
+  EXPECT_EQ(fused.second, 0);
+  EXPECT_NEAR(held.first, tag_only.first, 0.005);
+  EXPECT_GT(fused.first, 2.0 * held.first);
+}
+
 // A tag seen 3 m from where UWB puts the pad, frame after frame and consistent with itself
 // (a spoof, another tag): gated, and never the estimate while UWB vouches for it.
 TEST(PadEstimator, ConsistentTagPosesFarFromUwbNeverTakeTheEstimate) {

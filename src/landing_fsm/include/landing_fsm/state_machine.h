@@ -24,8 +24,8 @@
 
 #include "landing_fsm/command_limiter.h"
 #include "landing_fsm/detection_rhythm.h"
+#include "landing_fsm/guidance_law.h"
 #include "landing_fsm/params.h"
-#include "landing_fsm/tracking_law.h"
 #include "landing_fsm/types.h"
 #include "landing_fsm/velocity_disturbance.h"
 #include "landing_fsm/velocity_response.h"
@@ -81,14 +81,25 @@ class LandingStateMachine {
   bool padRelative(const Inputs& in, const Freshness& fresh, Eigen::Vector2d* relative) const;
   // Returns false when the machine left the state (a failsafe fired).
   bool checkAutopilot(const Inputs& in, const Freshness& fresh, double height, Output* out);
-  Eigen::Vector3d uwbGuidance(const Inputs& in, const Freshness& fresh, double height);
-  Eigen::Vector3d track(const Inputs& in, const Freshness& fresh, double height, double dt);
-  Eigen::Vector3d descend(const Inputs& in, const Freshness& fresh, double height, double dt);
-  Eigen::Vector3d touchdown(const Inputs& in, const Freshness& fresh, double height, double dt,
-                            Output* out);
+  // One function checks each state's conditions (its transitions; false when it left the
+  // state), one runs it (its command; requests on `out`).
+  void checkState(const Inputs& in, const Freshness& fresh, double height, double dt, Output* out);
+  Eigen::Vector3d runState(const Inputs& in, const Freshness& fresh, double height, double dt,
+                           Output* out);
+  bool checkGuidance(const Inputs& in, const Freshness& fresh);
+  Eigen::Vector3d runGuidance(const Inputs& in, const Freshness& fresh, double height) const;
+  bool checkTracking(const Inputs& in, const Freshness& fresh, double height, double dt);
+  Eigen::Vector3d runTracking(const Inputs& in, const Freshness& fresh, double height, double dt);
+  bool checkDescending(const Inputs& in, const Freshness& fresh, double height, double dt);
+  Eigen::Vector3d runDescending(const Inputs& in, const Freshness& fresh, double height, double dt);
+  bool checkTouchdown(const Inputs& in, const Freshness& fresh, double height, double dt,
+                      Output* out);
+  Eigen::Vector3d runTouchdown(const Inputs& in, const Freshness& fresh, double height, double dt,
+                               Output* out);
   Eigen::Vector3d hold(double now) const;
-  Eigen::Vector3d lawCommand(const Inputs& in, const Freshness& fresh, double setpoint_z,
-                             double height, double dt);
+  // The tracking law on the estimate, at setpoint_z (zero without an estimate).
+  Eigen::Vector3d trackCommand(const Inputs& in, const Freshness& fresh, double setpoint_z,
+                               double height, double dt);
   double descentTolerance(double height) const;
   // Fraction of the scheduled descent rate at this error and height: 1 inside
   // descentTolerance, fading to 0 at descent_exit_factor times it (DESCENDING, TOUCHDOWN).
@@ -109,7 +120,7 @@ class LandingStateMachine {
   bool beyondGrace(bool received, double stamp, double timeout, double now) const;
 
   Params params_;
-  std::unique_ptr<TrackingLaw> law_;
+  GuidanceLaw guidance_;
   CommandLimiter limiter_;
 
   State state_ = State::kIdle;
@@ -134,6 +145,7 @@ class LandingStateMachine {
   double landed_since_ = -1.0;     // < 0: vehicle still moving vertically
   double pushing_since_ = -1.0;    // < 0: TOUCHDOWN not commanding a clear descent (paused)
   double touchdown_waited_ = 0.0;  // s TOUCHDOWN's descent was held back for alignment
+  double touchdown_scale_ = 1.0;   // this tick's fraction of touchdown_rate (checkTouchdown)
   double track_height_ = 0.0;      // m, height TRACKING holds
   bool uwb_hovering_ = false;      // UWB_GUIDANCE hovering through a stale fix (grace)
   bool stale_hovering_ = false;    // hovering through stale pose / velocity (grace)

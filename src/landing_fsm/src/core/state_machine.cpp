@@ -94,16 +94,13 @@ bool isActive(State state) {
          state == State::kTouchdown || state == State::kFollow;
 }
 
-LandingStateMachine::LandingStateMachine(const Params& params) { setParams(params); }
+LandingStateMachine::LandingStateMachine(const Params& params) : guidance_(params) {
+  setParams(params);
+}
 
 void LandingStateMachine::setParams(const Params& params) {
-  const bool new_law = !law_ || params.controller != params_.controller;
   params_ = params;
-  if (new_law) {
-    law_ = makeTrackingLaw(params_);
-  } else {
-    law_->setParams(params_);
-  }
+  guidance_.setParams(params_);
   limiter_.setParams(params_);
   disturbance_.setConfig({params_.disturbance_observer_tau_s, params_.disturbance_limit,
                           params_.disturbance_accel_tau_s, params_.disturbance_accel_crossover_s});
@@ -147,7 +144,7 @@ bool LandingStateMachine::abort(double now, std::string* why) {
 
 void LandingStateMachine::transition(State next, const std::string& reason, double now) {
   if (next == State::kTracking && state_ != State::kDescending) {
-    law_->reset();
+    guidance_.reset();
     track_height_ = derived_.hover_height;
   }
   // One attempt (TRACKING entered from guidance) has one alignment budget and one
@@ -453,23 +450,17 @@ double LandingStateMachine::pushTime() const {
   return std::max(params_.landed_time_s, dead + tau * std::log(2.0));
 }
 
-Eigen::Vector3d LandingStateMachine::lawCommand(const Inputs& in, const Freshness& f,
-                                                double setpoint_z, double height, double dt) {
+Eigen::Vector3d LandingStateMachine::trackCommand(const Inputs& in, const Freshness& f,
+                                                  double setpoint_z, double height, double dt) {
   Eigen::Vector2d relative;
   if (!padRelative(in, f, &relative)) return Eigen::Vector3d::Zero();
-  // Eq. 20 with p_b = 0: the vehicle relative to the pad is -p_i, the desired one
-  // p_0 = (0, 0, h); the law drives e_p = p_i + p_0 to zero.
-  const double z = std::isfinite(height) ? height : setpoint_z;
-  const Eigen::Vector3d measurement(-relative.x(), -relative.y(), z);
-  const Eigen::Vector3d setpoint(0.0, 0.0, setpoint_z);
-  Eigen::Vector3d feedforward = Eigen::Vector3d::Zero();
-  feedforward.head<2>() =
-      params_.feedforward_gain * (in.target.pad_velocity + derived_.lead_s * padAcceleration(in));
-  return law_->update(setpoint, measurement, feedforward, dt);
+  return guidance_.track(relative, height, setpoint_z, in.target.pad_velocity, padAcceleration(in),
+                         derived_.lead_s, dt);
 }
 
-Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshness& f,
-                                                 double height) {
+// --- UWB_GUIDANCE and FOLLOW ------------------------------------------------------------
+
+bool LandingStateMachine::checkGuidance(const Inputs& in, const Freshness& f) {
   // UWB stale (no fix fused by the estimator within uwb_timeout_s: a localizer behind for a
   // moment, a few lost epochs, the pad's tag out of range) first hovers for stale_grace_s,
   // then HOLD. Only UWB: a tag in view is the estimate too, but guidance must find the pad
@@ -480,61 +471,61 @@ Eigen::Vector3d LandingStateMachine::uwbGuidance(const Inputs& in, const Freshne
     const bool ever = t.received && std::isfinite(t.uwb_age);
     if (beyondGrace(ever, t.stamp - t.uwb_age, params_.uwb_timeout_s, in.now)) {
       transition(State::kHold, "uwb_stale", in.now);
-      return hold(in.now);
+      return false;
     }
   }
   if (acquire && f.target) {
     transition(State::kTracking, "tag_acquired", in.now);
-    return limiter_.last();
+    return false;
   }
   if (!f.uwb) {
     uwb_hovering_ = true;
     reason_ = "uwb_stale, hovering";
-    Eigen::Vector3d command = Eigen::Vector3d::Zero();
-    if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (derived_.search_height - height);
-    return command;
+    return true;
   }
   if (state_ == State::kFollow && in.now - state_since_ > params_.follow_timeout_s) {
     transition(State::kHold, "follow_timeout", in.now);
-    return hold(in.now);
+    return false;
   }
   if (uwb_hovering_) {
     uwb_hovering_ = false;
     reason_ = "uwb_resumed";
   }
-  // The estimate's relative position (the level frame has map's ENU axes): the UWB fixes'
-  // difference with their bias, smoothed with the vehicle's velocity and predicted to now.
-  const Eigen::Vector2d error = in.target.position.head<2>();
-  const double distance = error.norm();
   // Over the pad (inside the camera's footprint at the search height) and still no
   // detection: the tag is not where UWB says, or not decodable; retry, bounded.
   const double footprint = in.board.received && in.board.footprint_half_per_m > 0.0
                                ? in.board.footprint_half_per_m * derived_.search_height
                                : kSearchUwbErrorM;
+  const double distance = in.target.position.head<2>().norm();
   if (acquire &&
       heldFor(distance <= footprint, in.now, params_.acquire_timeout_s, &acquire_since_)) {
     fallBack("tag_not_found", in.now);
-    return hold(in.now);
+    return false;
   }
-  Eigen::Vector3d command = Eigen::Vector3d::Zero();
-  if (distance > 1e-6) {
-    const double speed = params_.uwb_max_speed *
-                         std::min(1.0, distance / std::max(params_.uwb_slowdown_radius, 1e-6));
-    command.head<2>() = error / distance * speed;
-  }
-  // The pad's own velocity (the estimator's) is flown on top, so a moving pad is caught.
-  command.head<2>() += params_.feedforward_gain * in.target.pad_velocity;
-  if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (derived_.search_height - height);
-  return command;
+  return true;
 }
 
-Eigen::Vector3d LandingStateMachine::track(const Inputs& in, const Freshness& f, double height,
-                                           double dt) {
+Eigen::Vector3d LandingStateMachine::runGuidance(const Inputs& in, const Freshness& f,
+                                                 double height) const {
+  if (!f.uwb) {  // hovering at the search height
+    Eigen::Vector3d command = Eigen::Vector3d::Zero();
+    if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (derived_.search_height - height);
+    return command;
+  }
+  // The estimate's relative position (the level frame has map's ENU axes): the UWB fixes'
+  // difference with their bias, smoothed with the vehicle's velocity and predicted to now.
+  return guidance_.approach(in.target.position.head<2>(), height, derived_.search_height,
+                            in.target.pad_velocity);
+}
+
+// --- TRACKING ---------------------------------------------------------------------------
+
+bool LandingStateMachine::checkTracking(const Inputs& in, const Freshness& f, double height,
+                                        double dt) {
   if (!f.target) {
     fallBack("tag_lost", in.now);
-    return hold(in.now);
+    return false;
   }
-  const Eigen::Vector3d command = lawCommand(in, f, track_height_, height, dt);
   Eigen::Vector2d relative;
   padRelative(in, f, &relative);
   if (align_budget_ < 0.0) {
@@ -548,22 +539,26 @@ Eigen::Vector3d LandingStateMachine::track(const Inputs& in, const Freshness& f,
   align_spent_ += dt;
   if (align_spent_ > align_budget_) {
     fallBack("align_timeout", in.now);
-    return hold(in.now);
+    return false;
   }
   const bool aligned = relative.norm() <= derived_.align_tolerance && std::isfinite(height) &&
                        std::abs(height - track_height_) <= params_.track_height_tolerance;
-  if (!aligned) {
-    dwell_since_ = -1.0;
-  } else if (dwell_since_ < 0.0) {
-    dwell_since_ = in.now;
-  } else if (in.now - dwell_since_ >= params_.track_dwell_s) {
+  if (heldFor(aligned, in.now, params_.track_dwell_s, &dwell_since_)) {
     transition(State::kDescending, "aligned", in.now);
+    return false;
   }
-  return command;
+  return true;
 }
 
-Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& f, double height,
-                                             double dt) {
+Eigen::Vector3d LandingStateMachine::runTracking(const Inputs& in, const Freshness& f,
+                                                 double height, double dt) {
+  return trackCommand(in, f, track_height_, height, dt);
+}
+
+// --- DESCENDING -------------------------------------------------------------------------
+
+bool LandingStateMachine::checkDescending(const Inputs& in, const Freshness& f, double height,
+                                          double dt) {
   if (!f.target) {
     if (std::isfinite(height) && height < params_.touch_height) {
       transition(State::kTouchdown, "tag_lost_low", in.now);
@@ -573,12 +568,12 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
       transition(State::kTouchdown, "tag_lost_below_fit_height", in.now);
     } else {
       fallBack("tag_lost_high", in.now);
-      return hold(in.now);
     }
+    return false;
   }
   if (leftThePad(in, f)) {
     fallBack("left_the_pad", in.now);
-    return hold(in.now);
+    return false;
   }
   // The descent from the tracking height at the slowest scheduled rate, twice over (the
   // rate fades while the error grows): longer is a descent that does not progress.
@@ -588,62 +583,63 @@ Eigen::Vector3d LandingStateMachine::descend(const Inputs& in, const Freshness& 
       params_.descent_exit_s;
   if (descent_spent_ > descent_budget) {
     fallBack("descent_timeout", in.now);
-    return hold(in.now);
+    return false;
   }
-  // The z setpoint equals the measurement: the vertical loop is replaced by the
-  // scheduled rate but keeps its derivative state continuous for a return to TRACKING.
-  Eigen::Vector3d command = lawCommand(in, f, height, height, dt);
   Eigen::Vector2d relative;
   padRelative(in, f, &relative);
   const double error = relative.norm();
   const double exit = params_.descent_exit_factor * descentTolerance(height);
-  if (state_ == State::kDescending) {
-    if (heldFor(error > exit, in.now, params_.descent_exit_s, &exit_since_)) {
-      transition(State::kTracking, "error_grew", in.now);
-      track_height_ = std::clamp(height, derived_.blind_height, derived_.hover_height);
-      command.z() = 0.0;
-      return command;
-    }
-    // Below h_touch, near the pad: the contact is close, and whether it is safe is
-    // TOUCHDOWN's call (disarm or retry); staying here could touch down undecided.
-    if (std::isfinite(height) && height < params_.touch_height &&
-        error <= params_.touchdown_max_error) {
-      transition(State::kTouchdown, "below_touch_height", in.now);
-    }
+  if (heldFor(error > exit, in.now, params_.descent_exit_s, &exit_since_)) {
+    transition(State::kTracking, "error_grew", in.now);
+    track_height_ = std::clamp(height, derived_.blind_height, derived_.hover_height);
+    return false;
   }
+  // Below h_touch, near the pad: the contact is close, and whether it is safe is
+  // TOUCHDOWN's call (disarm or retry); staying here could touch down undecided.
+  if (std::isfinite(height) && height < params_.touch_height &&
+      error <= params_.touchdown_max_error) {
+    transition(State::kTouchdown, "below_touch_height", in.now);
+    return false;
+  }
+  return true;
+}
+
+Eigen::Vector3d LandingStateMachine::runDescending(const Inputs& in, const Freshness& f,
+                                                   double height, double dt) {
+  // The z setpoint equals the measurement: the vertical loop is replaced by the
+  // scheduled rate but keeps its derivative state continuous for a return to TRACKING.
+  Eigen::Vector3d command = trackCommand(in, f, height, height, dt);
+  Eigen::Vector2d relative;
+  padRelative(in, f, &relative);
   // Full rate inside the tolerance, fading to zero at the exit threshold, so a
   // growing error first stops the descent before it aborts it; but only an error
   // measured (target_seen): a predicted one grows with every second of waiting.
-  const double scale = f.target_seen ? descentScale(error, height) : 1.0;
+  const double scale = f.target_seen ? descentScale(relative.norm(), height) : 1.0;
   command.z() = -blindAwareRate(height) * scale;
   return command;
 }
 
-Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness& f, double height,
-                                               double dt, Output* out) {
+// --- TOUCHDOWN --------------------------------------------------------------------------
+
+bool LandingStateMachine::checkTouchdown(const Inputs& in, const Freshness& f, double height,
+                                         double dt, Output* out) {
   const double now = in.now;
   Eigen::Vector2d relative;
   if (!padRelative(in, f, &relative)) {
     fallBack("touchdown_no_estimate", now);
-    return hold(now);
+    return false;
   }
-  // Keep tracking and feeding the pad velocity forward down to the contact: the
-  // horizontal error at contact is what the landing is judged on.
-  Eigen::Vector3d command = lawCommand(in, f, height, height, dt);
-  command.z() = -params_.touchdown_rate;
   if (disarm_requested_) {
     if (now - first_disarm_request_ > params_.disarm_timeout_s) {
       transition(State::kHold, "disarm_timeout", now);
-      return hold(now);
+      return false;
     }
-    out->request_disarm = requestDue(&last_disarm_request_, now);
-    return command;
+    return true;  // on the pad, pushing down until the autopilot disarms
   }
-
   if (leftThePad(in, f)) {
     // Whatever the estimate says: the rangefinder is over the ground beside the pad.
     fallBack("left_the_pad", now);
-    return hold(now);
+    return false;
   }
   const double error = relative.norm();
   // The last 0.3 m take about a second, less than a slow vehicle (tau 0.75-1 s) needs to
@@ -658,19 +654,18 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
   // until touchdown_error or the timeout retries, where descending lands it on the pad
   // (disarm_max_error decides at the contact).
   const bool may_wait = f.target_seen && touchdown_waited_ < touchdownWaitBudget();
-  const double scale = may_wait ? descentScale(error, height) : 1.0;
-  if (scale < 1.0) touchdown_waited_ += dt;
-  command.z() = -params_.touchdown_rate * scale;
+  touchdown_scale_ = may_wait ? descentScale(error, height) : 1.0;
+  if (touchdown_scale_ < 1.0) touchdown_waited_ += dt;
   // "Still" means stopped by the pad only while a descent is commanded that a free vehicle
   // would visibly follow: twice the still band, for pushTime() (its lag) before it
   // counts. A hover paused for alignment is still too, in the air.
   const bool pushed =
-      heldFor(-command.z() >= 2.0 * params_.landed_speed, now, pushTime(), &pushing_since_);
+      heldFor(params_.touchdown_rate * touchdown_scale_ >= 2.0 * params_.landed_speed, now,
+              pushTime(), &pushing_since_);
   const double relative_speed = (in.target.pad_velocity - in.velocity.velocity.head<2>()).norm();
   const bool still = std::abs(in.velocity.velocity.z()) < params_.landed_speed;
   const bool landed = heldFor(still && pushed, now, params_.landed_time_s, &landed_since_);
   const bool low = landed || (std::isfinite(height) && height <= params_.disarm_height);
-
   if (low) {
     if (error <= params_.disarm_max_error && relative_speed <= params_.disarm_max_rel_speed) {
       disarm_requested_ = true;
@@ -678,22 +673,77 @@ Eigen::Vector3d LandingStateMachine::touchdown(const Inputs& in, const Freshness
       last_disarm_request_ = now;
       out->request_disarm = true;
       reason_ = landed ? "landed, disarming" : "below_disarm_height, disarming";
-      // On the pad: keep pushing down until the autopilot disarms.
-      command.z() = -params_.touchdown_rate;
-      return command;
+      return true;
     }
     fallBack("touchdown_unsafe", now);
-    return hold(now);
+    return false;
   }
   if (error > params_.touchdown_max_error) {
     fallBack("touchdown_error", now);
-    return hold(now);
+    return false;
   }
   if (now - state_since_ > touchdownTimeout()) {
     fallBack("touchdown_timeout", now);
-    return hold(now);
+    return false;
   }
+  return true;
+}
+
+Eigen::Vector3d LandingStateMachine::runTouchdown(const Inputs& in, const Freshness& f,
+                                                  double height, double dt, Output* out) {
+  // Keep tracking and feeding the pad velocity forward down to the contact: the
+  // horizontal error at contact is what the landing is judged on.
+  Eigen::Vector3d command = trackCommand(in, f, height, height, dt);
+  if (disarm_requested_) {
+    // On the pad: keep pushing down until the autopilot disarms, asking again when due.
+    if (!out->request_disarm) out->request_disarm = requestDue(&last_disarm_request_, in.now);
+    command.z() = -params_.touchdown_rate;
+    return command;
+  }
+  command.z() = -params_.touchdown_rate * touchdown_scale_;
   return command;
+}
+
+// --- dispatch -------------------------------------------------------------------------
+
+void LandingStateMachine::checkState(const Inputs& in, const Freshness& f, double height, double dt,
+                                     Output* out) {
+  switch (state_) {
+    case State::kUwbGuidance:
+    case State::kFollow:
+      checkGuidance(in, f);
+      break;
+    case State::kTracking:
+      checkTracking(in, f, height, dt);
+      break;
+    case State::kDescending:
+      checkDescending(in, f, height, dt);
+      break;
+    case State::kTouchdown:
+      checkTouchdown(in, f, height, dt, out);
+      break;
+    default:
+      break;
+  }
+}
+
+Eigen::Vector3d LandingStateMachine::runState(const Inputs& in, const Freshness& f, double height,
+                                              double dt, Output* out) {
+  switch (state_) {
+    case State::kUwbGuidance:
+    case State::kFollow:
+      return runGuidance(in, f, height);
+    case State::kTracking:
+      return runTracking(in, f, height, dt);
+    case State::kDescending:
+      return runDescending(in, f, height, dt);
+    case State::kTouchdown:
+      return runTouchdown(in, f, height, dt, out);
+    case State::kHold:
+      return hold(in.now);
+    default:
+      return Eigen::Vector3d::Zero();
+  }
 }
 
 Eigen::Vector3d LandingStateMachine::hold(double now) const {
@@ -717,7 +767,7 @@ Output LandingStateMachine::update(const Inputs& in) {
   transitioned_ = false;
 
   derive(in);
-  law_->setHorizontalGains(derived_.kp_xy, derived_.kd_xy);
+  guidance_.setHorizontalGains(derived_.kp_xy, derived_.kd_xy);
   if (in.target.received && in.target.visible) {
     detections_.add(now, in.target.stamp - in.target.detection_age);
   }
@@ -725,26 +775,13 @@ Output LandingStateMachine::update(const Inputs& in) {
   const double height = estimateHeight(in, f);
   last_height_ = height;
 
+  // As PX4's precland: the state's conditions are checked (at most one transition), then
+  // the state in force is run (on a transition's tick, the new state's command).
   Eigen::Vector3d desired = Eigen::Vector3d::Zero();
   const bool flying = isActive(state_) && checkAutopilot(in, f, height, &out);
   if (flying) {
-    switch (state_) {
-      case State::kUwbGuidance:
-      case State::kFollow:
-        desired = uwbGuidance(in, f, height);
-        break;
-      case State::kTracking:
-        desired = track(in, f, height, dt);
-        break;
-      case State::kDescending:
-        desired = descend(in, f, height, dt);
-        break;
-      case State::kTouchdown:
-        desired = touchdown(in, f, height, dt, &out);
-        break;
-      default:
-        break;
-    }
+    checkState(in, f, height, dt, &out);
+    desired = runState(in, f, height, dt, &out);
   }
   if (state_ == State::kHold) desired = hold(now);
   if (state_ == State::kDone || state_ == State::kIdle) desired.setZero();

@@ -58,7 +58,7 @@ struct PadEstimate {
   bool position_valid = false;  // a confirmed estimate exists; nothing below is set otherwise
   bool visible = false;         // a tag pose fused within visibility_timeout_s
   double age = 0.0;             // s from the last fused tag capture to stamp (inf: none)
-  double uwb_age = 0.0;         // s from the last fused UWB fix to stamp (inf: none)
+  double uwb_age = 0.0;  // s from the last UWB fix that agreed (fused or held off) (inf: none)
   // m, how much farther the surface under the rangefinder is than the estimate's pad: the
   // newest range's innovation, fused or gated (the ground beside a raised pad reads the
   // pad's height more). NaN without a range within height_timeout_s.

@@ -65,6 +65,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <deque>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -113,7 +114,14 @@ struct FilterConfig {
   // the geometry does, slowly). 0 = the fixes are unbiased (their covariance is all).
   double uwb_bias_std = 0.5;
   double uwb_bias_tau_s = 30.0;
-  double uwb_gate_chi2 = 16.27;     // gate on the UWB fix's 3-dof innovation (99.9 %)
+  double uwb_gate_chi2 = 16.27;  // gate on the UWB fix's 3-dof innovation (99.9 %)
+  // s: a UWB fix this soon after the last fused tag pose corrects only its bias (kHeldOff):
+  // the pad is the tag's. Blind for a second or two after a tag pose (the final descent
+  // below the height at which the board fits the image), the prediction from millimetre
+  // poses is better than decimetre fixes near the ground, which the models' conservative
+  // spread would otherwise let pull it (narrow_camera_sway, 2026-12-24: 10 cm at the
+  // contact). 0 = always fused in full.
+  double uwb_tag_holdoff_s = 3.0;
   double height_gate_chi2 = 10.83;  // gate on a height's 1-dof innovation (99.9 %)
   std::string invalidReason() const;
   // Period of sway model k in [0, sway_models), s.
@@ -177,7 +185,8 @@ struct Innovation {
 
 class TargetFilter {
  public:
-  // kNoEstimate: a height, with no estimate to correct.
+  // kNoEstimate: a height, with no estimate to correct. kHeldOff: a UWB fix within
+  // uwb_tag_holdoff_s of a fused tag pose, fused into its bias only.
   enum class Result {
     kFused,
     kStarted,
@@ -186,9 +195,10 @@ class TargetFilter {
     kStale,
     kDuplicate,
     kInvalid,
-    kNoEstimate
+    kNoEstimate,
+    kHeldOff
   };
-  static constexpr int kResults = 8;
+  static constexpr int kResults = 9;
   static const char* name(Result r);  // a sentence for the log
   static const char* key(Result r);   // one word: EstimatorInnovation.result
 
@@ -253,6 +263,9 @@ class TargetFilter {
   double lastCorrectionStamp() const;
   // Stamp of the newest fused measurement of `kind`; -inf when none.
   double lastFused(PositionMeasurement::Kind kind) const;
+  // Stamp of the newest UWB fix that agreed with the estimate (fused, or held off within its
+  // gate): UWB is alive and vouches for the estimate. -inf when none.
+  double lastUwbAgreement() const { return last_uwb_agreement_; }
 
  private:
   // The models, in the order of Mixture::model: the pad keeps its velocity (turning with
@@ -295,6 +308,9 @@ class TargetFilter {
   // s, the mean interval of the kept vehicle velocity samples; +inf with one, 0 with none
   // (no sample: the vehicle is taken as still, exactly).
   double velocitySampleInterval() const;
+  // A UWB fix within uwb_tag_holdoff_s after the newest fused tag pose: it corrects its bias
+  // only.
+  bool biasOnly(const PositionMeasurement& m) const;
   // A UWB fix fused within reset_timeout_s of t: the estimate is where UWB puts the pad.
   bool uwbVouches(double t) const;
   // A new estimate on `m` alone (a tag pose: unconfirmed); the old one (if any) is dropped.
@@ -314,6 +330,7 @@ class TargetFilter {
   bool uwb_fused_ = false;    // a UWB fix was fused since it (re)started
   // Newest fused stamp of each kind since it (re)started (pruning keeps them).
   std::array<double, 3> last_fused_{};
+  double last_uwb_agreement_ = -std::numeric_limits<double>::infinity();
   void noteFused(const Entry& e);
 };
 

@@ -129,7 +129,7 @@ void PadEstimator::fuse(const PositionMeasurement& m) {
   reports_.push_back(r);
   using R = TargetFilter::Result;
   if (r.result == R::kFused || r.result == R::kStarted || r.result == R::kRestarted) {
-    last_source_ = r.source;
+    last_source_ = r.source;  // a held-off fix corrected its bias, not the pad
   }
   if (m.kind == PositionMeasurement::kHeight && r.innovation.compared &&
       m.stamp >= surface_drop_stamp_) {
@@ -156,8 +156,8 @@ PadEstimate PadEstimator::estimate(double now) {
   }
   PadEstimate e;
   e.stamp = now;
-  e.age = now - filter_.lastFusedStamp();  // inf without a tag pose
-  e.uwb_age = now - filter_.lastFused(PositionMeasurement::kUwb);
+  e.age = now - filter_.lastFusedStamp();        // inf without a tag pose
+  e.uwb_age = now - filter_.lastUwbAgreement();  // fused in full or into its bias
   e.surface_drop = now - surface_drop_stamp_ <= config_.height_timeout_s
                        ? surface_drop_
                        : std::numeric_limits<double>::quiet_NaN();

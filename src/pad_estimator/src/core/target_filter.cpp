@@ -281,6 +281,9 @@ std::string FilterConfig::invalidReason() const {
   if (!(uwb_bias_tau_s > 0.0)) return "uwb_bias_tau_s must be > 0";
   if (!(uwb_gate_chi2 > 0.0)) return "uwb_gate_chi2 must be > 0";
   if (!(height_gate_chi2 > 0.0)) return "height_gate_chi2 must be > 0";
+  if (!(uwb_tag_holdoff_s >= 0.0 && uwb_tag_holdoff_s <= 60.0)) {
+    return "uwb_tag_holdoff_s must be in [0, 60] s";
+  }
   return "";
 }
 
@@ -309,6 +312,8 @@ const char* TargetFilter::name(Result r) {
              "definite)";
     case Result::kNoEstimate:
       return "no estimate to correct (a height before any tag pose or UWB fix)";
+    case Result::kHeldOff:
+      return "held off (a UWB fix within uwb_tag_holdoff of a fused tag pose)";
   }
   return "?";
 }
@@ -331,6 +336,8 @@ const char* TargetFilter::key(Result r) {
       return "invalid";
     case Result::kNoEstimate:
       return "no_estimate";
+    case Result::kHeldOff:
+      return "held_off";
   }
   return "?";
 }
@@ -368,12 +375,17 @@ void TargetFilter::reset() {
   track_detections_ = 0;
   uwb_fused_ = false;
   last_fused_.fill(-std::numeric_limits<double>::infinity());
+  last_uwb_agreement_ = -std::numeric_limits<double>::infinity();
 }
 
 double TargetFilter::lastFused(PositionMeasurement::Kind kind) const { return last_fused_[kind]; }
 
 void TargetFilter::noteFused(const Entry& e) {
-  if (e.fused) last_fused_[e.m.kind] = std::max(last_fused_[e.m.kind], e.m.stamp);
+  if (!e.fused) return;
+  last_fused_[e.m.kind] = std::max(last_fused_[e.m.kind], e.m.stamp);
+  if (e.m.kind == PositionMeasurement::kUwb) {
+    last_uwb_agreement_ = std::max(last_uwb_agreement_, e.m.stamp);
+  }
 }
 
 double TargetFilter::lastFusedStamp() const { return lastFused(PositionMeasurement::kTag); }
@@ -732,7 +744,11 @@ bool TargetFilter::update(const FilterState& prior, const PositionMeasurement& m
   } else if (!inside) {
     return false;
   }
-  const MatK K = ldlt.solve(PHt.transpose()).transpose();
+  MatK K = ldlt.solve(PHt.transpose()).transpose();
+  // Near a tag pose a UWB fix corrects its bias only (a Schmidt-style partial update; the
+  // Joseph form below stays right for any gain): the tag measures the pad, the fix measures
+  // how far off UWB is, and a blind prediction keeps to the tag (uwb_tag_holdoff_s).
+  if (biasOnly(m)) K.topRows(kBias).setZero();
   out->x = prior.x + K * innovation;
   // Joseph form keeps P symmetric positive definite.
   const MatX IKH = MatX::Identity() - K * o.H;
@@ -832,11 +848,17 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m,
     noteFused(*it);
   }
   prune();
-  return entry.fused ? Result::kFused : Result::kGated;
+  if (!entry.fused) return Result::kGated;
+  return biasOnly(m) ? Result::kHeldOff : Result::kFused;
+}
+
+bool TargetFilter::biasOnly(const PositionMeasurement& m) const {
+  return m.kind == PositionMeasurement::kUwb &&
+         m.stamp - lastFused(PositionMeasurement::kTag) < config_.uwb_tag_holdoff_s;
 }
 
 bool TargetFilter::uwbVouches(double t) const {
-  return t - lastFused(PositionMeasurement::kUwb) <= config_.reset_timeout_s;
+  return t - last_uwb_agreement_ <= config_.reset_timeout_s;
 }
 
 TargetFilter::Result TargetFilter::startOn(const PositionMeasurement& m) {

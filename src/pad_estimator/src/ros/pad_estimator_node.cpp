@@ -7,7 +7,8 @@ int main(int argc, char** argv) {
   nodelet::Loader loader;
   nodelet::M_string remappings(ros::names::getRemappings());
   nodelet::V_string args(argv + 1, argv + argc);
-  if (!loader.load(ros::this_node::getName(), "pad_estimator/PadEstimatorNodelet", remappings, args)) {
+  if (!loader.load(ros::this_node::getName(), "pad_estimator/PadEstimatorNodelet", remappings,
+                   args)) {
     ROS_FATAL("pad_estimator: could not load pad_estimator/PadEstimatorNodelet");
     return 1;
   }

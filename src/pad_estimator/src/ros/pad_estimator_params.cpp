@@ -130,6 +130,7 @@ EstimatorConfig loadEstimatorParams(const ros::NodeHandle& pnh, EstimatorNodePar
   read(pnh, "uwb_bias_std", &fc.uwb_bias_std, inRange(0.0, 100.0), "must be in [0, 100] (m)");
   read(pnh, "uwb_bias_tau", &fc.uwb_bias_tau_s, kPositive, "must be > 0 (s)");
   read(pnh, "uwb_gate_chi2", &fc.uwb_gate_chi2, kPositive, "must be > 0");
+  read(pnh, "uwb_tag_holdoff", &fc.uwb_tag_holdoff_s, inRange(0.0, 60.0), "must be in [0, 60] (s)");
   read(pnh, "height_gate_chi2", &fc.height_gate_chi2, kPositive, "must be > 0");
   read(pnh, "uwb_pair_max_gap", &p.uwb_pair_max_gap_s, inRange(1e-3, 2.0),
        "must be in [0.001, 2] (s)");

@@ -13,9 +13,9 @@ struct LevelPadPose {
   double stamp = 0.0;                                    // capture time, s
   Eigen::Vector3d position = Eigen::Vector3d::Zero();    // m, pad minus vehicle, level frame
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // m^2
-  bool has_yaw = false;      // the pad's x axis is not vertical
-  double yaw = 0.0;          // rad, the pad's x axis in the level frame
-  double yaw_variance = 0.0;  // rad^2
+  bool has_yaw = false;                                  // the pad's x axis is not vertical
+  double yaw = 0.0;                                      // rad, the pad's x axis in the level frame
+  double yaw_variance = 0.0;                             // rad^2
 };
 
 // T_level_cam: the camera in the level frame at the capture (IMU attitude times mount).

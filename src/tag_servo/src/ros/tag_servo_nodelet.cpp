@@ -99,8 +99,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
 
     detections_pub_ = nh.advertise<landing_msgs::TagDetectionArray>("tag_servo/detections", 10);
-    measurement_pub_ =
-        nh.advertise<landing_msgs::PadMeasurement>("tag_servo/pad_measurement", 10);
+    measurement_pub_ = nh.advertise<landing_msgs::PadMeasurement>("tag_servo/pad_measurement", 10);
     // Latched: landing_fsm needs the board's heights before the first detection.
     visibility_pub_ =
         nh.advertise<landing_msgs::BoardVisibility>("tag_servo/board_visibility", 1, true);
@@ -124,9 +123,8 @@ class TagServoNodelet : public nodelet::Nodelet {
     diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh);
     diagnostics_->setHardwareID("tag_servo");
     diagnostics_->add("tag detection", this, &TagServoNodelet::diagnose);
-    timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
-      diagnostics_->update();
-    });
+    timer_ = nh.createTimer(ros::Duration(1.0),
+                            [this](const ros::TimerEvent&) { diagnostics_->update(); });
     NODELET_INFO("tag_servo: %zu board tag(s) of %s", board_.tags.size(), board_.family.c_str());
   }
 

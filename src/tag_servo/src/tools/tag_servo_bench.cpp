@@ -18,11 +18,11 @@
 #include <utility>
 #include <vector>
 
+#include "pad_estimator/target_filter.h"
 #include "rendered_scene.h"
 #include "tag_servo/frames.h"
 #include "tag_servo/level_measurement.h"
 #include "tag_servo/pad_tracker.h"
-#include "pad_estimator/target_filter.h"
 
 namespace tag_servo {
 namespace {
@@ -404,7 +404,8 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz,
       ++*found;
       const Eigen::Isometry3d bsTc = toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
                                              scene.simCamera().baseToOptical());
-      const PositionMeasurement m = toFilter(levelMeasurement(t, bsTc, r.pad));  // as the nodelets do
+      const PositionMeasurement m =
+          toFilter(levelMeasurement(t, bsTc, r.pad));  // as the nodelets do
       for (auto& queue : in_flight) queue.push_back(m);
     }
     for (std::size_t k = 0; k < kFilters; ++k) {
