@@ -97,8 +97,8 @@ class Run {
     ros::param::set(fsm + "/auto_start", true);
     ros::param::set(fsm + "/control_on_target", on_target_);
     ros::param::set(fsm + "/rate_hz", 30.0);
-    std::vector<double> pad{0.0, 0.0, 0.0};
-    ros::param::set(fsm + "/pad_static_position", pad);
+    // UWB is fresh in the targets themselves (LandingTarget.uwb_age 0): landing_fsm reads
+    // UWB only through the estimate.
     ros::param::set(fsm + "/track_tolerance", 0.05);  // +-0.5 m keeps it in TRACKING
 
     ros::Subscriber cmd_sub = nh.subscribe<geometry_msgs::TwistStamped>(
