@@ -293,53 +293,35 @@ double FilterConfig::swayPeriod(int k) const {
                                       static_cast<double>(k) / (sway_models - 1));
 }
 
+namespace {
+// Each result's one-word key (EstimatorInnovation.result) and its sentence for the log, in
+// the order of TargetFilter::Result.
+struct ResultText {
+  const char* key;
+  const char* sentence;
+};
+constexpr ResultText kResultText[TargetFilter::kResults] = {
+    {"fused", "fused"},
+    {"started", "started"},
+    {"restarted", "restarted"},
+    {"gated", "gated (innovation outlier)"},
+    {"stale", "stale (older than the history)"},
+    {"duplicate", "duplicate capture stamp"},
+    {"invalid",
+     "invalid (non-finite or absurd value, or covariance not symmetric positive definite)"},
+    {"no_estimate", "no estimate to correct (a height before any tag pose or UWB fix)"},
+    {"held_off", "held off (a UWB fix within uwb_tag_holdoff of a fused tag pose)"},
+};
+}  // namespace
+
 const char* TargetFilter::name(Result r) {
-  switch (r) {
-    case Result::kFused:
-      return "fused";
-    case Result::kStarted:
-      return "started";
-    case Result::kRestarted:
-      return "restarted";
-    case Result::kGated:
-      return "gated (innovation outlier)";
-    case Result::kStale:
-      return "stale (older than the history)";
-    case Result::kDuplicate:
-      return "duplicate capture stamp";
-    case Result::kInvalid:
-      return "invalid (non-finite or absurd value, or covariance not symmetric positive "
-             "definite)";
-    case Result::kNoEstimate:
-      return "no estimate to correct (a height before any tag pose or UWB fix)";
-    case Result::kHeldOff:
-      return "held off (a UWB fix within uwb_tag_holdoff of a fused tag pose)";
-  }
-  return "?";
+  const int i = static_cast<int>(r);
+  return i >= 0 && i < kResults ? kResultText[i].sentence : "?";
 }
 
 const char* TargetFilter::key(Result r) {
-  switch (r) {
-    case Result::kFused:
-      return "fused";
-    case Result::kStarted:
-      return "started";
-    case Result::kRestarted:
-      return "restarted";
-    case Result::kGated:
-      return "gated";
-    case Result::kStale:
-      return "stale";
-    case Result::kDuplicate:
-      return "duplicate";
-    case Result::kInvalid:
-      return "invalid";
-    case Result::kNoEstimate:
-      return "no_estimate";
-    case Result::kHeldOff:
-      return "held_off";
-  }
-  return "?";
+  const int i = static_cast<int>(r);
+  return i >= 0 && i < kResults ? kResultText[i].key : "?";
 }
 
 TargetFilter::TargetFilter(const FilterConfig& config) : config_(config) {
