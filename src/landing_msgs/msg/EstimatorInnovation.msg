@@ -4,7 +4,10 @@
 std_msgs/Header header            # stamp = the measurement's (capture) stamp
 uint8 source                      # LandingTarget.SOURCE_*
 string result                     # fused, started, restarted, gated, stale, duplicate, invalid,
-                                  # no_estimate (a height before any estimate)
+                                  # no_estimate (a height before any estimate), held_off (a UWB
+                                  # fix that corrected its bias only), off_pad (a range whose beam
+                                  # may have met the surface beside the pad), unconfirmed (a first
+                                  # tag pose on UWB's estimate, awaiting a second)
 uint32 dof                        # measured components: 3 (tag pose, UWB fix), 1 (height)
 float64[] innovation              # measurement minus the filter's prediction at the stamp
 float64[] innovation_variance     # diagonal of the innovation covariance S

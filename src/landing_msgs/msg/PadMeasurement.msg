@@ -10,3 +10,6 @@ bool has_yaw                    # the pose gives the pad's heading (its x axis i
 float64 yaw                     # rad, the pad's x axis from east, counter-clockwise
 float64 yaw_variance            # rad^2
 uint32 tags                     # board tags in the pose
+float64 surface_radius          # m, the circle about the pad's centre that is the pad's top (half the
+                                # board's pad_size, else inside its tags): pad_estimator takes a range
+                                # for the pad's height only where the beam met it inside (0 = unknown)

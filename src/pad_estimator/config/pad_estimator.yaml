@@ -59,7 +59,9 @@ confirm_window: 0.5       # s in [0, history]: a new estimate is published once 
                           # one tag16h5 false detection otherwise became a target (landing_fsm
                           # acquired it, UWB refused it, a retry was spent); 0.5 s = two frames at
                           # 5 Hz with one missed; relative speeds up to sqrt(gate_chi2) x
-                          # initial_velocity_std (4 m/s) confirm
+                          # initial_velocity_std (4 m/s) confirm. The first tag pose on an estimate
+                          # that only UWB holds (none fused within reset_timeout) waits for a second
+                          # one the same way (innovations: unconfirmed), then both are fused
 
 # --- UWB relative fixes (the pad's fix minus the vehicle's) --------------------------------
 uwb_bias_std: 0.5         # m in [0, 100], steady-state std of the relative fix's bias per axis (a state:
@@ -85,8 +87,11 @@ uwb_frame: uwb            # frame_id of uwb/pose and pad/uwb/pose (ENU axes, as 
 use_rangefinder: true     # fuse mavros/distance_sensor/rangefinder (its beam along the body's -z,
                           # tilted with the IMU attitude)
 rangefinder_std: 0.02     # m in [0.0001, 10], 1-sigma of one range
-height_gate_chi2: 10.83   # gate on a range's 1-dof innovation (99.9 %): the ground beside a raised pad
-                          # is not taken for the pad (LandingTarget.surface_drop reports it)
+height_gate_chi2: 10.83   # gate on a range's 1-dof innovation (99.9 %). A range is the pad's height
+                          # only where the point its beam met (tilt included) is inside the pad's top
+                          # (PadMeasurement.surface_radius, from tag_servo's board) with the estimate's
+                          # horizontal uncertainty to spare; elsewhere (off_pad) the surface under it
+                          # is only reported (LandingTarget.surface_drop)
 height_timeout: 0.3       # s, LandingTarget.surface_drop is NaN when the newest range is older
 
 # --- output --------------------------------------------------------------------------

@@ -19,8 +19,12 @@ PositionMeasurement pose(double stamp, const Eigen::Vector3d& p, double std = 0.
   m.stamp = stamp;
   m.position = p;
   m.covariance = Eigen::Matrix3d::Identity() * std * std;
+  m.surface_radius = 0.5;  // a 1 m pad
   return m;
 }
+
+// The rangefinder's beam, tilted by `tilt` (rad) towards +x.
+Eigen::Vector3d beam(double tilt = 0.0) { return {std::sin(tilt), 0.0, -std::cos(tilt)}; }
 
 EstimatorConfig config() {
   EstimatorConfig c;
@@ -328,7 +332,7 @@ TEST(PadEstimator, WithoutUwbConsistentTagPosesRestartTheEstimate) {
 // A range corrects the height of an estimate, never starts one.
 TEST(PadEstimator, ARangeAloneIsNoEstimate) {
   PadEstimator e(config());
-  e.addRange(0.0, 2.0, 1.0, 0.0);
+  e.addRange(0.0, 2.0, beam(), 0.0);
   const auto reports = e.takeReports();
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_EQ(reports[0].source, Source::kRangefinder);
@@ -350,7 +354,7 @@ TEST(PadEstimator, RangesHoldTheHeightOfABlindDescent) {
       if (descending) height -= rate * 0.01;
       e.addVehicleVelocity(t, Eigen::Vector3d(0.0, 0.0, descending ? -rate + 0.05 : 0.0));
       if (k % 10 == 0 && t <= 1.0) e.addTagPose(pose(t, {0.2, 0.1, -height}, 0.003), t);
-      if (ranges && k % 5 == 0) e.addRange(t, height / std::cos(tilt), std::cos(tilt), t);
+      if (ranges && k % 5 == 0) e.addRange(t, height / std::cos(tilt), beam(tilt), t);
     }
     return std::abs(e.estimate(4.0).height - height);
   };
@@ -364,11 +368,11 @@ TEST(PadEstimator, TheGroundBesideARaisedPadIsGatedAndReportedAsASurfaceDrop) {
   for (int k = 0; k <= 10; ++k) {
     const double t = 0.1 * k;
     e.addTagPose(pose(t, {0.0, 0.0, -1.0}, 0.003), t);
-    e.addRange(t + 0.05, 1.0, 1.0, t + 0.05);
+    e.addRange(t + 0.05, 1.0, beam(), t + 0.05);
   }
   EXPECT_NEAR(e.estimate(1.06).surface_drop, 0.0, 0.03);
   e.takeReports();
-  e.addRange(1.1, 1.4, 1.0, 1.1);
+  e.addRange(1.1, 1.4, beam(), 1.1);
   const auto reports = e.takeReports();
   ASSERT_EQ(reports.size(), 1u);
   EXPECT_EQ(reports[0].result, R::kGated);
@@ -376,6 +380,131 @@ TEST(PadEstimator, TheGroundBesideARaisedPadIsGatedAndReportedAsASurfaceDrop) {
   EXPECT_NEAR(s.surface_drop, 0.4, 0.03);
   EXPECT_NEAR(s.height, 1.0, 0.03);                       // the estimate kept the pad
   EXPECT_TRUE(std::isnan(e.estimate(1.5).surface_drop));  // older than height_timeout_s
+}
+
+// A range is the pad's height only where its beam is sure to meet the pad: the point it
+// met inside the pad's radius (0.5 m) with the estimate's uncertainty to spare. Beside the
+// pad, or tilted past its edge, it measured another surface: not fused (off_pad), and
+// reported as the surface's drop.
+TEST(PadEstimator, ARangeIsThePadsHeightOnlyWhereItsBeamMeetsThePad) {
+  const auto result = [](const Eigen::Vector2d& pad, double range, double tilt) {
+    PadEstimator e(config());
+    for (int k = 0; k <= 10; ++k) {
+      e.addTagPose(pose(0.1 * k, {pad.x(), pad.y(), -3.0}, 0.005), 0.1 * k);
+    }
+    e.takeReports();
+    e.addRange(1.05, range, beam(tilt), 1.05);
+    const auto reports = e.takeReports();
+    EXPECT_EQ(reports.size(), 1u);
+    return std::make_pair(reports.empty() ? R::kInvalid : reports[0].result, e.estimate(1.05));
+  };
+  EXPECT_EQ(result({0.1, 0.0}, 3.0, 0.0).first, R::kFused);  // over the pad
+  const auto beside = result({1.5, 0.0}, 3.6, 0.0);          // the ground, 0.6 m lower
+  EXPECT_EQ(beside.first, R::kOffPad);
+  EXPECT_NEAR(beside.second.height, 3.0, 0.01);
+  EXPECT_NEAR(beside.second.surface_drop, 0.6, 0.01);
+  // Over the pad at 0.1 m from its centre, tilted 0.2 rad: the beam meets it 0.71 m aside.
+  EXPECT_EQ(result({0.1, 0.0}, 3.0 / std::cos(0.2), 0.2).first, R::kOffPad);
+  EXPECT_EQ(result({0.1, 0.0}, 3.0 / std::cos(0.05), 0.05).first, R::kFused);  // 0.05 m aside
+  // Poses that do not give the pad's radius: no range is taken for the pad.
+  PadEstimator e(config());
+  PositionMeasurement p = pose(0.0, {0.0, 0.0, -3.0});
+  p.surface_radius = 0.0;
+  e.addTagPose(p, 0.0);
+  e.addRange(0.05, 3.0, beam(), 0.05);
+  EXPECT_EQ(e.takeReports().back().result, R::kOffPad);
+}
+
+// A pad 0.6 m high approaches the vehicle, found by UWB first: until the pad is under it,
+// the rangefinder reads the ground. Taken for the pad, those ranges put its z 0.6 m low, to
+// the rangefinder's centimetre, and the tag poses that followed were gated (random_002 of
+// eval-random seed 11 spent its retries on it). Off the pad, they are not fused: every pose
+// is, and the height is the tag's, then the range's.
+TEST(PadEstimator, TheGroundBeforeTheFirstTagPoseIsNotTakenForThePad) {
+  PadEstimator e(config());
+  UwbWorld w;
+  const double height = 4.0, pad_top = 0.6;  // m over the ground
+  const auto relative = [&](double t) {
+    return Eigen::Vector3d(1.5 - 0.3 * t, 0.0, pad_top - height);
+  };
+  std::normal_distribution<double> n(0.0, 0.05);
+  int tags = 0, off_pad = 0, ranges_fused = 0;
+  for (int k = 0; k <= 100; ++k) {  // 5 s at 20 Hz
+    const double t = 0.05 * k;
+    e.addVehicleVelocity(t, Eigen::Vector3d::Zero());
+    const Eigen::Vector3d r = relative(t);
+    if (k % 2 == 0) {  // UWB at 10 Hz, biased
+      const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * 0.05 * 0.05 / 2.0;
+      e.addPadFix(t, r + w.bias + Eigen::Vector3d(n(w.rng), n(w.rng), n(w.rng)), cov);
+      e.addVehicleFix(t, Eigen::Vector3d::Zero(), cov, t);
+    }
+    const bool under = r.head<2>().norm() < 0.5;
+    e.addRange(t + 0.01, under ? height - pad_top : height, beam(), t + 0.01);
+    if (t >= 2.0 && k % 2 == 0) e.addTagPose(pose(t, r, 0.02), t);
+    for (const auto& report : e.takeReports()) {
+      if (report.source == Source::kTag) {
+        ++tags;
+        EXPECT_EQ(report.result, R::kFused) << "tag pose at " << report.stamp;
+      }
+      if (report.source == Source::kRangefinder) {
+        off_pad += report.result == R::kOffPad;
+        ranges_fused += report.result == R::kFused;
+      }
+    }
+  }
+  EXPECT_EQ(tags, 31);
+  EXPECT_GT(off_pad, 60);       // until the pad was under the vehicle (3.33 s)
+  EXPECT_GT(ranges_fused, 10);  // then fused: the beam met the pad
+  const PadEstimate s = e.estimate(5.0);
+  EXPECT_NEAR(s.height, height - pad_top, 0.02);
+}
+
+// On an estimate UWB alone holds, one tag pose 1.8 m from it (a tag16h5 false decode; UWB's
+// decimetres let it through the gate) is held, not fused: the pad is not "visible" on it
+// and the estimate stays UWB's. A second pose that fits it within confirm_window_s
+// confirms it, and both are fused.
+TEST(PadEstimator, TheFirstTagPoseOnAUwbEstimateWaitsForASecondThatFitsIt) {
+  EstimatorConfig c;  // confirm_window_s 0.5 s, reset_timeout_s 2 s
+  PadEstimator e(c);
+  UwbWorld w;
+  const auto fly = [&](double from, double to) {
+    for (double t = from; t < to - 1e-9; t += 0.1) {
+      e.addVehicleVelocity(t, Eigen::Vector3d::Zero());
+      w.fixes(t, &e);
+    }
+    e.takeReports();
+  };
+  fly(0.0, 5.0);
+  const PadEstimate before = e.estimate(4.9);
+  ASSERT_TRUE(before.position_valid);
+  e.addVehicleVelocity(4.95, Eigen::Vector3d::Zero());
+  e.addTagPose(pose(4.95, w.relative(4.95) + Eigen::Vector3d(1.2, 1.3, 0.0), 0.02), 4.95);
+  auto reports = e.takeReports();
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_EQ(reports[0].result, R::kUnconfirmed);
+  EXPECT_LT(reports[0].innovation.nis, reports[0].innovation.gate);  // UWB's gate passes it
+  PadEstimate s = e.estimate(4.95);
+  EXPECT_FALSE(s.visible);
+  EXPECT_TRUE(std::isinf(s.age));
+  EXPECT_LT((s.position - before.position).norm(), 0.1);
+  // No second pose fits it (the next is of the pad, 1.8 m away): the pad's pose replaces
+  // it as the one awaiting; the pose after that confirms the pad's.
+  fly(5.0, 5.5);
+  for (double t : {5.5, 5.6}) {
+    e.addVehicleVelocity(t, Eigen::Vector3d::Zero());
+    e.addTagPose(pose(t, w.relative(t), 0.02), t);
+  }
+  reports = e.takeReports();
+  ASSERT_EQ(reports.size(), 2u);
+  EXPECT_EQ(reports[0].result, R::kUnconfirmed);
+  EXPECT_EQ(reports[1].result, R::kFused);
+  s = e.estimate(5.6);
+  EXPECT_TRUE(s.visible);
+  EXPECT_LT((s.position - w.relative(5.6)).norm(), 0.05);  // the tag's, not UWB's (bias 0.45 m)
+  // Tracked, a tag pose is fused at once.
+  e.addVehicleVelocity(5.7, Eigen::Vector3d::Zero());
+  e.addTagPose(pose(5.7, w.relative(5.7), 0.02), 5.7);
+  EXPECT_EQ(e.takeReports().back().result, R::kFused);
 }
 
 // Late tag poses among UWB fixes and ranges (out of sequence): fused at their stamps, the
@@ -398,11 +527,11 @@ TEST(PadEstimator, LateTagPosesAmongOtherSourcesGiveTheInOrderEstimate) {
       return by_arrival ? a.arrival < b.arrival : a.stamp < b.stamp;
     });
     PadEstimator e(config());
-    const auto rel = [](double t) { return Eigen::Vector3d(1.0 + 0.3 * t, 0.5, -2.0); };
+    const auto rel = [](double t) { return Eigen::Vector3d(0.1 + 0.03 * t, 0.05, -2.0); };
     for (const Event& ev : order) {
       const Eigen::Matrix3d cov = Eigen::Matrix3d::Identity() * 0.01;
       if (ev.kind == 0) e.addTagPose(pose(ev.stamp, rel(ev.stamp), 0.003), ev.arrival);
-      if (ev.kind == 1) e.addRange(ev.stamp, -rel(ev.stamp).z(), 1.0, ev.arrival);
+      if (ev.kind == 1) e.addRange(ev.stamp, -rel(ev.stamp).z(), beam(), ev.arrival);
       if (ev.kind == 2) {
         e.addPadFix(ev.stamp, rel(ev.stamp) + Eigen::Vector3d(0.2, 0.0, 0.0), cov);
         e.addVehicleFix(ev.stamp, Eigen::Vector3d::Zero(), cov, ev.arrival);

@@ -280,6 +280,19 @@ TEST(PadBoard, ParsesAndValidates) {
   EXPECT_THROW(parsePadBoard("tags: [{id: 0, size: [1]}]"), std::runtime_error);
 }
 
+// The circle about the pad's centre that lies on the pad (pad_estimator takes a range for
+// the pad's height only inside it): half the pad's edge, else inside the tags' outline.
+TEST(PadBoard, SurfaceRadiusIsThePadsOrInsideItsTags) {
+  PadBoard b = parsePadBoard(
+      "family: tag36h11\npad_size: 0.6\n"
+      "tags: [{id: 0, size: 0.38}, {id: 3, size: 0.06, x: 0.2, y: -0.2}]\n");
+  EXPECT_DOUBLE_EQ(b.surfaceRadius(), 0.3);
+  b.pad_size = 0.0;  // tag 0 printed 0.475 m wide (10 / 8 of 0.38) about the centre
+  EXPECT_DOUBLE_EQ(b.surfaceRadius(), 0.2375);
+  b = parsePadBoard("tags: [{id: 0, size: 0.08, x: 0.3, y: 0.0}]");  // beside the centre
+  EXPECT_DOUBLE_EQ(b.surfaceRadius(), 0.0);
+}
+
 TEST(CameraModel, ValidatesAndUndistorts) {
   CameraModel cam = testCamera();
   EXPECT_TRUE(cam.valid());

@@ -109,9 +109,10 @@ class PadEstimator {
                      double now);
   // The pad's UWB fix (ignored with pad_static).
   void addPadFix(double stamp, const Eigen::Vector3d& p, const Eigen::Matrix3d& cov);
-  // A rangefinder reading (m along the beam) and the cosine of the beam's angle from the
-  // vertical (the vehicle's tilt): the height over the surface under it.
-  void addRange(double stamp, double range, double cos_tilt, double now);
+  // A rangefinder reading (m along the beam) and the beam's direction in the level frame
+  // (a unit vector, the body's -z turned by the vehicle's attitude): the point it met, and
+  // the height over the surface there. The pad's height where that point is on the pad.
+  void addRange(double stamp, double range, const Eigen::Vector3d& beam, double now);
 
   // Fuses the held poses that waited velocity_wait_s, drops an estimate whose last tag
   // capture is older than prediction_timeout_s, and returns the estimate at now.

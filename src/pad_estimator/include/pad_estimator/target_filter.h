@@ -129,14 +129,19 @@ struct FilterConfig {
 };
 
 struct PositionMeasurement {
-  // kTag: a tag pose; kUwb: a UWB relative fix (its bias not removed); kHeight: the pad's z
-  // only, position.z() = minus the height over the pad, covariance(2, 2) its variance (the
-  // other entries unused).
+  // kTag: a tag pose; kUwb: a UWB relative fix (its bias not removed); kHeight: a range,
+  // position = the point the beam met, relative to the vehicle (x, y: the tilt's offset;
+  // z: minus the height over that surface), covariance(2, 2) the variance of z (the other
+  // entries unused). It measures the pad's z only where the beam is sure to meet the pad.
   enum Kind { kTag, kUwb, kHeight };
   Kind kind = kTag;
   double stamp = 0.0;                                    // capture time, s
   Eigen::Vector3d position = Eigen::Vector3d::Zero();    // pad minus vehicle, level frame, m
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  // m^2
+  // kTag: m, radius of the level top around the pad's centre (the circle inscribed in the
+  // pad, or in its tags' outline): a beam meeting the surface inside it met the pad.
+  // 0 = not known (no range is then taken for the pad's height).
+  double surface_radius = 0.0;
   // The pad's heading (its x axis in the level frame, rad), when the pose gives it.
   bool has_yaw = false;
   double yaw = 0.0;
@@ -186,7 +191,11 @@ struct Innovation {
 class TargetFilter {
  public:
   // kNoEstimate: a height, with no estimate to correct. kHeldOff: a UWB fix within
-  // uwb_tag_holdoff_s of a fused tag pose, fused into its bias only.
+  // uwb_tag_holdoff_s of a fused tag pose, fused into its bias only. kOffPad: a range whose
+  // beam is not sure to meet the pad (see onPad()): it measured some other surface.
+  // kUnconfirmed: a tag pose on an estimate with no tag pose fused within reset_timeout_s
+  // (UWB's), held until a second one fits it within confirm_window_s; then both are fused
+  // (the first is not reported again).
   enum class Result {
     kFused,
     kStarted,
@@ -196,9 +205,11 @@ class TargetFilter {
     kDuplicate,
     kInvalid,
     kNoEstimate,
-    kHeldOff
+    kHeldOff,
+    kOffPad,
+    kUnconfirmed
   };
-  static constexpr int kResults = 9;
+  static constexpr int kResults = 11;
   static const char* name(Result r);  // a sentence for the log
   static const char* key(Result r);   // one word: EstimatorInnovation.result
 
@@ -311,6 +322,18 @@ class TargetFilter {
   // A UWB fix within uwb_tag_holdoff_s after the newest fused tag pose: it corrects its bias
   // only.
   bool biasOnly(const PositionMeasurement& m) const;
+  // A range's beam met the pad: the point it met lies inside the pad's surface_radius with
+  // the estimate's horizontal uncertainty (its largest axis, at 99.9 %) to spare. Before a
+  // tag pose gave the radius, or while the estimate is only UWB's (decimetres), no beam
+  // is: the ground beside a raised pad read as its height locked the pad's z 0.6 m low and
+  // gated the first tag poses (random_002 of eval-random seed 11, 2026-12-25).
+  bool onPad(const FilterState& prior, const PositionMeasurement& m) const;
+  // No tag pose fused within reset_timeout_s of t (none, or the estimate is UWB's alone): a
+  // tag pose at t waits for a second (confirm_window_s > 0).
+  bool awaitsTagConfirmation(double t) const;
+  // Two tag poses within confirm_window_s of each other that one motion explains (the later
+  // within gate_chi2 of a start on the earlier).
+  bool pairFits(const PositionMeasurement& a, const PositionMeasurement& b) const;
   // A UWB fix fused within reset_timeout_s of t: the estimate is where UWB puts the pad.
   bool uwbVouches(double t) const;
   // A new estimate on `m` alone (a tag pose: unconfirmed); the old one (if any) is dropped.
@@ -331,6 +354,14 @@ class TargetFilter {
   // Newest fused stamp of each kind since it (re)started (pruning keeps them).
   std::array<double, 3> last_fused_{};
   double last_uwb_agreement_ = -std::numeric_limits<double>::infinity();
+  // The newest tag pose's surface_radius (m, 0 = none yet): a property of the pad, kept
+  // through resets.
+  double surface_radius_ = 0.0;
+  // The tag pose awaiting its confirmation (awaitsTagConfirmation), and whether the pair
+  // is being fused (it then goes the usual way).
+  PositionMeasurement pending_tag_;
+  bool has_pending_tag_ = false;
+  bool confirming_ = false;
   void noteFused(const Entry& e);
 };
 

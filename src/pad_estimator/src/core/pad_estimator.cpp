@@ -91,13 +91,18 @@ void PadEstimator::addVehicleFix(double stamp, const Eigen::Vector3d& p, const E
   add(m, now);  // invalid values (NaN, an indefinite covariance): the filter refuses them
 }
 
-void PadEstimator::addRange(double stamp, double range, double cos_tilt, double now) {
-  if (!std::isfinite(range) || !std::isfinite(cos_tilt) || cos_tilt < kMinCosTilt) return;
+void PadEstimator::addRange(double stamp, double range, const Eigen::Vector3d& beam, double now) {
+  const double norm = beam.norm();
+  if (!std::isfinite(range) || !beam.allFinite() || !(norm > 0.0)) return;
+  const Eigen::Vector3d direction = beam / norm;
+  const double cos_tilt = -direction.z();
+  if (cos_tilt < kMinCosTilt) return;
   PositionMeasurement m;
   m.kind = PositionMeasurement::kHeight;
   m.stamp = stamp;
-  // The beam along the body's -z: the surface cos_tilt x range below (a level pad).
-  m.position.z() = -range * std::min(cos_tilt, 1.0);
+  // The point the beam met: cos_tilt x range below a level surface, and range x the
+  // beam's horizontal part aside (at 4 m, a 10 deg tilt puts it 0.7 m from the vehicle).
+  m.position = range * direction;
   m.covariance(2, 2) = std::pow(config_.rangefinder_std * cos_tilt, 2);
   add(m, now);
 }

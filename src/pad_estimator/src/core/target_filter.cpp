@@ -1,6 +1,7 @@
 #include "pad_estimator/target_filter.h"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -64,9 +65,15 @@ constexpr double kMaxVehicleSpeed = 1e3;  // m/s, per axis
 // would make the Joseph update's K R K^T term, and so the state's variances, negative.
 bool validMeasurement(const PositionMeasurement& m) {
   if (m.kind == PositionMeasurement::kHeight) {
-    const double z = m.position.z(), var = m.covariance(2, 2);
-    return std::isfinite(m.stamp) && std::isfinite(z) && std::abs(z) <= kMaxPosition &&
-           std::isfinite(var) && var > 0.0 && var <= kMaxVariance;
+    const double var = m.covariance(2, 2);
+    return std::isfinite(m.stamp) && m.position.allFinite() &&
+           m.position.cwiseAbs().maxCoeff() <= kMaxPosition && std::isfinite(var) && var > 0.0 &&
+           var <= kMaxVariance;
+  }
+  if (m.kind == PositionMeasurement::kTag &&
+      !(std::isfinite(m.surface_radius) && m.surface_radius >= 0.0 &&
+        m.surface_radius <= kMaxPosition)) {
+    return false;
   }
   if (!std::isfinite(m.stamp) || !m.position.allFinite() || !m.covariance.allFinite()) {
     return false;
@@ -311,6 +318,9 @@ constexpr ResultText kResultText[TargetFilter::kResults] = {
      "invalid (non-finite or absurd value, or covariance not symmetric positive definite)"},
     {"no_estimate", "no estimate to correct (a height before any tag pose or UWB fix)"},
     {"held_off", "held off (a UWB fix within uwb_tag_holdoff of a fused tag pose)"},
+    {"off_pad", "not taken for the pad (the beam may have met the surface beside it)"},
+    {"unconfirmed",
+     "held until a second tag pose fits it (the first on an estimate only UWB holds)"},
 };
 }  // namespace
 
@@ -358,6 +368,7 @@ void TargetFilter::reset() {
   uwb_fused_ = false;
   last_fused_.fill(-std::numeric_limits<double>::infinity());
   last_uwb_agreement_ = -std::numeric_limits<double>::infinity();
+  has_pending_tag_ = false;
 }
 
 double TargetFilter::lastFused(PositionMeasurement::Kind kind) const { return last_fused_[kind]; }
@@ -667,6 +678,7 @@ FilterState TargetFilter::combine(const Mixture& s) const {
 
 bool TargetFilter::update(const Mixture& prior, const PositionMeasurement& m, Mixture* out) const {
   *out = prior;
+  if (m.kind == PositionMeasurement::kHeight && !onPad(combine(prior), m)) return false;
   if (!mixesModels()) {
     return update(prior.model[kManeuvering], m, &out->model[kManeuvering]);
   }
@@ -765,6 +777,7 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m,
   }
   if (!validMeasurement(m)) return Result::kInvalid;
   const bool tag = m.kind == PositionMeasurement::kTag;
+  if (tag && m.surface_radius > 0.0) surface_radius_ = m.surface_radius;
   if (!history_.empty() && m.kind != PositionMeasurement::kHeight &&
       m.stamp - lastCorrectionStamp() > config_.reset_timeout_s) {
     reset();  // a long loss: the old velocity says nothing any more
@@ -796,6 +809,26 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m,
     innovation->compared = ldlt.info() == Eigen::Success && std::isfinite(innovation->nis);
     innovation->innovation.head(y.size()) = y;
     innovation->covariance.topLeftCorner(S.rows(), S.cols()) = S;
+  }
+  if (tag && !confirming_ && awaitsTagConfirmation(m.stamp)) {
+    // The first tag pose on an estimate that only UWB holds (decimetres: its gate lets a
+    // false detection 2 m off in) waits for a second that fits it, as a start does (see
+    // confirm_window_s). Fused at once, one tag16h5 false decode made the pad "visible",
+    // landing_fsm acquired it, lost it a camera period later and spent a retry; and for
+    // uwb_tag_holdoff_s the fixes could not pull the estimate back (random_002 of
+    // eval-random seed 11, 2026-12-25).
+    if (!(has_pending_tag_ && pairFits(pending_tag_, m))) {
+      if (!has_pending_tag_ || m.stamp >= pending_tag_.stamp) pending_tag_ = m;
+      has_pending_tag_ = true;
+      return Result::kUnconfirmed;
+    }
+    const PositionMeasurement first = pending_tag_;
+    has_pending_tag_ = false;
+    confirming_ = true;  // the pair is fused as any tag pose is
+    addMeasurement(first);
+    const Result r = addMeasurement(m, innovation);
+    confirming_ = false;
+    return r;
   }
   entry.fused = update(prior, m, &entry.posterior);
   if (tag && !confirmed() && pos == history_.end() &&
@@ -830,13 +863,41 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m,
     noteFused(*it);
   }
   prune();
-  if (!entry.fused) return Result::kGated;
+  if (!entry.fused) {
+    const bool off_pad = m.kind == PositionMeasurement::kHeight && !onPad(combine(prior), m);
+    return off_pad ? Result::kOffPad : Result::kGated;
+  }
   return biasOnly(m) ? Result::kHeldOff : Result::kFused;
+}
+
+bool TargetFilter::onPad(const FilterState& prior, const PositionMeasurement& m) const {
+  if (!(surface_radius_ > 0.0)) return false;
+  // Chi-square of 2 dof at 99.9 %: the pad's centre lies within sqrt(it) of the largest
+  // horizontal standard deviation of where the estimate puts it.
+  constexpr double kChi2TwoDof = 13.82;
+  const Eigen::Matrix2d P = prior.P.block<2, 2>(kPos, kPos);
+  const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(P).eigenvalues().maxCoeff();
+  const double from_centre = (m.position.head<2>() - prior.x.segment<2>(kPos)).norm();
+  return from_centre + std::sqrt(kChi2TwoDof * std::max(largest, 0.0)) <= surface_radius_;
 }
 
 bool TargetFilter::biasOnly(const PositionMeasurement& m) const {
   return m.kind == PositionMeasurement::kUwb &&
          m.stamp - lastFused(PositionMeasurement::kTag) < config_.uwb_tag_holdoff_s;
+}
+
+bool TargetFilter::awaitsTagConfirmation(double t) const {
+  return config_.confirm_window_s > 0.0 &&
+         t - lastFused(PositionMeasurement::kTag) > config_.reset_timeout_s;
+}
+
+bool TargetFilter::pairFits(const PositionMeasurement& a, const PositionMeasurement& b) const {
+  const PositionMeasurement& first = a.stamp <= b.stamp ? a : b;
+  const PositionMeasurement& second = a.stamp <= b.stamp ? b : a;
+  const double dt = second.stamp - first.stamp;
+  if (!(dt > 0.0 && dt <= config_.confirm_window_s)) return false;
+  FilterState fitted;
+  return update(propagate(start(first), second.stamp), second, &fitted);
 }
 
 bool TargetFilter::uwbVouches(double t) const {

@@ -155,6 +155,7 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
     m.has_yaw = msg->has_yaw;
     m.yaw = msg->yaw;
     m.yaw_variance = msg->yaw_variance;
+    m.surface_radius = msg->surface_radius;
     if (!msg->header.frame_id.empty() && msg->header.frame_id != node_.level_axes_frame) {
       return problem("pad measurement in " + msg->header.frame_id +
                      " axes, not ~level_axes_frame " + node_.level_axes_frame + "; ignored");
@@ -212,10 +213,11 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
     const auto& o = msg->orientation;
     const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
     if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 0.1) return;
-    // The body's z axis in the level frame: its vertical component is the beam's cosine.
-    const double cos_tilt = q.normalized().toRotationMatrix()(2, 2);
+    // The beam along the body's -z, in the level frame (the IMU's orientation has map's
+    // ENU axes, as the level frame).
+    const Eigen::Vector3d beam = -q.normalized().toRotationMatrix().col(2);
     std::lock_guard<std::mutex> lock(mutex_);
-    cos_tilt_ = cos_tilt;
+    beam_ = beam;
   }
 
   void onRange(const sensor_msgs::RangeConstPtr& msg) {
@@ -226,8 +228,7 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
     }
     if (future(msg->header.stamp, "rangefinder")) return;
     std::lock_guard<std::mutex> lock(mutex_);
-    estimator_->addRange(msg->header.stamp.toSec(), msg->range, cos_tilt_,
-                         ros::Time::now().toSec());
+    estimator_->addRange(msg->header.stamp.toSec(), msg->range, beam_, ros::Time::now().toSec());
     publishReports();
   }
 
@@ -363,7 +364,7 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
   int results_[kSources][kResults] = {};
   double nis_sum_[kSources] = {};
   long nis_count_[kSources] = {};
-  double cos_tilt_ = 1.0;  // the newest IMU attitude's (level until one arrives)
+  Eigen::Vector3d beam_ = -Eigen::Vector3d::UnitZ();  // the newest IMU attitude's (level until one)
   int refused_velocity_ = 0, clock_resets_ = 0;
   std::string pending_problem_;
   bool published_valid_ = false;  // timer only

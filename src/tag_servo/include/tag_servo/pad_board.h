@@ -42,6 +42,10 @@ struct PadBoard {
   std::vector<Eigen::Vector3d> outline() const;
   // The four printed corners of one tag (pad frame, z = 0).
   std::vector<Eigen::Vector3d> outline(const PadTag& tag) const;
+  // m, radius of the circle about the pad's centre that lies on the pad: half pad_size,
+  // or (pad_size 0) the circle inside the tags' bounding box (0 when the tags do not
+  // surround the centre). A rangefinder beam meeting the surface inside it met the pad.
+  double surfaceRadius() const;
 };
 
 // Parses a board from YAML text:

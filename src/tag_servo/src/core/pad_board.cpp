@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -79,6 +80,22 @@ std::vector<Eigen::Vector3d> PadBoard::outline() const {
     corners.insert(corners.end(), c.begin(), c.end());
   }
   return corners;
+}
+
+double PadBoard::surfaceRadius() const {
+  if (pad_size > 0.0) return pad_size / 2.0;
+  const std::vector<Eigen::Vector3d> corners = outline();
+  if (corners.empty()) return 0.0;
+  double radius = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 2; ++axis) {
+    double low = 0.0, high = 0.0;
+    for (const auto& c : corners) {
+      low = std::min(low, c[axis]);
+      high = std::max(high, c[axis]);
+    }
+    radius = std::min({radius, -low, high});
+  }
+  return std::max(radius, 0.0);
 }
 
 PadBoard parsePadBoard(const std::string& yaml_text) {

@@ -399,6 +399,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     pm.yaw = m.yaw;
     pm.yaw_variance = m.yaw_variance;
     pm.tags = static_cast<uint32_t>(r.pad.tags.size());
+    pm.surface_radius = board_.surfaceRadius();
     measurement_pub_.publish(pm);
     geometry_msgs::TransformStamped tf;
     tf.header.stamp = stamp;
