@@ -60,4 +60,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_pad_estimator_nodelet pad_estimator_node pad_estimator_nodelet)
   add_rostest_gtest(test_pad_estimator_params test/params_check.test test/test_params.cpp)
   target_link_libraries(test_pad_estimator_params pad_estimator_nodelet ${catkin_LIBRARIES})
+
+  # The benchmark (built with the tests; `make bench` runs it): the filter on the detection
+  # streams tag_servo_bench rendered (test/data/streams).
+  add_executable(pad_estimator_bench src/tools/pad_estimator_bench.cpp)
+  target_link_libraries(pad_estimator_bench pad_estimator_core)
+  target_compile_definitions(pad_estimator_bench PRIVATE
+    PAD_ESTIMATOR_STREAMS_DIR="${PROJECT_SOURCE_DIR}/test/data/streams")
 endif()

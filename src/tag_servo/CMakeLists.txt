@@ -81,15 +81,11 @@ if(CATKIN_ENABLE_TESTING)
   # Rendered scenes (landing_sim's renderer, a test_depend) for the image tests and
   # the benchmark (tag_servo_bench, built with the tests; `make bench` runs it).
   find_package(landing_sim REQUIRED)
-  # The benchmark's filter streams feed the detections to pad_estimator's filter.
-  find_package(pad_estimator REQUIRED)
-  include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS} ${pad_estimator_INCLUDE_DIRS}
-    ${APRILTAG_INCLUDE_DIRS})
+  include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS} ${APRILTAG_INCLUDE_DIRS})
   add_library(tag_servo_scene src/tools/rendered_scene.cpp)
   target_link_libraries(tag_servo_scene tag_servo_core ${landing_sim_LIBRARIES})
   add_executable(tag_servo_bench src/tools/tag_servo_bench.cpp)
-  target_link_libraries(tag_servo_bench tag_servo_scene ${pad_estimator_LIBRARIES}
-    ${APRILTAG_LIBRARIES})
+  target_link_libraries(tag_servo_bench tag_servo_scene ${APRILTAG_LIBRARIES})
   install(TARGETS tag_servo_scene tag_servo_bench
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -326,7 +326,7 @@ class TargetFilter {
   // the estimate's horizontal uncertainty (its largest axis, at 99.9 %) to spare. Before a
   // tag pose gave the radius, or while the estimate is only UWB's (decimetres), no beam
   // is: the ground beside a raised pad read as its height locked the pad's z 0.6 m low and
-  // gated the first tag poses (random_002 of eval-random seed 11, 2026-12-25).
+  // gated the first tag poses (random_002 of eval-random seed 11, 2026-12-24).
   bool onPad(const FilterState& prior, const PositionMeasurement& m) const;
   // No tag pose fused within reset_timeout_s of t (none, or the estimate is UWB's alone): a
   // tag pose at t waits for a second (confirm_window_s > 0).

@@ -816,7 +816,7 @@ TargetFilter::Result TargetFilter::addMeasurement(const PositionMeasurement& m,
     // confirm_window_s). Fused at once, one tag16h5 false decode made the pad "visible",
     // landing_fsm acquired it, lost it a camera period later and spent a retry; and for
     // uwb_tag_holdoff_s the fixes could not pull the estimate back (random_002 of
-    // eval-random seed 11, 2026-12-25).
+    // eval-random seed 11, 2026-12-24).
     if (!(has_pending_tag_ && pairFits(pending_tag_, m))) {
       if (!has_pending_tag_ || m.stamp >= pending_tag_.stamp) pending_tag_ = m;
       has_pending_tag_ = true;

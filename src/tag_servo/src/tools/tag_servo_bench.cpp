@@ -1,5 +1,6 @@
-// tag_servo_bench: detection speed, pose accuracy and filter benefit on rendered
-// 640x480 frames with sensor noise (landing_sim's renderer and paper camera).
+// tag_servo_bench: detection speed and pose accuracy on rendered 640x480 frames with
+// sensor noise (landing_sim's renderer and paper camera); and the detection streams that
+// pad_estimator_bench replays (the filter's benefit is measured there).
 // Every figure is printed beside the baseline measured in the same run, one
 // "name: value unit" per line.
 #include <apriltag/apriltag.h>
@@ -11,14 +12,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "pad_estimator/target_filter.h"
 #include "rendered_scene.h"
 #include "tag_servo/frames.h"
 #include "tag_servo/level_measurement.h"
@@ -26,23 +26,6 @@
 
 namespace tag_servo {
 namespace {
-
-using pad_estimator::FilterConfig;
-using pad_estimator::FilterState;
-using pad_estimator::PositionMeasurement;
-using pad_estimator::TargetFilter;
-
-// A level pad pose as the filter takes it (what pad_estimator's nodelet converts).
-PositionMeasurement toFilter(const LevelPadPose& p) {
-  PositionMeasurement m;
-  m.stamp = p.stamp;
-  m.position = p.position;
-  m.covariance = p.covariance;
-  m.has_yaw = p.has_yaw;
-  m.yaw = p.yaw;
-  m.yaw_variance = p.yaw_variance;
-  return m;
-}
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kNoise = 2.0;      // grey levels, the scenario default
@@ -249,12 +232,51 @@ void benchDetection() {
   }
 }
 
-// Paper stream: 8 Hz vision delivered 0.37 s late, pad at 0.3 m/s, the vehicle
-// following it with a swaying velocity it knows (velocity_local).
-void benchFilter() {
+// --- Detection streams for pad_estimator_bench ------------------------------------------
+// What the camera gives the estimator, written as pad_estimator's replay reads it
+// (src/pad_estimator/test/data/streams/README.md): per 50 Hz tick, the vehicle velocity
+// sample the estimator is fed (noisy and biased, as an autopilot's), the poses of the
+// frames captured up to that tick (measured as the nodelets measure them: eq. 9 with the
+// camera's attitude, into the level frame), and the truth.
+class StreamFile {
+ public:
+  StreamFile(const std::string& path, const std::string& description)
+      : f_(std::fopen(path.c_str(), "w")) {
+    if (!f_) throw std::runtime_error("cannot write " + path);
+    std::fprintf(f_, "# %s\n", description.c_str());
+    std::fprintf(f_,
+                 "# velocity,now,vx,vy,vz | pose,stamp,x,y,z,c00..c22 (row-major),has_yaw,yaw,"
+                 "yaw_variance | truth,now,rx,ry,rz,pad_vx,pad_vy,pad_vz,pad_ax,pad_ay | "
+                 "frames,captured\n");
+  }
+  ~StreamFile() { std::fclose(f_); }
+  void velocity(double now, const Eigen::Vector3d& v) {
+    std::fprintf(f_, "velocity,%.10g,%.10g,%.10g,%.10g\n", now, v.x(), v.y(), v.z());
+  }
+  void pose(const LevelPadPose& p) {
+    std::fprintf(f_, "pose,%.10g,%.10g,%.10g,%.10g", p.stamp, p.position.x(), p.position.y(),
+                 p.position.z());
+    for (int i = 0; i < 9; ++i) std::fprintf(f_, ",%.10g", p.covariance(i / 3, i % 3));
+    std::fprintf(f_, ",%d,%.10g,%.10g\n", p.has_yaw ? 1 : 0, p.yaw, p.yaw_variance);
+  }
+  void truth(double now, const Eigen::Vector3d& relative, const Eigen::Vector3d& pad_velocity,
+             const Eigen::Vector2d& pad_acceleration) {
+    std::fprintf(f_, "truth,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", now,
+                 relative.x(), relative.y(), relative.z(), pad_velocity.x(), pad_velocity.y(),
+                 pad_velocity.z(), pad_acceleration.x(), pad_acceleration.y());
+  }
+  void frames(int captured) { std::fprintf(f_, "frames,%d\n", captured); }
+
+ private:
+  std::FILE* f_;
+};
+
+// Paper stream: 8 Hz vision, pad at 0.3 m/s, the vehicle following it with a swaying
+// velocity it knows (velocity_local), 20 s.
+void writePaperStream(const std::string& path) {
   RenderedScene scene{landing_sim::Board()};
   const CameraModel cam = scene.camera();
-  const double latency = 0.37, height = 3.0, duration = 20.0, out_dt = 0.02;
+  const double height = 3.0, duration = 20.0, out_dt = 0.02;
   auto vehicleVel = [](double t) {
     return Eigen::Vector3d(kPadSpeed + 0.25 * std::sin(2 * M_PI * t / 5.0),
                            0.15 * std::sin(2 * M_PI * t / 7.0), 0.0);
@@ -267,22 +289,20 @@ void benchFilter() {
   auto padPos = [](double t) { return Eigen::Vector3d(kPadSpeed * t, 0.0, 0.0); };
   auto relative = [&](double t) { return Eigen::Vector3d(padPos(t) - vehiclePos(t)); };
 
+  StreamFile out(path,
+                 "paper stream: 8 Hz, pad 0.3 m/s, vehicle swaying (velocity input with 0.05 m/s "
+                 "noise, 0.036 m/s bias), 3 m");
   TrackerConfig config;
   PadTracker tracker(scene.board(), config);
-  TargetFilter filter{FilterConfig()};
   std::mt19937 rng(5);
   std::normal_distribution<double> vel_noise(0.0, 0.05);  // m/s per 50 Hz sample
   const Eigen::Vector3d velocity_bias(0.03, -0.02, 0.0);  // m/s
-  std::deque<PositionMeasurement> in_flight;
-  bool have_raw = false;
-  Eigen::Vector3d raw = Eigen::Vector3d::Zero();
-  double sq_filter = 0.0, sq_raw = 0.0, next_capture = 0.0;
-  int n = 0, fused = 0, captured = 0;
+  double next_capture = 0.0;
+  int captured = 0;
   for (double now = 0.0; now <= duration; now += out_dt) {
     // The autopilot's velocity estimate is not perfect: white noise and a small bias.
-    filter.addVehicleVelocity(now,
-                              vehicleVel(now) + velocity_bias +
-                                  Eigen::Vector3d(vel_noise(rng), vel_noise(rng), vel_noise(rng)));
+    out.velocity(now, vehicleVel(now) + velocity_bias +
+                          Eigen::Vector3d(vel_noise(rng), vel_noise(rng), vel_noise(rng)));
     while (next_capture <= now + 1e-9) {
       const double t = next_capture;
       next_capture += kFrameDt;
@@ -302,32 +322,11 @@ void benchFilter() {
           Eigen::Isometry3d(Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ())) *
           toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
                   scene.simCamera().baseToOptical());
-      in_flight.push_back(toFilter(levelMeasurement(t, bsTc, r.pad)));
+      out.pose(levelMeasurement(t, bsTc, r.pad));
     }
-    while (!in_flight.empty() && in_flight.front().stamp + latency <= now + 1e-9) {
-      const auto result = filter.addMeasurement(in_flight.front());
-      fused += result == TargetFilter::Result::kFused || result == TargetFilter::Result::kStarted;
-      raw = in_flight.front().position;
-      have_raw = true;
-      in_flight.pop_front();
-    }
-    FilterState s;
-    if (now >= 3.0 && have_raw && filter.predict(now, &s)) {
-      const Eigen::Vector3d truth = relative(now);
-      sq_filter += (s.x.head<2>() - truth.head<2>()).squaredNorm();
-      sq_raw += (raw.head<2>() - truth.head<2>()).squaredNorm();
-      ++n;
-    }
+    out.truth(now, relative(now), Eigen::Vector3d(kPadSpeed, 0.0, 0.0), Eigen::Vector2d::Zero());
   }
-  const double rms_filter = std::sqrt(sq_filter / n), rms_raw = std::sqrt(sq_raw / n);
-  std::printf(
-      "# paper stream: 8 Hz, %.2f s latency, pad 0.3 m/s, vehicle swaying (velocity input with "
-      "0.05 m/s noise, 0.036 m/s bias), 3 m, %d frames, %d "
-      "fused\n",
-      latency, captured, fused);
-  std::printf("target_rms_raw_latest_detection: %.1f cm (baseline)\n", 100.0 * rms_raw);
-  std::printf("target_rms_filtered_latency_compensated: %.1f cm\n", 100.0 * rms_filter);
-  std::printf("target_rms_improvement: %.1f x (target >= 3 x)\n", rms_raw / rms_filter);
+  out.frames(captured);
 }
 
 // A pad's motion in the world (yaw: its heading, the pad frame's x axis).
@@ -337,54 +336,28 @@ struct PadMotion {
   std::function<double(double)> yaw;
 };
 
-// Each filter's RMS error, predicted to now, over a stream.
-struct StreamErrors {
-  double position = 0.0;              // m, relative position (horizontal)
-  double velocity = 0.0;              // m/s, the pad's own velocity (horizontal)
-  double acceleration = 0.0;          // m/s^2, the pad's own acceleration (horizontal)
-  double maneuver_probability = 0.0;  // mean over the stream (1 with one model)
-  double sway_probability = 0.0;      // mean over the stream
-};
-
-// A filter and the latency at which the detections reach it.
-struct FilterUnderTest {
-  FilterConfig config;
-  double latency = 0.0;  // s
-};
-
 // The pad seen by the paper camera from a vehicle that follows it `behind` s late at 3 m,
-// at `rate_hz`, the detections made on rendered frames and measured as the nodelet
-// measures them, the vehicle velocity input noisy and biased. Every filter is fed the
-// same detections, each at its own latency (one rendering for all); errors from `settle`
-// s on.
-std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz,
-                                       const std::vector<FilterUnderTest>& tested, unsigned seed,
-                                       int* captured, int* found) {
+// at `rate_hz`, for 30 s.
+void writeMotionStream(const std::string& path, const std::string& description,
+                       const PadMotion& pad, double rate_hz, unsigned seed) {
   RenderedScene scene{landing_sim::Board()};
   const CameraModel cam = scene.camera();
-  const double height = 3.0, duration = 30.0, settle = 8.0, out_dt = 0.02, behind = 0.3;
+  const double height = 3.0, duration = 30.0, out_dt = 0.02, behind = 0.3;
   const auto vehiclePos = [&](double t) {
     return Eigen::Vector3d(pad.position(t - behind) + Eigen::Vector3d(0.0, 0.0, height));
   };
-  std::vector<TargetFilter> filters;
-  for (const auto& c : tested) filters.emplace_back(c.config);
-  const std::size_t kFilters = filters.size();
-
+  StreamFile out(path, description);
   TrackerConfig config;
   PadTracker tracker(scene.board(), config);
   std::mt19937 rng(seed);
   std::normal_distribution<double> vel_noise(0.0, 0.05);
   const Eigen::Vector3d velocity_bias(0.03, -0.02, 0.0);
-  std::vector<std::deque<PositionMeasurement>> in_flight(kFilters);
-  std::vector<StreamErrors> sq(kFilters);
   const double frame_dt = 1.0 / rate_hz;
   double next_capture = 0.0;
-  int n = 0;
-  *captured = *found = 0;
+  int captured = 0;
   for (double now = 0.0; now <= duration; now += out_dt) {
-    const Eigen::Vector3d v = pad.velocity(now - behind) + velocity_bias +
-                              Eigen::Vector3d(vel_noise(rng), vel_noise(rng), vel_noise(rng));
-    for (auto& f : filters) f.addVehicleVelocity(now, v);
+    out.velocity(now, pad.velocity(now - behind) + velocity_bias +
+                          Eigen::Vector3d(vel_noise(rng), vel_noise(rng), vel_noise(rng)));
     while (next_capture <= now + 1e-9) {
       const double t = next_capture;
       next_capture += frame_dt;
@@ -399,111 +372,15 @@ std::vector<StreamErrors> filterStream(const PadMotion& pad, double rate_hz,
       scene.render(pMc, kNoise, rng, image);
       const Eigen::Vector3d up = RenderedScene::upInCamera(pMc);
       const TrackResult r = tracker.process(t, image, cam, &up);
-      ++*captured;
+      ++captured;
       if (!r.pad_found) continue;
-      ++*found;
       const Eigen::Isometry3d bsTc = toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *
                                              scene.simCamera().baseToOptical());
-      const PositionMeasurement m =
-          toFilter(levelMeasurement(t, bsTc, r.pad));  // as the nodelets do
-      for (auto& queue : in_flight) queue.push_back(m);
+      out.pose(levelMeasurement(t, bsTc, r.pad));  // as the nodelets do
     }
-    for (std::size_t k = 0; k < kFilters; ++k) {
-      auto& queue = in_flight[k];
-      while (!queue.empty() && queue.front().stamp + tested[k].latency <= now + 1e-9) {
-        filters[k].addMeasurement(queue.front());
-        queue.pop_front();
-      }
-    }
-    if (now < settle) continue;
-    std::vector<FilterState> s(kFilters);
-    bool all = true;
-    for (std::size_t k = 0; k < kFilters; ++k) all = all && filters[k].predict(now, &s[k]);
-    if (!all) continue;
-    const Eigen::Vector3d truth = pad.position(now) - vehiclePos(now);
-    for (std::size_t k = 0; k < kFilters; ++k) {
-      sq[k].position += (s[k].x.head<2>() - truth.head<2>()).squaredNorm();
-      sq[k].velocity +=
-          (filters[k].padVelocity(s[k]).head<2>() - pad.velocity(now).head<2>()).squaredNorm();
-      sq[k].acceleration +=
-          (filters[k].padAcceleration(s[k]).head<2>() - pad.acceleration(now)).squaredNorm();
-      sq[k].maneuver_probability += s[k].maneuver_probability;
-      sq[k].sway_probability += s[k].sway_probability;
-    }
-    ++n;
+    out.truth(now, pad.position(now) - vehiclePos(now), pad.velocity(now), pad.acceleration(now));
   }
-  for (auto& e : sq) {
-    e.position = std::sqrt(e.position / n);
-    e.velocity = std::sqrt(e.velocity / n);
-    e.acceleration = std::sqrt(e.acceleration / n);
-    e.maneuver_probability /= n;
-    e.sway_probability /= n;
-  }
-  return sq;
-}
-
-// launch/config/sitl/tag_servo.yaml's filter without the heading states, with them, with
-// the steady model beside them, and with the sway models too (the SITL filter).
-FilterConfig sitlSinger() {
-  FilterConfig c;
-  c.pad_accel_std = 0.2;
-  c.pad_accel_tau_s = 5.0;
-  c.accel_noise = 0.05;
-  return c;
-}
-FilterConfig sitlHeading() {
-  FilterConfig c = sitlSinger();
-  c.pad_yaw_rate_std = 0.3;
-  c.pad_yaw_rate_tau_s = 20.0;
-  return c;
-}
-FilterConfig sitlImm() {
-  FilterConfig c = sitlHeading();
-  c.maneuver_switch_s = 10.0;
-  return c;
-}
-FilterConfig sitlFilter() {
-  FilterConfig c = sitlImm();
-  c.sway_models = 9;  // the bank's periods, std and damping: FilterConfig's defaults, as SITL's
-  return c;
-}
-
-// fast.yaml's pad (1.5 m/s on a 10 m circle, turning at 0.15 rad/s), the paper stream
-// (8 Hz, 0.37 s late): the Singer filter against the same with the heading states (the
-// heading measured from the rendered tag) and with the IMM.
-void benchTurningFilter() {
-  const double radius = 10.0, speed = 1.5, w = speed / radius, latency = 0.37;
-  PadMotion circle;
-  circle.position = [=](double t) {
-    return Eigen::Vector3d(radius * std::sin(w * t), radius * (1.0 - std::cos(w * t)), 0.0);
-  };
-  circle.velocity = [=](double t) {
-    return Eigen::Vector3d(speed * std::cos(w * t), speed * std::sin(w * t), 0.0);
-  };
-  circle.acceleration = [=](double t) {
-    return Eigen::Vector2d(-speed * w * std::sin(w * t), speed * w * std::cos(w * t));
-  };
-  circle.yaw = [=](double t) { return w * t; };  // the pad heads along its velocity
-  int captured = 0, found = 0;
-  const auto e = filterStream(circle, 1.0 / kFrameDt,
-                              {{sitlSinger(), latency},
-                               {sitlHeading(), latency},
-                               {sitlImm(), latency},
-                               {sitlFilter(), latency}},
-                              6, &captured, &found);
-  std::printf(
-      "# turning stream: pad 1.5 m/s on a 10 m circle (0.225 m/s^2), 8 Hz, %.2f s latency, "
-      "vehicle 0.3 s behind at 3 m, %d frames, %d poses\n",
-      latency, captured, found);
-  std::printf("turning_target_rms_singer: %.2f cm (baseline: SITL filter without heading)\n",
-              100.0 * e[0].position);
-  std::printf("turning_target_rms_singer_heading: %.2f cm\n", 100.0 * e[1].position);
-  std::printf("turning_acceleration_rms_singer: %.3f m/s^2 (baseline)\n", e[0].acceleration);
-  std::printf("turning_acceleration_rms_singer_heading: %.3f m/s^2\n", e[1].acceleration);
-  std::printf("turning_target_rms_singer_heading_imm: %.2f cm\n", 100.0 * e[2].position);
-  std::printf("turning_acceleration_rms_singer_heading_imm: %.3f m/s^2\n", e[2].acceleration);
-  std::printf("turning_target_rms_sitl_sway_models: %.2f cm\n", 100.0 * e[3].position);
-  std::printf("turning_acceleration_rms_sitl_sway_models: %.3f m/s^2\n", e[3].acceleration);
+  out.frames(captured);
 }
 
 // A pad driving east at `speed` (m/s) while swaying north by `amplitude` (m) every
@@ -524,94 +401,63 @@ PadMotion swayingPad(double speed, double amplitude, double period) {
   return sway;
 }
 
-// random_056 of eval-random seed 1 (held): a pad driving at 0.48 m/s while swaying 1.14 m
-// sideways with a 5.86 s period (1.22 m/s, 1.31 m/s^2 peak), seen at 28 Hz 0.41 s late. The
-// SITL filter's errors predicted to now, against the same filter fed the same detections
-// without latency (baseline): what the prediction over the latency adds to the filter's
-// own lag. What the vehicle can follow is this velocity and acceleration fed forward.
-void benchSwayFilter() {
-  const double rate = 28.0, latency = 0.41;
-  const PadMotion sway = swayingPad(0.48, 1.14, 5.86);
-  int captured = 0, found = 0;
-  const auto e = filterStream(
-      sway, rate,
-      {{sitlImm(), latency}, {sitlImm(), 0.0}, {sitlFilter(), latency}, {sitlFilter(), 0.0}}, 7,
-      &captured, &found);
-  std::printf(
-      "# sway stream: pad 0.48 m/s swaying 1.14 m every 5.86 s (1.22 m/s, 1.31 m/s^2 peak), "
-      "28 Hz, vehicle 0.3 s behind at 3 m, %d frames, %d poses; the SITL filter without its "
-      "sway models (baseline) and with them\n",
-      captured, found);
-  const char* names[2] = {"", "_sway_models"};
-  for (int k = 0; k < 2; ++k) {
-    const StreamErrors &late = e[2 * k], &now = e[2 * k + 1];
-    const char* baseline = k == 0 ? " (baseline)" : "";
-    std::printf("sway_target_rms%s_no_latency: %.2f cm%s\n", names[k], 100.0 * now.position,
-                baseline);
-    std::printf("sway_target_rms%s_latency_%.2f: %.2f cm%s\n", names[k], latency,
-                100.0 * late.position, baseline);
-    std::printf("sway_velocity_rms%s_no_latency: %.3f m/s%s\n", names[k], now.velocity, baseline);
-    std::printf("sway_velocity_rms%s_latency_%.2f: %.3f m/s%s\n", names[k], latency, late.velocity,
-                baseline);
-    std::printf("sway_acceleration_rms%s_no_latency: %.3f m/s^2%s\n", names[k], now.acceleration,
-                baseline);
-    std::printf("sway_acceleration_rms%s_latency_%.2f: %.3f m/s^2%s\n", names[k], latency,
-                late.acceleration, baseline);
-  }
-}
-
-// random_034 of eval-random seed 1 (landed 9.0 cm off): a pad driving at 0.74 m/s while
-// swaying 1.87 m sideways every 18.56 s (0.63 m/s, 0.21 m/s^2 peak), seen at 14 Hz 0.30 s
-// late. A sway this slow accelerates little, and a filter that takes it for steady motion
-// trails it: fed forward over the vehicle's lag, the missing acceleration is the tracking
-// offset. The Singer filter alone (baseline), the IMM with the steady model, and the SITL
-// filter (IMM with the sway bank); the mean probability the IMM gives the manoeuvring and
-// the sway models.
-void benchSlowSwayFilter() {
-  const double rate = 14.0, latency = 0.30;
-  const PadMotion sway = swayingPad(0.74, 1.87, 18.56);
-  int captured = 0, found = 0;
-  const auto e = filterStream(
-      sway, rate, {{sitlHeading(), latency}, {sitlImm(), latency}, {sitlFilter(), latency}}, 8,
-      &captured, &found);
-  std::printf(
-      "# slow sway stream: pad 0.74 m/s swaying 1.87 m every 18.56 s (0.63 m/s, 0.21 m/s^2 "
-      "peak), 14 Hz, %.2f s latency, vehicle 0.3 s behind at 3 m, %d frames, %d poses\n",
-      latency, captured, found);
-  const char* names[3] = {"singer", "imm", "sitl_sway_models"};
-  for (int k = 0; k < 3; ++k) {
-    const char* baseline = k == 0 ? " (baseline)" : "";
-    std::printf("slow_sway_target_rms_%s: %.2f cm%s\n", names[k], 100.0 * e[k].position, baseline);
-    std::printf("slow_sway_acceleration_rms_%s: %.3f m/s^2%s\n", names[k], e[k].acceleration,
-                baseline);
-    std::printf("slow_sway_maneuver_probability_%s: %.2f\n", names[k], e[k].maneuver_probability);
-    std::printf("slow_sway_sway_probability_%s: %.2f\n", names[k], e[k].sway_probability);
-  }
+// The four streams pad_estimator_bench replays, written to `dir`:
+// - paper: the paper's setup (8 Hz; the bench delivers it 0.37 s late);
+// - turning: fast.yaml's pad, 1.5 m/s on a 10 m circle (0.15 rad/s), 8 Hz;
+// - sway: random_056 of eval-random seed 1 (held), a pad driving at 0.48 m/s while swaying
+//   1.14 m sideways every 5.86 s (1.22 m/s, 1.31 m/s^2 peak), 28 Hz;
+// - slow_sway: random_034 of eval-random seed 1 (landed 9.0 cm off), 0.74 m/s swaying
+//   1.87 m every 18.56 s (0.63 m/s, 0.21 m/s^2 peak), 14 Hz.
+void writeStreams(const std::string& dir) {
+  writePaperStream(dir + "/paper.csv");
+  const double radius = 10.0, speed = 1.5, w = speed / radius;
+  PadMotion circle;
+  circle.position = [=](double t) {
+    return Eigen::Vector3d(radius * std::sin(w * t), radius * (1.0 - std::cos(w * t)), 0.0);
+  };
+  circle.velocity = [=](double t) {
+    return Eigen::Vector3d(speed * std::cos(w * t), speed * std::sin(w * t), 0.0);
+  };
+  circle.acceleration = [=](double t) {
+    return Eigen::Vector2d(-speed * w * std::sin(w * t), speed * w * std::cos(w * t));
+  };
+  circle.yaw = [=](double t) { return w * t; };  // the pad heads along its velocity
+  writeMotionStream(dir + "/turning.csv",
+                    "turning stream: pad 1.5 m/s on a 10 m circle (0.225 m/s^2), 8 Hz, vehicle "
+                    "0.3 s behind at 3 m",
+                    circle, 1.0 / kFrameDt, 6);
+  writeMotionStream(dir + "/sway.csv",
+                    "sway stream: pad 0.48 m/s swaying 1.14 m every 5.86 s (1.22 m/s, 1.31 m/s^2 "
+                    "peak), 28 Hz, vehicle 0.3 s behind at 3 m",
+                    swayingPad(0.48, 1.14, 5.86), 28.0, 7);
+  writeMotionStream(dir + "/slow_sway.csv",
+                    "slow sway stream: pad 0.74 m/s swaying 1.87 m every 18.56 s (0.63 m/s, "
+                    "0.21 m/s^2 peak), 14 Hz, vehicle 0.3 s behind at 3 m",
+                    swayingPad(0.74, 1.87, 18.56), 14.0, 8);
 }
 
 }  // namespace
 
 }  // namespace tag_servo
 
-// With no argument every bench runs; otherwise only those named (detection, filter,
-// turning, sway, slow_sway).
+// With no argument the detection bench runs (`make bench`). `streams DIR` writes the
+// detection streams that pad_estimator_bench replays (its test/data/streams: regenerate
+// them there after a change to the detection or the pose).
 int main(int argc, char** argv) {
-  const std::vector<std::pair<std::string, void (*)()>> benches = {
-      {"detection", tag_servo::benchDetection},
-      {"filter", tag_servo::benchFilter},
-      {"turning", tag_servo::benchTurningFilter},
-      {"sway", tag_servo::benchSwayFilter},
-      {"slow_sway", tag_servo::benchSlowSwayFilter}};
-  const std::vector<std::string> named(argv + 1, argv + argc);
-  for (const std::string& name : named) {
-    if (std::none_of(benches.begin(), benches.end(),
-                     [&](const auto& b) { return b.first == name; })) {
-      std::fprintf(stderr, "unknown bench '%s'\n", name.c_str());
-      return 2;
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || (args.size() == 1 && args[0] == "detection")) {
+    tag_servo::benchDetection();
+    return 0;
+  }
+  if (args.size() == 2 && args[0] == "streams") {
+    try {
+      tag_servo::writeStreams(args[1]);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tag_servo_bench: %s\n", e.what());
+      return 1;
     }
+    return 0;
   }
-  for (const auto& [name, run] : benches) {
-    if (named.empty() || std::find(named.begin(), named.end(), name) != named.end()) run();
-  }
-  return 0;
+  std::fprintf(stderr, "usage: tag_servo_bench [detection] | streams DIR\n");
+  return 2;
 }
