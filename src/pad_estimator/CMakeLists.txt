@@ -67,4 +67,5 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(pad_estimator_bench pad_estimator_core)
   target_compile_definitions(pad_estimator_bench PRIVATE
     PAD_ESTIMATOR_STREAMS_DIR="${PROJECT_SOURCE_DIR}/test/data/streams")
+  install(TARGETS pad_estimator_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
