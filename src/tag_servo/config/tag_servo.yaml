@@ -2,7 +2,10 @@
 # Units: m, s, rad unless the name says deg or px.
 
 # --- landing board -------------------------------------------------------------------
-board_file: ""            # YAML board (see landing_board.yaml); empty = the single tag below
+board_file: ""            # YAML board (see landing_board.yaml); empty = the single tag below. Its
+                          # pad_size is the pad's extent that pad_estimator takes a range over for the
+                          # pad's height (PadMeasurement.surface_radius); a single tag gives only its
+                          # printed square, so give a board (one tag and pad_size) for a larger pad
 tag_family: tag36h11      # tag36h11, tag25h9, tag16h5, tagCircle21h7 (+ tagStandard41h12 when ViSP has
                           # VISP_HAVE_APRILTAG_BIG_FAMILY, Debian's does not); board_file overrides
 tag_id: 0                 # id of the single landing tag (when board_file is empty)
