@@ -20,7 +20,7 @@
   <arg name="config_dir" default="$(dirname)/config/vehicle" doc="parameter overrides of the recorded vehicle (anchors, tag)"/>
   <arg name="scenario" default="" doc="for a simulator bag: take anchors and tag from this scenario instead"/>
   <arg name="pad_tag_height" default="0.0" doc="m, height of the pad's UWB tag in frame uwb (as vehicle.launch's; a simulator bag's scenario gives its own)"/>
-  <arg name="params" value="$(find landing_bringup)/scripts/scenario_params $(arg scenario)"/>
+  <arg name="params" value="rosrun landing_sim scenario_params $(arg scenario)"/>
 
   <param name="/use_sim_time" value="true"/>
   <group ns="$(arg ns)">

@@ -2,7 +2,7 @@
      uwb_localizer, and tag_servo + pad_estimator + landing_fsm as nodelets in one manager, all inside
      the vehicle namespace `ns` (with its own tf topics, so that several vehicles can
      share a roscore). What the stack knows about the world (anchors, tag family, id,
-     size, board) is derived from the scenario file by landing_bringup/scripts/scenario_params; camera
+     size, board) is derived from the scenario file by landing_sim's scenario_params (the simulator's parser); camera
      intrinsics come from camera_info and the mount from the simulator's static tf.
 
        roslaunch launch/sitl.launch scenario:=/any/scenario.yaml rviz:=true real_time_factor:=1
@@ -23,7 +23,7 @@
   <arg name="record_images" default="false" doc="also record camera and debug images"/>
   <arg name="exit_on_result" default="true" doc="end the launch after the landing result"/>
   <arg name="config_dir" default="$(dirname)/config/sitl" doc="overrides of the packages' default parameter files"/>
-  <arg name="params" value="$(find landing_bringup)/scripts/scenario_params $(arg scenario)"/>
+  <arg name="params" value="rosrun landing_sim scenario_params $(arg scenario)"/>
   <arg name="recorder" value="$(eval 1 if bag != '' else 0)"/>
   <arg name="stack_and_recorder" value="$(eval 1 + recorder)"/>
   <arg name="camera_subscribers" value="$(eval 1 + (recorder if record_images else 0))"/>

@@ -31,6 +31,17 @@ PAPER_TABLE1_CM = {"x": {"mean": 2.99, "max": 5.6, "min": 0.33},
                    "y": {"mean": 2.78, "max": 8.5, "min": 0.12}}
 
 
+def scenario_value(path, key):
+    """One value of the scenario as landing_sim's parser reads it (its defaults included):
+    landing_sim/scenario_params. Exits with the parser's message (naming the key at fault)
+    when the file does not parse."""
+    proc = subprocess.run(["rosrun", "landing_sim", "scenario_params", path, key],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if proc.returncode != 0:
+        sys.exit("eval: " + (proc.stderr.strip() or "scenario_params %s %s failed" % (path, key)))
+    return yaml.safe_load(proc.stdout)
+
+
 def free_port():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -135,10 +146,10 @@ def main():
     args = p.parse_args()
     if not os.path.isfile(args.scenario):
         sys.exit("eval: scenario file not found: %s" % args.scenario)
-    with open(args.scenario) as f:
-        scenario = yaml.safe_load(f)
-    base_seed = args.seed if args.seed is not None else int(scenario.get("seed", 1))
-    args.duration_s = float(scenario.get("duration_s", 120))
+    # The simulator's parser reads the scenario first: a misspelt or invalid key is named
+    # here, before any trial (launch files derive the stack's parameters the same way).
+    base_seed = args.seed if args.seed is not None else int(scenario_value(args.scenario, "seed"))
+    args.duration_s = float(scenario_value(args.scenario, "duration_s"))
     os.makedirs(args.out, exist_ok=True)
 
     trials = []

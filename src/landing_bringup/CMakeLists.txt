@@ -14,7 +14,7 @@ find_package(catkin REQUIRED COMPONENTS ${test_components})
 catkin_package()
 
 catkin_install_python(PROGRAMS scripts/bag_align_clock scripts/check_eval scripts/check_faults scripts/check_landing scripts/check_playback scripts/check_random
-                      scripts/check_two_vehicles scripts/scenario_params scripts/tf_relay_filter
+                      scripts/check_two_vehicles scripts/tf_relay_filter
                       DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

@@ -4,8 +4,8 @@
   <version>0.1.0</version>
   <description>
     Glue of the whole mission: the tools the top-level launch files use
-    (scenario_params: world knowledge from a simulator scenario; tf_relay_filter for
-    bag replays) and the closed-loop tests of the full stack in the simulator
+    (tf_relay_filter for bag replays; the world knowledge of a simulator scenario is
+    landing_sim's scenario_params) and the closed-loop tests of the full stack in the simulator
     (SITL landings, failsafes, playback, evaluation). Its `launch` is a link to the
     repository's top-level launch/ directory, so that $(find landing_bringup)/launch/...
     reaches the mission launch files from tests and other packages.

@@ -48,8 +48,11 @@ add_library(landing_sim_core
   src/scenario.cpp src/wind_model.cpp src/vehicle.cpp src/platform_motion.cpp
   src/uwb_model.cpp src/fault_schedule.cpp src/autopilot.cpp
   src/local_position_estimator.cpp src/world_surface.cpp src/rangefinder.cpp
-  src/landing_judge.cpp src/simulation.cpp src/camera_sensor.cpp)
+  src/landing_judge.cpp src/simulation.cpp src/camera_sensor.cpp src/stack_params.cpp)
 target_link_libraries(landing_sim_core PUBLIC landing_sim_render PRIVATE yaml-cpp)
+# The stack's parameters from a scenario, through parseScenario (sitl.launch, playback.launch).
+add_executable(scenario_params src/tools/scenario_params.cpp)
+target_link_libraries(scenario_params landing_sim_core)
 
 # Simulated seconds per wall second with rendering (make bench).
 add_executable(landing_sim_bench bench/landing_sim_bench.cpp)
@@ -71,6 +74,7 @@ install(TARGETS landing_sim_core landing_sim_ros landing_sim_bench landing_sim_n
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS scenario_params RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
@@ -84,7 +88,8 @@ endif()
 
 if(CATKIN_ENABLE_TESTING)
   # Tests of landing_sim_core.
-  foreach(what dynamics scenario uwb_model autopilot landing_judge simulation camera_sensor)
+  foreach(what dynamics scenario uwb_model autopilot landing_judge simulation camera_sensor
+      stack_params)
     catkin_add_gtest(test_landing_sim_${what} test/test_${what}.cpp)
     target_link_libraries(test_landing_sim_${what} landing_sim_core ${GTEST_MAIN_LIBRARIES})
   endforeach()
