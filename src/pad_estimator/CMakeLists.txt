@@ -8,6 +8,7 @@ find_package(catkin REQUIRED COMPONENTS
   diagnostic_msgs
   diagnostic_updater
   geometry_msgs
+  landing_common
   landing_msgs
   nodelet
   pluginlib
@@ -29,7 +30,6 @@ include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 # ROS-free core: the filter and the ordering of its inputs.
 add_library(pad_estimator_core
   src/core/pad_estimator.cpp
-  src/core/stamp_guard.cpp
   src/core/target_filter.cpp
 )
 

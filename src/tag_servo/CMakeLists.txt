@@ -10,6 +10,7 @@ find_package(catkin REQUIRED COMPONENTS
   diagnostic_updater
   geometry_msgs
   image_transport
+  landing_common
   landing_msgs
   nodelet
   pluginlib
@@ -50,7 +51,6 @@ add_library(tag_servo_core
   src/core/missing_tags.cpp
   src/core/pad_tracker.cpp
   src/core/roi_predictor.cpp
-  src/core/stamp_guard.cpp
   src/core/tag_detector.cpp
 )
 target_link_libraries(tag_servo_core ${VISP_LIBRARIES} ${OpenCV_LIBRARIES} yaml-cpp)

@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp landing_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_updater)
+  roscpp landing_common landing_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -27,8 +27,7 @@ add_library(${PROJECT_NAME}_core
   src/ml_refinement.cpp
   src/node_parameters.cpp
   src/range_bias_estimator.cpp
-  src/range_check.cpp
-  src/stamp_guard.cpp)
+  src/range_check.cpp)
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
 # Thin ROS layer (a library so that its parameter checks are tested) and the node.
@@ -85,8 +84,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_uwb_localizer_smoother test/test_smoother.cpp)
   target_link_libraries(test_uwb_localizer_smoother ${PROJECT_NAME}_core)
 
-  catkin_add_gtest(test_uwb_localizer_stamp_guard test/test_stamp_guard.cpp)
-  target_link_libraries(test_uwb_localizer_stamp_guard ${PROJECT_NAME}_core)
 
   add_rostest_gtest(test_uwb_localizer_node test/uwb_localizer_node.test test/test_node.cpp)
   target_include_directories(test_uwb_localizer_node PRIVATE ${catkin_INCLUDE_DIRS})

@@ -13,6 +13,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>eigen</build_depend>
+  <depend>landing_common</depend>
   <depend>yaml-cpp</depend>
   <build_export_depend>eigen</build_export_depend>
   <!-- The ROS layer is a node, so only the Eigen-based core is exported. -->

@@ -17,7 +17,6 @@
 #include "tag_servo/pad_board.h"
 #include "tag_servo/pad_pose.h"
 #include "tag_servo/roi_predictor.h"
-#include "tag_servo/stamp_guard.h"
 
 namespace tag_servo {
 namespace {
@@ -435,18 +434,6 @@ TEST(AttitudeHistory, KnowsOnlyBracketedStamps) {
   EXPECT_TRUE(h.attitudeAt(1.18, &q));
   EXPECT_TRUE(h.add(1.21, tilted));
   EXPECT_DOUBLE_EQ(h.newest(), 1.21);
-}
-
-TEST(StampGuard, RefusesFutureStampsAndResetsWhenTheClockGoesBack) {
-  const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(checkStamp(10.0, 10.0, -inf, 1.0), StampVerdict::kAccept);
-  EXPECT_EQ(checkStamp(10.9, 10.0, 9.9, 1.0), StampVerdict::kAccept);  // a lagging clock
-  EXPECT_EQ(checkStamp(110.0, 10.0, 9.9, 1.0), StampVerdict::kFuture);
-  EXPECT_EQ(checkStamp(std::nan(""), 10.0, 9.9, 1.0), StampVerdict::kFuture);
-  EXPECT_EQ(checkStamp(9.5, 10.0, 10.5, 1.0), StampVerdict::kAccept);  // late, kept in order
-  // The history holds samples from before a clock jump back to 5 s.
-  EXPECT_EQ(checkStamp(5.0, 5.0, 10.5, 1.0), StampVerdict::kClockWentBack);
-  EXPECT_EQ(checkStamp(5.0, 5.0, -inf, 1.0), StampVerdict::kAccept);
 }
 
 }  // namespace

@@ -21,12 +21,15 @@
 #include <mutex>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "landing_common/stamp_guard.h"
 #include "pad_estimator/pad_estimator.h"
 #include "pad_estimator/ros/pad_estimator_params.h"
-#include "pad_estimator/stamp_guard.h"
 
 namespace pad_estimator {
 namespace {
+
+using landing_common::StampOrder;
+using landing_common::StampVerdict;
 
 constexpr double kThrottle = 2.0;  // s between repeats of one warning
 constexpr int kResults = TargetFilter::kResults;
@@ -266,14 +269,11 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
   StampVerdict admit(const ros::Time& stamp, double newest) {
     const ros::Time now = ros::Time::now();
     if (now.isZero()) return StampVerdict::kAccept;  // simulated clock not started
-    StampVerdict v = checkStamp(stamp.toSec(), now.toSec(), newest, node_.max_future_stamp_s);
-    if (v == StampVerdict::kClockWentBack) {
-      estimator_->clearVehicleVelocity();
-      ++clock_resets_;
-      v = checkStamp(stamp.toSec(), now.toSec(), -std::numeric_limits<double>::infinity(),
-                     node_.max_future_stamp_s);
-    }
-    return v;
+    return admitStamp(stamp.toSec(), now.toSec(), newest, node_.max_future_stamp_s,
+                      StampOrder::kAnyOrder, [this] {
+                        estimator_->clearVehicleVelocity();
+                        ++clock_resets_;
+                      });
   }
 
   void refused(const char* input, const ros::Time& stamp, StampVerdict v) {

@@ -28,6 +28,7 @@
 #include <opencv2/imgproc.hpp>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "landing_common/stamp_guard.h"
 #include "tag_servo/attitude_history.h"
 #include "tag_servo/board_visibility.h"
 #include "tag_servo/frames.h"
@@ -35,10 +36,12 @@
 #include "tag_servo/level_measurement.h"
 #include "tag_servo/pad_tracker.h"
 #include "tag_servo/ros/tag_servo_params.h"
-#include "tag_servo/stamp_guard.h"
 
 namespace tag_servo {
 namespace {
+
+using landing_common::StampOrder;
+using landing_common::StampVerdict;
 
 constexpr double kThrottle = 2.0;  // s between repeats of one warning
 
@@ -188,14 +191,11 @@ class TagServoNodelet : public nodelet::Nodelet {
   StampVerdict admit(const ros::Time& stamp, double newest, Reset reset) {
     const ros::Time now = ros::Time::now();
     if (now.isZero()) return StampVerdict::kAccept;  // simulated clock not started
-    StampVerdict v = checkStamp(stamp.toSec(), now.toSec(), newest, max_future_stamp_s_);
-    if (v == StampVerdict::kClockWentBack) {
-      reset();
-      clock_resets_++;
-      v = checkStamp(stamp.toSec(), now.toSec(), -std::numeric_limits<double>::infinity(),
-                     max_future_stamp_s_);
-    }
-    return v;
+    return admitStamp(stamp.toSec(), now.toSec(), newest, max_future_stamp_s_,
+                      StampOrder::kAnyOrder, [&] {
+                        reset();
+                        clock_resets_++;
+                      });
   }
 
   void refused(const char* input, const ros::Time& stamp, StampVerdict v) {

@@ -6,11 +6,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "landing_common/stamp_guard.h"
 #include "ros/xmlrpc_param_value.h"
 #include "uwb_localizer/anchor_geometry.h"
-#include "uwb_localizer/stamp_guard.h"
 
 namespace uwb_localizer {
+
+using landing_common::StampVerdict;
 
 namespace {
 
@@ -144,22 +146,20 @@ bool UwbLocalizerRos::checkStamp(const ros::Time& stamp) {
     // No clock yet (simulated time not started): only the order can be checked.
     verdict = stamp.toSec() > newest ? StampVerdict::kAccept : StampVerdict::kOutOfOrder;
   } else {
-    verdict =
-        uwb_localizer::checkStamp(stamp.toSec(), now.toSec(), newest, params_.max_future_stamp);
-    if (verdict == StampVerdict::kClockWentBack) {
-      // A simulation or bag restarted: forget the old timeline instead of calling every
-      // new message out of order until the clock catches up with it.
-      ++clock_resets_;
-      ROS_WARN_THROTTLE(kWarnPeriod,
-                        "uwb_localizer: the clock went back (last stamp %.3f s is %.3f s ahead "
-                        "of now %.3f s, > ~max_future_stamp %.3f s); timeline, last fix, "
-                        "height prior and smoother reset",
-                        last_stamp_.toSec(), (last_stamp_ - now).toSec(), now.toSec(),
-                        params_.max_future_stamp);
-      resetTimeline();
-      verdict =
-          uwb_localizer::checkStamp(stamp.toSec(), now.toSec(), kNone, params_.max_future_stamp);
-    }
+    verdict = landing_common::admitStamp(
+        stamp.toSec(), now.toSec(), newest, params_.max_future_stamp,
+        landing_common::StampOrder::kIncreasing, [&] {
+          // A simulation or bag restarted: forget the old timeline instead of calling every
+          // new message out of order until the clock catches up with it.
+          ++clock_resets_;
+          ROS_WARN_THROTTLE(kWarnPeriod,
+                            "uwb_localizer: the clock went back (last stamp %.3f s is %.3f s "
+                            "ahead of now %.3f s, > ~max_future_stamp %.3f s); timeline, last "
+                            "fix, height prior and smoother reset",
+                            last_stamp_.toSec(), (last_stamp_ - now).toSec(), now.toSec(),
+                            params_.max_future_stamp);
+          resetTimeline();
+        });
   }
   switch (verdict) {
     case StampVerdict::kFuture:
@@ -171,6 +171,7 @@ bool UwbLocalizerRos::checkStamp(const ros::Time& stamp) {
       ROS_WARN_THROTTLE(kWarnPeriod, "uwb_localizer: dropped %s: %s (%lu so far)", topic,
                         last_problem_.c_str(), future_stamps_);
       return false;
+    case StampVerdict::kInvalid:
     case StampVerdict::kOutOfOrder:
     case StampVerdict::kClockWentBack:  // cannot follow a reset (newest -inf)
       s << "out-of-order stamp " << stamp << " <= last " << last_stamp_;

@@ -38,7 +38,7 @@ class UwbLocalizerRos {
   void heightCallback(const sensor_msgs::Range::ConstPtr& msg);
   // Drops the message (returns false) for a stamp that is zero, stale, more than
   // max_future_stamp ahead of now or not after the last; resets the timeline first when the
-  // clock went back (see uwb_localizer/stamp_guard.h).
+  // clock went back (see landing_common/stamp_guard.h).
   bool checkStamp(const ros::Time& stamp);
   // Forgets the last stamp and the pipeline's timeline (the clock went back).
   void resetTimeline();
