@@ -48,6 +48,8 @@ struct World {
   bool ever_seen = false;
   // m, pad_estimator's LandingTarget.surface_drop (NaN: no recent range)
   double surface_drop = std::numeric_limits<double>::quiet_NaN();
+  // m, pad_estimator's LandingTarget.clearance (NaN: no recent range)
+  double clearance = std::numeric_limits<double>::quiet_NaN();
   bool imu_alive = false;  // mavros/imu/data: off unless a test feeds the acceleration
   bool autopilot_alive = true;
   // m/s, ENU: the pad's velocity relative to the vehicle. The target's pad velocity is it
@@ -78,6 +80,7 @@ struct World {
     if (uwb_alive && pad_alive) last_uwb = t;
     in.target.uwb_age = t - last_uwb;
     in.target.surface_drop = surface_drop;
+    in.target.clearance = clearance;
     ever_seen |= target_visible;
     // pad_estimator publishes while it has an estimate: from UWB, or predicted on after
     // the tag was lost.
@@ -955,6 +958,28 @@ TEST_F(StateMachineTest, UwbGuidanceFliesToThePadAtCruiseHeightAndSlowsDown) {
   world.height = p.cruise_height;
   out = step(40);
   EXPECT_NEAR(out.velocity_enu.y(), -p.uwb_max_speed / 2, 1e-6);
+  EXPECT_NEAR(out.velocity_enu.z(), 0.0, 1e-6);
+}
+
+// Before a tag pose the pad's height is UWB's: at cruise height by it, but 0.8 m over the
+// ground by the rangefinder (random_094 of eval-random seed 1 touched the ground so), the
+// vehicle climbs on the rangefinder; the ground beside a raised pad (farther than the pad)
+// changes nothing.
+TEST_F(StateMachineTest, UwbGuidanceKeepsClearOfTheSurfaceUnderTheRangefinder) {
+  toUwbGuidance();
+  const Params& p = machine.params();
+  world.relative = {8.0, 6.0};
+  world.height = p.cruise_height;
+  world.clearance = 0.8;
+  Output out = step(40);
+  EXPECT_EQ(out.state, State::kUwbGuidance);
+  EXPECT_NEAR(out.velocity_enu.z(), std::min(p.uwb_kp_z * (p.cruise_height - 0.8), p.max_up_speed),
+              1e-6);
+  world.clearance = p.cruise_height + 0.6;  // beside a pad 0.6 m high
+  out = step(40);
+  EXPECT_NEAR(out.velocity_enu.z(), 0.0, 1e-6);
+  world.clearance = std::numeric_limits<double>::quiet_NaN();  // no range: the estimate's
+  out = step(40);
   EXPECT_NEAR(out.velocity_enu.z(), 0.0, 1e-6);
 }
 

@@ -35,6 +35,9 @@ float64 height_std                # m, 1-sigma
 float64 surface_drop              # m, how much farther the surface under the rangefinder is than the
                                   # pad: its newest range's innovation, fused or gated (the ground
                                   # beside a raised pad); NaN without a recent range
+float64 clearance                 # m, the vehicle above the surface under the rangefinder (its newest
+                                  # range, tilt-corrected), whatever that surface is: the pad or the
+                                  # ground beside it; NaN without a range within height_timeout
 float64[81] covariance            # of (x y z vx vy vz ax ay az), row-major, m, m/s, m/s^2
 float64 maneuver_probability      # the IMM's weight on the manoeuvring models (1 with one model)
 float64 sway_probability          # ... on the sway models together

@@ -380,6 +380,11 @@ TEST(PadEstimator, TheGroundBesideARaisedPadIsGatedAndReportedAsASurfaceDrop) {
   EXPECT_NEAR(s.surface_drop, 0.4, 0.03);
   EXPECT_NEAR(s.height, 1.0, 0.03);                       // the estimate kept the pad
   EXPECT_TRUE(std::isnan(e.estimate(1.5).surface_drop));  // older than height_timeout_s
+  // The clearance is the newest range whatever it met (here the ground), tilt-corrected.
+  EXPECT_NEAR(s.clearance, 1.4, 1e-9);
+  e.addRange(1.15, 1.2 / std::cos(0.1), beam(0.1), 1.15);
+  EXPECT_NEAR(e.estimate(1.15).clearance, 1.2, 1e-9);
+  EXPECT_TRUE(std::isnan(e.estimate(1.6).clearance));  // older than height_timeout_s
 }
 
 // A range is the pad's height only where its beam is sure to meet the pad: the point it

@@ -47,6 +47,8 @@ struct TargetInput {
   double uwb_age = std::numeric_limits<double>::infinity();
   // m, the surface under the rangefinder farther than the pad (NaN: no recent range)
   double surface_drop = std::numeric_limits<double>::quiet_NaN();
+  // m, the vehicle above whatever surface is under the rangefinder (NaN: no recent range)
+  double clearance = std::numeric_limits<double>::quiet_NaN();
 };
 
 // tag_servo/board_visibility: from which heights the camera sees the board.

@@ -506,7 +506,17 @@ bool LandingStateMachine::checkGuidance(const Inputs& in, const Freshness& f) {
 }
 
 Eigen::Vector3d LandingStateMachine::runGuidance(const Inputs& in, const Freshness& f,
-                                                 double height) const {
+                                                 double pad_height) const {
+  // Before a tag pose the pad's height is UWB's, decimetres to metres off where the anchors
+  // are low (random_094 of eval-random seed 1: 3.8 m estimated at 0.8 m over the ground,
+  // which the vehicle then touched beside the pad). The search height is kept above the
+  // lower of the pad and the surface under the rangefinder: the ground beside a raised pad
+  // reads higher than the pad and changes nothing, a wrong pad height is caught by it.
+  const bool recent = fresh(in.target.received, in.target.stamp, in.now, params_.target_timeout_s);
+  const double clearance = recent ? in.target.clearance : kNaN;
+  const double height = std::isfinite(clearance) && std::isfinite(pad_height)
+                            ? std::min(pad_height, clearance)
+                            : (std::isfinite(clearance) ? clearance : pad_height);
   if (!f.uwb) {  // hovering at the search height
     Eigen::Vector3d command = Eigen::Vector3d::Zero();
     if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (derived_.search_height - height);

@@ -203,6 +203,7 @@ void LandingFsmNodelet::onTarget(const landing_msgs::LandingTarget::ConstPtr& ms
   t.height = msg->height;
   t.uwb_age = std::isnan(msg->uwb_age) ? std::numeric_limits<double>::infinity() : msg->uwb_age;
   t.surface_drop = msg->surface_drop;
+  t.clearance = msg->clearance;
   // The larger horizontal variance; NaN / negative (unknown) leaves the tolerance alone.
   const double variance = std::max(msg->covariance[0], msg->covariance[10]);
   t.position_std = std::isfinite(variance) && variance > 0.0 ? std::sqrt(variance) : 0.0;

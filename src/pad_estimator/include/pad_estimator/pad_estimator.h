@@ -63,6 +63,10 @@ struct PadEstimate {
   // newest range's innovation, fused or gated (the ground beside a raised pad reads the
   // pad's height more). NaN without a range within height_timeout_s.
   double surface_drop = 0.0;
+  // m, the vehicle above the surface under the rangefinder (the newest range, tilt-corrected),
+  // the pad or not: what guidance keeps clear of before a tag pose has measured the pad's
+  // height. NaN without a range within height_timeout_s.
+  double clearance = 0.0;
   Source source = Source::kNone;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      // m, pad minus vehicle
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // m/s, relative
@@ -160,6 +164,8 @@ class PadEstimator {
   Eigen::Vector3d pad_velocity_ = Eigen::Vector3d::Zero();  // of the last valid estimate
   double surface_drop_ = std::numeric_limits<double>::quiet_NaN();
   double surface_drop_stamp_ = -std::numeric_limits<double>::infinity();
+  double clearance_ = std::numeric_limits<double>::quiet_NaN();
+  double clearance_stamp_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace pad_estimator

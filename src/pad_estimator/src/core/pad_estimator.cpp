@@ -104,6 +104,10 @@ void PadEstimator::addRange(double stamp, double range, const Eigen::Vector3d& b
   // beam's horizontal part aside (at 4 m, a 10 deg tilt puts it 0.7 m from the vehicle).
   m.position = range * direction;
   m.covariance(2, 2) = std::pow(config_.rangefinder_std * cos_tilt, 2);
+  if (stamp >= clearance_stamp_) {
+    clearance_ = range * cos_tilt;
+    clearance_stamp_ = stamp;
+  }
   add(m, now);
 }
 
@@ -166,6 +170,9 @@ PadEstimate PadEstimator::estimate(double now) {
   e.surface_drop = now - surface_drop_stamp_ <= config_.height_timeout_s
                        ? surface_drop_
                        : std::numeric_limits<double>::quiet_NaN();
+  e.clearance = now - clearance_stamp_ <= config_.height_timeout_s
+                    ? clearance_
+                    : std::numeric_limits<double>::quiet_NaN();
   FilterState s;
   // Unconfirmed, the estimate may be one false detection: not a target yet.
   if (!filter_.confirmed() || !filter_.predict(now, &s)) return e;

@@ -50,6 +50,7 @@ landing_msgs::LandingTarget toMsg(const PadEstimate& e, const std::string& frame
   t.age = e.age;
   t.uwb_age = e.uwb_age;
   t.surface_drop = e.surface_drop;
+  t.clearance = e.clearance;
   t.position.x = e.position.x();
   t.position.y = e.position.y();
   t.position.z = e.position.z();
