@@ -513,7 +513,9 @@ Eigen::Vector3d LandingStateMachine::runGuidance(const Inputs& in, const Freshne
   // lower of the pad and the surface under the rangefinder: the ground beside a raised pad
   // reads higher than the pad and changes nothing, a wrong pad height is caught by it.
   const bool recent = fresh(in.target.received, in.target.stamp, in.now, params_.target_timeout_s);
-  const double clearance = recent ? in.target.clearance : kNaN;
+  // A range is positive; 0 is a publisher that does not fill the field (a message's
+  // default: older bags, other estimators), not a vehicle on the ground.
+  const double clearance = recent && in.target.clearance > 0.0 ? in.target.clearance : kNaN;
   const double height = std::isfinite(clearance) && std::isfinite(pad_height)
                             ? std::min(pad_height, clearance)
                             : (std::isfinite(clearance) ? clearance : pad_height);
