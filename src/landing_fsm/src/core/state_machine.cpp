@@ -516,10 +516,8 @@ Eigen::Vector3d LandingStateMachine::runGuidance(const Inputs& in, const Freshne
   // A range is positive; 0 is a publisher that does not fill the field (a message's
   // default: older bags, other estimators), not a vehicle on the ground.
   const double clearance = recent && in.target.clearance > 0.0 ? in.target.clearance : kNaN;
-  const double height = std::isfinite(clearance) && std::isfinite(pad_height)
-                            ? std::min(pad_height, clearance)
-                            : (std::isfinite(clearance) ? clearance : pad_height);
-  if (!f.uwb) {  // hovering at the search height
+  const double height = std::fmin(pad_height, clearance);  // the one known if one is NaN
+  if (!f.uwb) {                                            // hovering at the search height
     Eigen::Vector3d command = Eigen::Vector3d::Zero();
     if (std::isfinite(height)) command.z() = params_.uwb_kp_z * (derived_.search_height - height);
     return command;

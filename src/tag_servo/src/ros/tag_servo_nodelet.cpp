@@ -134,6 +134,7 @@ class TagServoNodelet : public nodelet::Nodelet {
   void readParameters(const ros::NodeHandle& pnh) {
     const TagServoParams p = loadTagServoParams(pnh);  // throws naming the bad key
     board_ = p.board;
+    surface_radius_ = board_.surfaceRadius();
     tracker_ = std::make_unique<PadTracker>(board_, p.tracker);
     base_frame_ = p.base_frame;
     stabilized_frame_ = p.stabilized_frame;
@@ -399,7 +400,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     pm.yaw = m.yaw;
     pm.yaw_variance = m.yaw_variance;
     pm.tags = static_cast<uint32_t>(r.pad.tags.size());
-    pm.surface_radius = board_.surfaceRadius();
+    pm.surface_radius = surface_radius_;
     measurement_pub_.publish(pm);
     geometry_msgs::TransformStamped tf;
     tf.header.stamp = stamp;
@@ -478,6 +479,7 @@ class TagServoNodelet : public nodelet::Nodelet {
 
   // Parameters and core objects.
   PadBoard board_;
+  double surface_radius_ = 0.0;  // board_.surfaceRadius(), once per configuration
   ros::Publisher visibility_pub_;
   BoardVisibility visibility_;  // last published (camera_info callback only)
   bool visibility_published_ = false;
