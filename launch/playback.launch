@@ -17,8 +17,15 @@
   <arg name="start" default="0" doc="s into the bag to start at"/>
   <arg name="rviz" default="false"/>
   <arg name="out" default="" doc="record the re-run estimates to this bag when set"/>
-  <arg name="config_dir" default="$(dirname)/config/vehicle" doc="parameter overrides of the recorded vehicle (anchors, tag)"/>
   <arg name="scenario" default="" doc="for a simulator bag: take anchors and tag from this scenario instead"/>
+  <!-- A replay reproduces a flight only with the parameters it was flown with: a simulator
+       bag (scenario set) was flown with sitl.launch's config/sitl, a vehicle's with
+       vehicle.launch's config/vehicle. They differ where it shows: config/vehicle breaks a
+       tie of the anchors' two mirror minima by the last fix (plane_side either),
+       config/sitl by the half-space above them, and a replay with the wrong set moved a
+       low fix 1.1 m across the anchors' plane. -->
+  <arg name="recorded_with" value="$(eval 'sitl' if scenario else 'vehicle')"/>
+  <arg name="config_dir" default="$(dirname)/config/$(arg recorded_with)" doc="parameter overrides the flight was flown with: config/sitl for a simulator bag (scenario set), config/vehicle otherwise"/>
   <arg name="pad_tag_height" default="0.0" doc="m, height of the pad's UWB tag in frame uwb (as vehicle.launch's; a simulator bag's scenario gives its own)"/>
   <arg name="params" value="rosrun landing_sim scenario_params $(arg scenario)"/>
 
