@@ -1,5 +1,6 @@
 <!-- Replays a recorded flight (camera, IMU, UWB, mavros topics; e.g. a bag from
-     `make demo` or from the vehicle) through uwb_localizer and tag_servo in simulated
+     `make demo` or from the vehicle) through the stack's estimators (stack.launch without
+     landing_fsm: uwb_localizer, tag_servo, pad_estimator) in simulated
      time, so that estimates can be re-run with other parameters and compared offline.
      The recorded estimator outputs are not played, and recorded tf goes through a
      filter that drops the transforms tag_servo publishes again.
@@ -27,7 +28,6 @@
   <arg name="recorded_with" value="$(eval 'sitl' if scenario else 'vehicle')"/>
   <arg name="config_dir" default="$(dirname)/config/$(arg recorded_with)" doc="parameter overrides the flight was flown with: config/sitl for a simulator bag (scenario set), config/vehicle otherwise"/>
   <arg name="pad_tag_height" default="0.0" doc="m, height of the pad's UWB tag in frame uwb (as vehicle.launch's; a simulator bag's scenario gives its own)"/>
-  <arg name="params" value="rosrun landing_sim scenario_params $(arg scenario)"/>
 
   <param name="/use_sim_time" value="true"/>
   <group ns="$(arg ns)">
@@ -43,40 +43,13 @@
       <remap from="tf_in" to="tf_recorded"/>
     </node>
 
-    <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
-      <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
-      <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
-      <param if="$(eval scenario != '')" name="anchors" type="yaml" command="$(arg params) anchors"/>
-    </node>
-    <group ns="pad">
-      <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
-        <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
-        <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
-        <param if="$(eval scenario != '')" name="anchors" type="yaml" command="$(arg params) anchors"/>
-        <!-- The pad's UWB tag rides at the platform's height: fused as a measurement, it
-             decides the side of the anchors' plane; a tie goes to the pad's last fix (a pad
-             on the ground may be below tripod anchors). -->
-        <param if="$(eval scenario != '')" name="static_height_prior" type="yaml" command="$(arg params) pad_height"/>
-        <param unless="$(eval scenario != '')" name="static_height_prior" value="$(arg pad_tag_height)"/>
-        <param name="plane_side" value="either"/>
-      </node>
-    </group>
-
-    <node pkg="nodelet" type="nodelet" name="landing_manager" args="manager"/>
-    <node pkg="nodelet" type="nodelet" name="tag_servo"
-          args="load tag_servo/TagServoNodelet landing_manager" output="screen">
-      <rosparam command="load" file="$(find tag_servo)/config/tag_servo.yaml"/>
-      <rosparam command="load" file="$(arg config_dir)/tag_servo.yaml"/>
-      <param if="$(eval scenario != '')" name="tag_family" type="yaml" command="$(arg params) tag_family"/>
-      <param if="$(eval scenario != '')" name="tag_id" type="yaml" command="$(arg params) tag_id"/>
-      <param if="$(eval scenario != '')" name="tag_size" type="yaml" command="$(arg params) tag_size"/>
-      <param if="$(eval scenario != '')" name="board_file" type="yaml" command="$(arg params) board_file"/>
-    </node>
-    <node pkg="nodelet" type="nodelet" name="pad_estimator"
-          args="load pad_estimator/PadEstimatorNodelet landing_manager" output="screen">
-      <rosparam command="load" file="$(find pad_estimator)/config/pad_estimator.yaml"/>
-      <rosparam command="load" file="$(arg config_dir)/pad_estimator.yaml"/>
-    </node>
+    <!-- The stack without landing_fsm: a replay estimates, it commands nothing. -->
+    <include file="$(dirname)/stack.launch">
+      <arg name="config_dir" value="$(arg config_dir)"/>
+      <arg name="scenario" value="$(arg scenario)"/>
+      <arg name="pad_tag_height" value="$(arg pad_tag_height)"/>
+      <arg name="fsm" value="false"/>
+    </include>
 
     <node if="$(eval out != '')" pkg="rosbag" type="record" name="recorder"
           args="-O $(arg out) tf pad_estimator/target pad_estimator/innovations tag_servo/pad_measurement tag_servo/detections uwb/pose pad/uwb/pose"/>

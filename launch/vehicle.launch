@@ -1,7 +1,8 @@
 <!-- The landing stack on a real vehicle, next to the user's own mavros launch.
-     Runs inside the vehicle namespace `ns`: uwb_localizer for the vehicle's UWB tag
-     (and, with pad_uwb:=true, a second instance for the pad's tag), tag_servo, pad_estimator and
-     landing_fsm as nodelets in one manager, and the camera mount as static tf.
+     Runs inside the vehicle namespace `ns`: the stack (stack.launch: uwb_localizer for the
+     vehicle's UWB tag and, with pad_uwb:=true, a second instance for the pad's tag;
+     tag_servo, pad_estimator and landing_fsm as nodelets in one manager), the remaps to
+     the user's mavros and the camera mount as static tf.
      Camera driver and UWB driver are the user's: they must publish
      camera/image_raw + camera/camera_info and uwb/ranges (and pad/uwb/ranges) in `ns`.
      See docs/vehicle.md.
@@ -14,7 +15,7 @@
   <arg name="config_dir" default="$(dirname)/config/vehicle" doc="the vehicle's overrides of the package parameter files"/>
   <arg name="pad_uwb" default="true" doc="localize the pad's own UWB tag (else set pad_estimator ~pad_static_position)"/>
   <arg name="pad_tag_height" default="0.0" doc="m, height of the pad's UWB tag in frame uwb"/>
-  <arg name="controller" default="pid" doc="pid | visp_pbvs"/>
+  <arg name="controller" default="" doc="pid | visp_pbvs; empty: landing_fsm.yaml's (pid)"/>
   <arg name="auto_start" default="false" doc="start landing without the landing_fsm/start service"/>
   <!-- camera mount, base_link -> camera_link (m, rad); camera_link -> camera_optical_frame is the fixed downward-camera rotation -->
   <arg name="mount_x" default="0.0"/>
@@ -42,42 +43,12 @@
     <node pkg="tf2_ros" type="static_transform_publisher" name="camera_optical_tf"
           args="0 0 0 0.70710678 -0.70710678 0 0 camera_link camera_optical_frame"/>
 
-    <!-- The rangefinder resolves the weak z of nearly coplanar anchors. -->
-    <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
-      <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
-      <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
-      <remap from="height_prior" to="mavros/distance_sensor/rangefinder"/>
-    </node>
-    <group if="$(arg pad_uwb)" ns="pad">
-      <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
-        <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml"/>
-        <rosparam command="load" file="$(arg config_dir)/uwb_localizer.yaml"/>
-        <param name="static_height_prior" value="$(arg pad_tag_height)"/>
-        <!-- The pad may be on either side of the anchors' plane (ground level, anchors on
-             tripods): a tie goes to its last fix. -->
-        <param name="plane_side" value="either"/>
-      </node>
-    </group>
-
-    <node pkg="nodelet" type="nodelet" name="landing_manager" args="manager" output="screen">
-      <param name="num_worker_threads" value="4"/>
-    </node>
-    <node pkg="nodelet" type="nodelet" name="tag_servo"
-          args="load tag_servo/TagServoNodelet landing_manager" output="screen">
-      <rosparam command="load" file="$(find tag_servo)/config/tag_servo.yaml"/>
-      <rosparam command="load" file="$(arg config_dir)/tag_servo.yaml"/>
-    </node>
-    <node pkg="nodelet" type="nodelet" name="pad_estimator"
-          args="load pad_estimator/PadEstimatorNodelet landing_manager" output="screen">
-      <rosparam command="load" file="$(find pad_estimator)/config/pad_estimator.yaml"/>
-      <rosparam command="load" file="$(arg config_dir)/pad_estimator.yaml"/>
-    </node>
-    <node pkg="nodelet" type="nodelet" name="landing_fsm"
-          args="load landing_fsm/LandingFsmNodelet landing_manager" output="screen">
-      <rosparam command="load" file="$(find landing_fsm)/config/landing_fsm.yaml"/>
-      <rosparam command="load" file="$(arg config_dir)/landing_fsm.yaml"/>
-      <param name="auto_start" value="$(arg auto_start)"/>
-      <param name="controller" value="$(arg controller)"/>
-    </node>
+    <include file="$(dirname)/stack.launch">
+      <arg name="config_dir" value="$(arg config_dir)"/>
+      <arg name="pad_uwb" value="$(arg pad_uwb)"/>
+      <arg name="pad_tag_height" value="$(arg pad_tag_height)"/>
+      <arg name="controller" value="$(arg controller)"/>
+      <arg name="auto_start" value="$(arg auto_start)"/>
+    </include>
   </group>
 </launch>

@@ -3,8 +3,7 @@
      Include it inside the vehicle namespace. The vehicle instance fuses the rangefinder's
      height; the pad instance the fixed pad_height. -->
 <launch>
-  <!-- Your overrides of config/uwb_localizer.yaml, with the surveyed ~anchors (required). -->
-  <arg name="config" />
+  <arg name="config" default="" doc="your overrides of config/uwb_localizer.yaml, with the surveyed ~anchors, loaded after it (empty: set ~anchors otherwise; the node refuses to start without them)"/>
   <arg name="pad" default="false" />
   <arg name="height_prior" default="mavros/distance_sensor/rangefinder" />
   <!-- z of the pad's UWB tag in frame uwb, m; empty = no static prior. -->
@@ -12,14 +11,14 @@
 
   <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
     <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml" />
-    <rosparam command="load" file="$(arg config)" />
+    <rosparam if="$(eval config != '')" command="load" file="$(arg config)" />
     <remap from="height_prior" to="$(arg height_prior)" />
   </node>
 
   <group ns="pad" if="$(arg pad)">
     <node pkg="uwb_localizer" type="uwb_localizer_node" name="uwb_localizer">
       <rosparam command="load" file="$(find uwb_localizer)/config/uwb_localizer.yaml" />
-      <rosparam command="load" file="$(arg config)" />
+      <rosparam if="$(eval config != '')" command="load" file="$(arg config)" />
       <param if="$(eval pad_height != '')" name="static_height_prior" type="double"
              value="$(arg pad_height)" />
       <!-- A pad on the ground may be below the anchors' plane: a tie goes to its last fix. -->
