@@ -32,7 +32,7 @@ add_library(${PROJECT_NAME}_core
   src/core/pid_law.cpp
   src/core/guidance_law.cpp
   src/core/state_machine.cpp
-  src/core/tracking_law.cpp
+  src/core/servo_law.cpp
   src/core/visp_pbvs_law.cpp
   src/core/velocity_disturbance.cpp
   src/core/velocity_response.cpp

@@ -13,7 +13,7 @@ namespace {
 
 // Closed loop on a pad moving at `speed` m/s along x: a first-order vehicle (tau
 // 0.3 s) follows the command at 30 Hz for 20 s; returns the final |lag| in m.
-double trackingLag(TrackingLaw* law, double speed, double feedforward_gain) {
+double trackingLag(ServoLaw* law, double speed, double feedforward_gain) {
   const double dt = 1.0 / 30.0, tau = 0.3;
   double pad = 0.0, vehicle = -0.5, velocity = 0.0;
   for (int k = 0; k < 600; ++k) {

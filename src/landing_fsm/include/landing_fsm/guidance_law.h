@@ -4,7 +4,7 @@
 //    uwb_slowdown_radius, the pad's velocity fed forward; the height held at the search
 //    height (uwb_kp_z);
 //  - track (TRACKING, DESCENDING, TOUCHDOWN): the paper's eq. 20-22 (PID, or ViSP's PBVS:
-//    TrackingLaw) on the position error over the pad, the pad's velocity and its
+//    ServoLaw) on the position error over the pad, the pad's velocity and its
 //    acceleration times the vehicle's lead fed forward.
 // It estimates nothing and decides nothing: the state machine says which law, at which
 // height, with which lead.
@@ -14,7 +14,7 @@
 #include <memory>
 
 #include "landing_fsm/params.h"
-#include "landing_fsm/tracking_law.h"
+#include "landing_fsm/servo_law.h"
 
 namespace landing_fsm {
 
@@ -41,7 +41,7 @@ class GuidanceLaw {
 
  private:
   Params params_;
-  std::unique_ptr<TrackingLaw> law_;
+  std::unique_ptr<ServoLaw> law_;
 };
 
 }  // namespace landing_fsm

@@ -4,11 +4,11 @@
 #include <array>
 
 #include "landing_fsm/pid.h"
-#include "landing_fsm/tracking_law.h"
+#include "landing_fsm/servo_law.h"
 
 namespace landing_fsm {
 
-class PidLaw : public TrackingLaw {
+class PidLaw : public ServoLaw {
  public:
   explicit PidLaw(const Params& params) { setParams(params); }
   void setParams(const Params& params) override;

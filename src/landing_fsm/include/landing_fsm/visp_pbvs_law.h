@@ -11,11 +11,11 @@
 #include <visp3/visual_features/vpFeatureTranslation.h>
 #include <visp3/vs/vpServo.h>
 
-#include "landing_fsm/tracking_law.h"
+#include "landing_fsm/servo_law.h"
 
 namespace landing_fsm {
 
-class VispPbvsLaw : public TrackingLaw {
+class VispPbvsLaw : public ServoLaw {
  public:
   explicit VispPbvsLaw(const Params& params);
   void setParams(const Params& params) override;

@@ -11,7 +11,7 @@ void GuidanceLaw::setParams(const Params& params) {
   const bool new_law = !law_ || params.controller != params_.controller;
   params_ = params;
   if (new_law) {
-    law_ = makeTrackingLaw(params_);
+    law_ = makeServoLaw(params_);
   } else {
     law_->setParams(params_);
   }

@@ -11,9 +11,9 @@
 
 namespace landing_fsm {
 
-class TrackingLaw {
+class ServoLaw {
  public:
-  virtual ~TrackingLaw() = default;
+  virtual ~ServoLaw() = default;
   virtual void setParams(const Params& params) = 0;
   virtual void reset() = 0;
   // The horizontal proportional and derivative gains in force (Derived::kp_xy and
@@ -28,6 +28,6 @@ class TrackingLaw {
                                  const Eigen::Vector3d& feedforward, double dt) = 0;
 };
 
-std::unique_ptr<TrackingLaw> makeTrackingLaw(const Params& params);
+std::unique_ptr<ServoLaw> makeServoLaw(const Params& params);
 
 }  // namespace landing_fsm
