@@ -3,12 +3,16 @@
   <name>landing_common</name>
   <version>0.1.0</version>
   <description>
-    The small ROS-free helpers that more than one package of the landing stack needs, kept
-    once: the admission of a message stamp into a node's timeline (future stamps refused, a
-    clock that went back detected).
+    The small helpers that more than one package of the landing stack needs, kept once:
+    ROS-free, the admission of a message stamp into a node's timeline (future stamps
+    refused, a clock that went back detected); for the ROS layers, the strict reading of a
+    node's parameters (a wrong type or range refuses the start-up, naming the key).
   </description>
   <maintainer email="landing@example.com">Landing stack maintainers</maintainer>
   <license>BSD</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>xmlrpcpp</depend>
+  <test_depend>rostest</test_depend>
 </package>

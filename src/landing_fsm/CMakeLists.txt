@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib landing_msgs mavros_msgs geometry_msgs sensor_msgs std_srvs
-  diagnostic_updater dynamic_reconfigure)
+  diagnostic_updater dynamic_reconfigure landing_common)
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_vs visp_visual_features)
 

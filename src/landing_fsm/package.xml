@@ -15,6 +15,7 @@
   <depend>roscpp</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
+  <depend>landing_common</depend>
   <depend>landing_msgs</depend>
   <depend>mavros_msgs</depend>
   <depend>geometry_msgs</depend>

@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # roscpp & co. are for landing_sim_node only; both libraries are ROS-free.
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
-  image_transport tf2_ros diagnostic_updater landing_msgs mavros_msgs std_srvs)
+  image_transport tf2_ros diagnostic_updater landing_common landing_msgs mavros_msgs std_srvs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_robot visp_detection)

@@ -28,6 +28,7 @@
   <depend>image_transport</depend>
   <depend>tf2_ros</depend>
   <depend>diagnostic_updater</depend>
+  <depend>landing_common</depend>
   <depend>landing_msgs</depend>
   <depend>mavros_msgs</depend>
   <depend>std_srvs</depend>

@@ -49,7 +49,7 @@ add_library(tag_servo_core
   src/core/board_visibility.cpp
   src/core/pad_pose.cpp
   src/core/missing_tags.cpp
-  src/core/pad_tracker.cpp
+  src/core/pad_detector.cpp
   src/core/roi_predictor.cpp
   src/core/tag_detector.cpp
 )
@@ -71,7 +71,7 @@ install(TARGETS tag_servo_core tag_servo_detect tag_servo_nodelet tag_servo_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

@@ -3,7 +3,7 @@
   <name>tag_servo</name>
   <version>0.1.0</version>
   <description>
-    ViSP AprilTag tracker for the landing pad: ROI tracking, a multi-tag landing board,
+    ViSP AprilTag detector for the landing pad: ROI prediction, a multi-tag landing board,
     flip-free planar pose with the IMU's gravity direction, tf2 camera-to-body
     transform, and the pad's pose in the level frame for pad_estimator. ROS-free core
     library plus a nodelet.

@@ -47,11 +47,11 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   error = load("bad_timeout");
   EXPECT_EQ(error.rfind("state_timeout_s = 0.5 s is outside [1.5, 30] s", 0), 0u) << error;
   error = load("bad_retries");
-  EXPECT_EQ(error, "parameter ~max_retries must be an integer");
+  EXPECT_EQ(error, "~max_retries must be an integer");
   error = load("bad_lock");
   EXPECT_EQ(error, "~reconfigure_lock must be none, descent or flight, not 'sometimes'");
   error = load("bad_lock_type");
-  EXPECT_EQ(error, "parameter ~reconfigure_lock has the wrong type");
+  EXPECT_EQ(error, "~reconfigure_lock has the wrong type");
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // libFuzzer target (built and run by scripts/fuzz, not by catkin): random images and random
-// camera intrinsics (NaN, inf, huge, negative, any distortion) through PadTracker, the
+// camera intrinsics (NaN, inf, huge, negative, any distortion) through PadDetector, the
 // nodelet's path from an image to a pad measurement (tag detection in the predicted ROI,
 // full-frame fallback, flip choice, fused pose, covariance), over 1-3 frames so that the
 // ROI prediction runs too. Input format: detector_input.h. Any crash, sanitizer report,
@@ -17,7 +17,7 @@
 
 #include "detector_input.h"
 #include "tag_servo/frames.h"
-#include "tag_servo/pad_tracker.h"
+#include "tag_servo/pad_detector.h"
 
 namespace {
 
@@ -40,19 +40,19 @@ tag_servo::PadBoard board() {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const DetectorInput in = tag_servo::fuzz::decodeHeader(data, size);
-  tag_servo::TrackerConfig config;
+  tag_servo::PadDetectorConfig config;
   static const double kDecimate[] = {1.0, 1.5, 2.0, 3.0};
   config.detector.decimate = kDecimate[(in.flags >> 4) & 3];
   config.detector.quad_sigma = (in.flags & 0x40) ? 0.8 : 0.0;
   config.use_roi = !(in.flags & 0x80);
-  // One tracker per configuration, made once (building the detector's tag family tables is
+  // One PadDetector per configuration, made once (building the detector's tag family tables is
   // the costly part) and reset for every input, so that an input's result does not depend
   // on the ones before it.
-  static std::unique_ptr<tag_servo::PadTracker> trackers[16];
+  static std::unique_ptr<tag_servo::PadDetector> trackers[16];
   auto& tracker_ptr = trackers[(in.flags >> 4) & 0x0f];
-  if (!tracker_ptr) tracker_ptr = std::make_unique<tag_servo::PadTracker>(board(), config);
-  tag_servo::PadTracker& tracker = *tracker_ptr;
-  tracker.reset();
+  if (!tracker_ptr) tracker_ptr = std::make_unique<tag_servo::PadDetector>(board(), config);
+  tag_servo::PadDetector& pad_detector = *tracker_ptr;
+  pad_detector.reset();
 
   tag_servo::CameraModel cam;
   cam.width = in.camera_width ? in.camera_width : in.width;
@@ -88,7 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       }
     }
     const double stamp = 100.0 + ((in.order & 1) ? -f : f) * period;
-    const tag_servo::TrackResult result = tracker.process(stamp, image, cam, up_cam);
+    const tag_servo::PadDetectorResult result = pad_detector.process(stamp, image, cam, up_cam);
     if (!result.roi.fullFrame()) {
       const tag_servo::Roi& roi = result.roi;
       if (roi.x < 0 || roi.y < 0 || roi.x + roi.width > cam.width ||

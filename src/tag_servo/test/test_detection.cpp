@@ -8,7 +8,7 @@
 #include "../src/tools/rendered_scene.h"
 #include "tag_servo/board_visibility.h"
 #include "tag_servo/frames.h"
-#include "tag_servo/pad_tracker.h"
+#include "tag_servo/pad_detector.h"
 
 namespace tag_servo {
 namespace {
@@ -60,10 +60,10 @@ Error padError(const Frame& f, const PadMeasurement& m) {
 TEST(RenderedDetection, PoseAcrossHeightsAndTilts) {
   // The paper's single 0.38 m tag, full-resolution detection.
   RenderedScene scene{landing_sim::Board()};
-  TrackerConfig config;
+  PadDetectorConfig config;
   config.detector.decimate = 1.0;
   config.use_roi = false;
-  PadTracker tracker(scene.board(), config);
+  PadDetector pad_detector(scene.board(), config);
   unsigned seed = 1;
   for (double h : {0.5, 1.0, 2.0, 4.0, 8.0}) {
     for (double tilt_deg : {0.0, 10.0, 25.0}) {
@@ -71,7 +71,7 @@ TEST(RenderedDetection, PoseAcrossHeightsAndTilts) {
       const double t = tilt_deg * kDeg;
       const vpHomogeneousMatrix pMb = lookingAtPad(scene, h, 0.5 * t, t, 0.3);
       const Frame f = renderFrame(scene, pMb, seed++);
-      const TrackResult r = tracker.process(0.0, f.image, scene.camera(), &f.up);
+      const PadDetectorResult r = pad_detector.process(0.0, f.image, scene.camera(), &f.up);
       ASSERT_TRUE(r.pad_found) << "h=" << h << " tilt=" << tilt_deg << ": " << r.why;
       const Error e = padError(f, r.pad);
       // Single noisy frames: within 1.5 % of the height (the bench reports medians);
@@ -86,14 +86,14 @@ TEST(RenderedDetection, PoseAcrossHeightsAndTilts) {
 
 TEST(RenderedDetection, CovarianceGrowsWithDistance) {
   RenderedScene scene{landing_sim::Board()};
-  TrackerConfig config;
+  PadDetectorConfig config;
   config.use_roi = false;
   config.detector.decimate = 1.0;
-  PadTracker tracker(scene.board(), config);
+  PadDetector pad_detector(scene.board(), config);
   double last = 0.0;
   for (double h : {1.0, 2.0, 4.0}) {
     const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0, 0, h), 3);
-    const TrackResult r = tracker.process(0.0, f.image, scene.camera(), &f.up);
+    const PadDetectorResult r = pad_detector.process(0.0, f.image, scene.camera(), &f.up);
     ASSERT_TRUE(r.pad_found);
     EXPECT_GT(r.pad.covariance_cam(2, 2), 3.0 * last);  // depth sigma ~ h^2
     last = r.pad.covariance_cam(2, 2);
@@ -105,17 +105,17 @@ TEST(RenderedDetection, GravityResolvesTheFlip) {
   // to a fraction of a pixel, their normals ~40 deg apart. The attitude must pick the
   // level one every time.
   RenderedScene scene{landing_sim::Board()};
-  TrackerConfig config;
+  PadDetectorConfig config;
   config.use_roi = false;
   config.detector.decimate = 1.0;
-  PadTracker tracker(scene.board(), config);
+  PadDetector pad_detector(scene.board(), config);
   int ambiguous = 0;
   for (unsigned seed = 0; seed < 12; ++seed) {
     const double h = 6.0 + (seed % 3);
     const double off = (0.3 + 0.1 * (seed % 4)) * h;
     const Frame f = renderFrame(
         scene, RenderedScene::bodyInPad(off, 0.2 * (seed % 2), h, 0.02, -0.02, 0.1 * seed), seed);
-    const TrackResult r = tracker.process(0.0, f.image, scene.camera(), &f.up);
+    const PadDetectorResult r = pad_detector.process(0.0, f.image, scene.camera(), &f.up);
     ASSERT_TRUE(r.pad_found) << r.why;
     EXPECT_LT(padError(f, r.pad).normal_deg, 10.0) << "seed " << seed;
     EXPECT_LT(padError(f, r.pad).horizontal, 0.015 * h) << "seed " << seed;
@@ -133,25 +133,25 @@ TEST(RenderedDetection, RejectsAPoseWhenThePadIsNotLevel) {
   // The attitude says the camera looks straight down but the image shows the pad at
   // 50 deg: no solution is level, so no pose (rather than a wrong one).
   RenderedScene scene{landing_sim::Board()};
-  TrackerConfig config;
+  PadDetectorConfig config;
   config.use_roi = false;
-  PadTracker tracker(scene.board(), config);
+  PadDetector pad_detector(scene.board(), config);
   const Frame f = renderFrame(scene, lookingAtPad(scene, 1.5, 0, 50 * kDeg, 0), 5);
   const Eigen::Vector3d wrong_up(0, 0, -1);
-  const TrackResult r = tracker.process(0.0, f.image, scene.camera(), &wrong_up);
+  const PadDetectorResult r = pad_detector.process(0.0, f.image, scene.camera(), &wrong_up);
   EXPECT_EQ(r.observations.size(), 1u);
   EXPECT_FALSE(r.pad_found);
 }
 
 TEST(RenderedDetection, BoardStaysMeasurableFromFarToTouchdown) {
   RenderedScene scene{landingBoard()};
-  TrackerConfig config;
+  PadDetectorConfig config;
   config.detector.decimate = 1.0;
   config.use_roi = false;
-  PadTracker tracker(scene.board(), config);
+  PadDetector pad_detector(scene.board(), config);
   for (double h : {6.0, 2.0, 0.6, 0.2}) {
     const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0.01, 0.02, h, 0.02, -0.03), 7);
-    const TrackResult r = tracker.process(0.0, f.image, scene.camera(), &f.up);
+    const PadDetectorResult r = pad_detector.process(0.0, f.image, scene.camera(), &f.up);
     ASSERT_TRUE(r.pad_found) << "h=" << h << ": " << r.why;
     EXPECT_LT(padError(f, r.pad).horizontal, 0.005 * h + 0.002) << "h=" << h;
     std::vector<int> ids;
@@ -172,9 +172,9 @@ TEST(RenderedDetection, UnconfiguredTagGivesNoPose) {
   RenderedScene scene{board};
   PadBoard configured = scene.board();
   configured.tags[0].id = 0;  // we look for id 0, the pad shows id 5
-  PadTracker tracker(configured, TrackerConfig());
+  PadDetector pad_detector(configured, PadDetectorConfig());
   const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0, 0, 2.0), 9);
-  const TrackResult r = tracker.process(0.0, f.image, scene.camera(), &f.up);
+  const PadDetectorResult r = pad_detector.process(0.0, f.image, scene.camera(), &f.up);
   ASSERT_EQ(r.observations.size(), 1u);
   EXPECT_EQ(r.observations[0].id, 5);
   EXPECT_TRUE(r.observations[0].candidates.empty());
@@ -186,12 +186,12 @@ TEST(RenderedDetection, UnconfiguredTagGivesNoPose) {
 // TagDetector::detect. Such a camera is invalid: the tag is reported without a pose.
 TEST(RenderedDetection, DenormalFocalLengthGivesNoPoseAndNoThrow) {
   RenderedScene scene{landing_sim::Board()};
-  PadTracker tracker(scene.board(), TrackerConfig());
+  PadDetector pad_detector(scene.board(), PadDetectorConfig());
   const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0, 0, 2.0), 9);
   CameraModel cam = scene.camera();
   cam.fx = 1e-300;
-  TrackResult r;
-  EXPECT_NO_THROW(r = tracker.process(0.0, f.image, cam, &f.up));
+  PadDetectorResult r;
+  EXPECT_NO_THROW(r = pad_detector.process(0.0, f.image, cam, &f.up));
   ASSERT_EQ(r.observations.size(), 1u);
   EXPECT_FALSE(r.pad_found);
 }
@@ -217,12 +217,12 @@ TEST(RenderedDetection, DistortedImageCornersAreUndistorted) {
       distorted[static_cast<int>(grid[i].y())][static_cast<int>(grid[i].x())] = f.image[v][u];
     }
   }
-  TrackerConfig config;
+  PadDetectorConfig config;
   config.use_roi = false;
-  PadTracker with(scene.board(), config), without(scene.board(), config);
-  const TrackResult r = with.process(0.0, distorted, cam, &f.up);
+  PadDetector with(scene.board(), config), without(scene.board(), config);
+  const PadDetectorResult r = with.process(0.0, distorted, cam, &f.up);
   ASSERT_TRUE(r.pad_found) << r.why;
-  const TrackResult r0 = without.process(0.0, distorted, scene.camera(), &f.up);
+  const PadDetectorResult r0 = without.process(0.0, distorted, scene.camera(), &f.up);
   ASSERT_TRUE(r0.pad_found) << r0.why;
   const double e = padError(f, r.pad).horizontal, e0 = padError(f, r0.pad).horizontal;
   EXPECT_LT(e, 0.02);  // nearest-neighbour warping costs some accuracy
@@ -231,17 +231,17 @@ TEST(RenderedDetection, DistortedImageCornersAreUndistorted) {
 
 TEST(RenderedDetection, RoiTrackingFollowsAMovingPadAndFallsBack) {
   RenderedScene scene{landing_sim::Board()};
-  TrackerConfig config;
-  PadTracker roi(scene.board(), config);
+  PadDetectorConfig config;
+  PadDetector roi(scene.board(), config);
   config.use_roi = false;
-  PadTracker full(scene.board(), config);
+  PadDetector full(scene.board(), config);
   int hits = 0;
   for (int k = 0; k < 12; ++k) {
     const double t = k * 0.125;
     // The pad drifts at 0.3 m/s under a vehicle at 3 m.
     const Frame f = renderFrame(scene, RenderedScene::bodyInPad(-0.3 * t, 0.1, 3.0), 20 + k);
-    const TrackResult a = roi.process(t, f.image, scene.camera(), &f.up);
-    const TrackResult b = full.process(t, f.image, scene.camera(), &f.up);
+    const PadDetectorResult a = roi.process(t, f.image, scene.camera(), &f.up);
+    const PadDetectorResult b = full.process(t, f.image, scene.camera(), &f.up);
     ASSERT_TRUE(a.pad_found && b.pad_found);
     if (a.roi_hit) {
       ++hits;
@@ -254,7 +254,7 @@ TEST(RenderedDetection, RoiTrackingFollowsAMovingPadAndFallsBack) {
   EXPECT_GE(hits, 10);  // all but the first frame (and maybe the second)
   // A jump out of the predicted region: the full-frame fallback still finds it.
   const Frame far = renderFrame(scene, RenderedScene::bodyInPad(1.5, -1.0, 3.0), 40);
-  const TrackResult c = roi.process(1.5, far.image, scene.camera(), &far.up);
+  const PadDetectorResult c = roi.process(1.5, far.image, scene.camera(), &far.up);
   EXPECT_TRUE(c.pad_found);
   EXPECT_FALSE(c.roi_hit);
 }
@@ -273,14 +273,14 @@ TEST(RenderedDetection, BoardVisibilityHeightsBoundWhereTheTagIsFound) {
       landing_sim::CameraConfig cc;
       cc.hfov_deg = hfov;
       RenderedScene scene(b, cc);
-      TrackerConfig config;  // decimate 2, as config/tag_servo.yaml
+      PadDetectorConfig config;  // decimate 2, as config/tag_servo.yaml
       config.use_roi = false;
       config.detector.family = family;
-      PadTracker tracker(scene.board(), config);
+      PadDetector pad_detector(scene.board(), config);
       const BoardVisibility v = boardVisibility(scene.board(), scene.camera(), 16.0);
       const auto found = [&](double h, double yaw) {
         const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0, 0, h, 0, 0, yaw), 3);
-        return tracker.process(0.0, f.image, scene.camera(), &f.up).pad_found;
+        return pad_detector.process(0.0, f.image, scene.camera(), &f.up).pad_found;
       };
       const std::string where = std::string(family) + " hfov " + std::to_string(hfov);
       EXPECT_TRUE(found(v.detect_height, 0.0)) << where << " at " << v.detect_height;

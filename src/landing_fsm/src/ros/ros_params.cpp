@@ -2,18 +2,25 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+
+#include "landing_common/ros/param.h"
 
 namespace landing_fsm {
 
 namespace {
 
-// A parameter of the wrong type is an error, never silently the default.
+// The stack's one strict reader (a wrong type is an error, never silently the default,
+// and 1.5 is not an int), its error kept in *error: the first one found is reported.
 template <typename T>
 bool read(const ros::NodeHandle& pnh, const std::string& name, T* value, std::string* error) {
-  if (!pnh.hasParam(name)) return true;
-  if (pnh.getParam(name, *value)) return true;
-  if (error->empty()) *error = "parameter ~" + name + " has the wrong type";
-  return false;
+  try {
+    landing_common::param::read(pnh, name, value);
+    return true;
+  } catch (const std::invalid_argument& e) {
+    if (error->empty()) *error = e.what();
+    return false;
+  }
 }
 
 }  // namespace
@@ -88,8 +95,7 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
     if (!numeric) {
       ok = false;
       if (error->empty()) {
-        *error =
-            "parameter ~" + param->name + (is_int ? " must be an integer" : " must be a number");
+        *error = "~" + param->name + (is_int ? " must be an integer" : " must be a number");
       }
     }
   }

@@ -9,41 +9,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "landing_common/ros/param.h"
+
 namespace landing_sim {
 namespace {
 
-// Whether a parameter server value has the type of T (roscpp's getParam() rounds 1.5 to
-// an int; param() keeps the default for a value of the wrong type).
-bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const int*) {
-  return v.getType() == XmlRpc::XmlRpcValue::TypeInt;
-}
-bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const double*) {
-  return v.getType() == XmlRpc::XmlRpcValue::TypeInt ||
-         v.getType() == XmlRpc::XmlRpcValue::TypeDouble;
-}
-bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const bool*) {
-  return v.getType() == XmlRpc::XmlRpcValue::TypeBoolean;
-}
-
-template <typename T>
-void read(const ros::NodeHandle& pnh, const std::string& name, T* value,
-          const std::function<bool(const T&)>& ok, const char* requirement) {
-  XmlRpc::XmlRpcValue raw;
-  if (pnh.getParam(name, raw) && (!hasTypeOf(raw, value) || !pnh.getParam(name, *value))) {
-    throw std::invalid_argument("~" + name + " has the wrong type (" + requirement + ")");
-  }
-  if (!ok(*value)) {
-    std::ostringstream s;
-    s << "~" << name << " = " << *value << " " << requirement;
-    throw std::invalid_argument(s.str());
-  }
-}
-
-const std::function<bool(const bool&)> kAnyBool = [](const bool&) { return true; };
-
-std::function<bool(const double&)> inRange(double lo, double hi) {
-  return [lo, hi](const double& v) { return v >= lo && v <= hi; };  // false for NaN
-}
+namespace param = landing_common::param;
 
 // The parameter server stores {camera/image_raw: 2} as nested maps.
 void readWaits(const XmlRpc::XmlRpcValue& v, const std::string& topic,
@@ -74,22 +45,24 @@ void readWaits(const XmlRpc::XmlRpcValue& v, const std::string& topic,
 
 SimNodeParams loadSimNodeParams(const ros::NodeHandle& pnh, const Scenario& scenario) {
   SimNodeParams p;
-  read<int>(
+  param::read<int>(
       pnh, "seed", &p.seed, [](const int& v) { return v >= -1; }, "must be >= -1");
   // 1000x real time is beyond what any host runs the physics at; above it is a typo.
-  read(pnh, "real_time_factor", &p.real_time_factor, inRange(0.0, 1000.0),
-       "must be in [0, 1000] (0 = as fast as possible)");
-  read(pnh, "physics_rate_hz", &p.physics_rate_hz, inRange(50.0, 5000.0),
-       "must be in [50, 5000] (Hz)");
-  read(pnh, "lockstep", &p.lockstep, kAnyBool, "bool");
-  read(pnh, "lockstep_timeout_s", &p.lockstep_timeout_s, inRange(0.01, 60.0),
-       "must be in [0.01, 60] (s)");
-  read(pnh, "wait_for_stack_s", &p.wait_for_stack_s, inRange(0.0, 3600.0),
-       "must be in [0, 3600] (s)");
-  read(pnh, "publish_clock", &p.publish_clock, kAnyBool, "bool");
-  read(pnh, "clock_start_s", &p.clock_start_s, inRange(1.0, 1e9), "must be in [1, 1e9] (s)");
-  read(pnh, "exit_on_result", &p.exit_on_result, kAnyBool, "bool");
-  read(pnh, "linger_s", &p.linger_s, inRange(0.0, 3600.0), "must be in [0, 3600] (s)");
+  param::read(pnh, "real_time_factor", &p.real_time_factor, param::inRange(0.0, 1000.0),
+              "must be in [0, 1000] (0 = as fast as possible)");
+  param::read(pnh, "physics_rate_hz", &p.physics_rate_hz, param::inRange(50.0, 5000.0),
+              "must be in [50, 5000] (Hz)");
+  param::read(pnh, "lockstep", &p.lockstep, param::any<bool>(), "bool");
+  param::read(pnh, "lockstep_timeout_s", &p.lockstep_timeout_s, param::inRange(0.01, 60.0),
+              "must be in [0.01, 60] (s)");
+  param::read(pnh, "wait_for_stack_s", &p.wait_for_stack_s, param::inRange(0.0, 3600.0),
+              "must be in [0, 3600] (s)");
+  param::read(pnh, "publish_clock", &p.publish_clock, param::any<bool>(), "bool");
+  param::read(pnh, "clock_start_s", &p.clock_start_s, param::inRange(1.0, 1e9),
+              "must be in [1, 1e9] (s)");
+  param::read(pnh, "exit_on_result", &p.exit_on_result, param::any<bool>(), "bool");
+  param::read(pnh, "linger_s", &p.linger_s, param::inRange(0.0, 3600.0),
+              "must be in [0, 3600] (s)");
 
   // Every rate is a whole number of physics steps at most one step apart: a rate above
   // the physics rate would silently run at the physics rate.
@@ -97,10 +70,10 @@ SimNodeParams loadSimNodeParams(const ros::NodeHandle& pnh, const Scenario& scen
   up_to << "must be in (0, ~physics_rate_hz = " << p.physics_rate_hz << "] (Hz)";
   const std::string rate_rule = up_to.str();
   const auto rate = [&](const double& v) { return v > 0.0 && v <= p.physics_rate_hz; };
-  read<double>(pnh, "control_rate_hz", &p.control_rate_hz, rate, rate_rule.c_str());
-  read<double>(pnh, "imu_rate_hz", &p.imu_rate_hz, rate, rate_rule.c_str());
-  read<double>(pnh, "telemetry_rate_hz", &p.telemetry_rate_hz, rate, rate_rule.c_str());
-  read<double>(pnh, "marker_rate_hz", &p.marker_rate_hz, rate, rate_rule.c_str());
+  param::read<double>(pnh, "control_rate_hz", &p.control_rate_hz, rate, rate_rule.c_str());
+  param::read<double>(pnh, "imu_rate_hz", &p.imu_rate_hz, rate, rate_rule.c_str());
+  param::read<double>(pnh, "telemetry_rate_hz", &p.telemetry_rate_hz, rate, rate_rule.c_str());
+  param::read<double>(pnh, "marker_rate_hz", &p.marker_rate_hz, rate, rate_rule.c_str());
   for (const auto& [what, hz] : {std::make_pair("camera.rate_hz", scenario.camera.rate_hz),
                                  std::make_pair("uwb.rate_hz", scenario.uwb.rate_hz)}) {
     if (hz > p.physics_rate_hz) {

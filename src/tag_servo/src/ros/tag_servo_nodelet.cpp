@@ -34,7 +34,7 @@
 #include "tag_servo/frames.h"
 #include "tag_servo/image_convert.h"
 #include "tag_servo/level_measurement.h"
-#include "tag_servo/pad_tracker.h"
+#include "tag_servo/pad_detector.h"
 #include "tag_servo/ros/tag_servo_params.h"
 
 namespace tag_servo {
@@ -135,7 +135,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     const TagServoParams p = loadTagServoParams(pnh);  // throws naming the bad key
     board_ = p.board;
     surface_radius_ = board_.surfaceRadius();
-    tracker_ = std::make_unique<PadTracker>(board_, p.tracker);
+    pad_detector_ = std::make_unique<PadDetector>(board_, p.pad_detector);
     base_frame_ = p.base_frame;
     stabilized_frame_ = p.stabilized_frame;
     camera_frame_ = p.camera_frame;
@@ -238,7 +238,7 @@ class TagServoNodelet : public nodelet::Nodelet {
 
   // The board's heights for this camera, published (latched) and logged when they change.
   void publishVisibility(const CameraModel& cam, const std_msgs::Header& header) {
-    const double min_tag_px = tracker_->config().missing_tag.min_tag_px;
+    const double min_tag_px = pad_detector_->config().missing_tag.min_tag_px;
     const BoardVisibility v = boardVisibility(board_, cam, min_tag_px);
     if (visibility_published_ && std::abs(v.fit_height - visibility_.fit_height) < 1e-6 &&
         std::abs(v.detect_height - visibility_.detect_height) < 1e-6) {
@@ -343,7 +343,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     // mount.
     const Eigen::Isometry3d T_level_cam = Eigen::Isometry3d(q_world_body) * T_bl_cam;
     const Eigen::Vector3d up = upInCamera(T_level_cam);
-    const TrackResult r = tracker_->process(stamp.toSec(), mono_, cam, &up);
+    const PadDetectorResult r = pad_detector_->process(stamp.toSec(), mono_, cam, &up);
     if (r.roi_hit) ++roi_hits_;
     if (r.contradicted) ++contradicted_;
 
@@ -411,7 +411,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     publishDebug(msg, r);
   }
 
-  void publishDebug(const sensor_msgs::Image& msg, const TrackResult& r) {
+  void publishDebug(const sensor_msgs::Image& msg, const PadDetectorResult& r) {
     if (debug_pub_.getNumSubscribers() == 0) return;  // drawing costs: only when watched
     cv::Mat gray(mono_.getHeight(), mono_.getWidth(), CV_8UC1, mono_.bitmap);
     cv::Mat bgr;
@@ -483,7 +483,7 @@ class TagServoNodelet : public nodelet::Nodelet {
   ros::Publisher visibility_pub_;
   BoardVisibility visibility_;  // last published (camera_info callback only)
   bool visibility_published_ = false;
-  std::unique_ptr<PadTracker> tracker_;  // used by the image thread only
+  std::unique_ptr<PadDetector> pad_detector_;  // used by the image thread only
   AttitudeHistory attitude_{kAttitudeHistoryS};
   std::string base_frame_, stabilized_frame_, camera_frame_, pad_frame_, level_axes_frame_;
   bool publish_stabilized_tf_ = true;

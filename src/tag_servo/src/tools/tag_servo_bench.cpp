@@ -22,7 +22,7 @@
 #include "rendered_scene.h"
 #include "tag_servo/frames.h"
 #include "tag_servo/level_measurement.h"
-#include "tag_servo/pad_tracker.h"
+#include "tag_servo/pad_detector.h"
 
 namespace tag_servo {
 namespace {
@@ -136,8 +136,8 @@ double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
 void benchDetection() {
   RenderedScene scene{landing_sim::Board()};
   const CameraModel cam = scene.camera();
-  TrackerConfig roi_config;  // the node's defaults
-  TrackerConfig full_config = roi_config;
+  PadDetectorConfig roi_config;  // the node's defaults
+  PadDetectorConfig full_config = roi_config;
   full_config.use_roi = false;
   const double heights[] = {1.0, 2.0, 4.0, 6.0, 8.0};
 
@@ -146,7 +146,7 @@ void benchDetection() {
   std::printf("# per height: %u frames each, pad drifting at 0.3 m/s, noise %.0f grey levels\n",
               24 * kPasses, kNoise);
   // Per height, three passes of the pad under the vehicle, from different starting
-  // offsets; the stamps continue so that the ROI tracker sees each pass as a new
+  // offsets; the stamps continue so that the ROI prediction sees each pass as a new
   // acquisition. Rendered once, measured at each decimation.
   std::vector<std::vector<Frame>> frames_at(std::size(heights));
   for (size_t i = 0; i < std::size(heights); ++i) {
@@ -166,16 +166,16 @@ void benchDetection() {
     for (size_t i = 0; i < std::size(heights); ++i) {
       const double h = heights[i];
       const std::vector<Frame>& frames = frames_at[i];
-      PadTracker full(scene.board(), full_config), roi(scene.board(), roi_config);
+      PadDetector full(scene.board(), full_config), roi(scene.board(), roi_config);
       std::vector<double> err, err_nograv;
       int flips = 0, flips_nograv = 0, poses = 0;
       for (const Frame& f : frames) {
         auto a = std::chrono::steady_clock::now();
         plain_found += plain.detectAndPose(f.image, cam, 0.38) > 0;
         auto b = std::chrono::steady_clock::now();
-        const TrackResult rf = full.process(f.stamp, f.image, cam, &f.up);
+        const PadDetectorResult rf = full.process(f.stamp, f.image, cam, &f.up);
         auto c = std::chrono::steady_clock::now();
-        const TrackResult rr = roi.process(f.stamp, f.image, cam, &f.up);
+        const PadDetectorResult rr = roi.process(f.stamp, f.image, cam, &f.up);
         auto d = std::chrono::steady_clock::now();
         t_plain += seconds(a, b);
         t_full += seconds(b, c);
@@ -187,7 +187,7 @@ void benchDetection() {
         if (rr.pad_found) {
           ++poses;
           err.push_back(horizontalError(f, rr.pad.cMp));
-          // The solution the tracker chose (before level_pad replaces its tilt).
+          // The solution PadDetector chose (before level_pad replaces its tilt).
           for (const auto& obs : rr.observations) {
             const int k = chooseFlip(obs.candidates, &f.up, roi_config.pose);
             if (k >= 0) flips += isFlip(f, obs, obs.candidates[k]);
@@ -204,7 +204,7 @@ void benchDetection() {
           flips_nograv += isFlip(f, obs, obs.candidates[k]);
         }
       }
-      // Accuracy of the deployed configuration (ROI tracker with the IMU's gravity).
+      // Accuracy of the deployed configuration (ROI prediction with the IMU's gravity).
       const double n = static_cast<double>(frames.size());
       std::printf("accuracy_decimate%.0f_h%.0fm_detected: %.0f %% of frames\n", decimate, h,
                   100.0 * poses / n);
@@ -292,8 +292,8 @@ void writePaperStream(const std::string& path) {
   StreamFile out(path,
                  "paper stream: 8 Hz, pad 0.3 m/s, vehicle swaying (velocity input with 0.05 m/s "
                  "noise, 0.036 m/s bias), 3 m");
-  TrackerConfig config;
-  PadTracker tracker(scene.board(), config);
+  PadDetectorConfig config;
+  PadDetector pad_detector(scene.board(), config);
   std::mt19937 rng(5);
   std::normal_distribution<double> vel_noise(0.0, 0.05);  // m/s per 50 Hz sample
   const Eigen::Vector3d velocity_bias(0.03, -0.02, 0.0);  // m/s
@@ -314,7 +314,7 @@ void writePaperStream(const std::string& path) {
       Frame f;
       scene.render(pMc, kNoise, rng, f.image);
       f.up = RenderedScene::upInCamera(pMc);
-      const TrackResult r = tracker.process(t, f.image, cam, &f.up);
+      const PadDetectorResult r = pad_detector.process(t, f.image, cam, &f.up);
       ++captured;
       if (!r.pad_found) continue;
       // Eq. 9 with the (known) camera attitude: pad centre in the level frame.
@@ -347,8 +347,8 @@ void writeMotionStream(const std::string& path, const std::string& description,
     return Eigen::Vector3d(pad.position(t - behind) + Eigen::Vector3d(0.0, 0.0, height));
   };
   StreamFile out(path, description);
-  TrackerConfig config;
-  PadTracker tracker(scene.board(), config);
+  PadDetectorConfig config;
+  PadDetector pad_detector(scene.board(), config);
   std::mt19937 rng(seed);
   std::normal_distribution<double> vel_noise(0.0, 0.05);
   const Eigen::Vector3d velocity_bias(0.03, -0.02, 0.0);
@@ -371,7 +371,7 @@ void writeMotionStream(const std::string& path, const std::string& description,
       vpImage<unsigned char> image;
       scene.render(pMc, kNoise, rng, image);
       const Eigen::Vector3d up = RenderedScene::upInCamera(pMc);
-      const TrackResult r = tracker.process(t, image, cam, &up);
+      const PadDetectorResult r = pad_detector.process(t, image, cam, &up);
       ++captured;
       if (!r.pad_found) continue;
       const Eigen::Isometry3d bsTc = toEigen(RenderedScene::bodyInPad(0, 0, 0, roll, pitch, 0.0) *

@@ -8,13 +8,13 @@
 #include <string>
 
 #include "tag_servo/pad_board.h"
-#include "tag_servo/pad_tracker.h"
+#include "tag_servo/pad_detector.h"
 
 namespace tag_servo {
 
 struct TagServoParams {
-  PadBoard board;         // ~board_file, or the single ~tag_id / ~tag_size of ~tag_family
-  TrackerConfig tracker;  // detector, ROI and pose options
+  PadBoard board;                  // ~board_file, or the single ~tag_id / ~tag_size of ~tag_family
+  PadDetectorConfig pad_detector;  // detector, ROI and pose options
   std::string base_frame = "base_link";
   std::string stabilized_frame = "base_stabilized";
   std::string camera_frame = "camera_optical_frame";
@@ -29,7 +29,7 @@ struct TagServoParams {
 // Reads every parameter of `pnh` (unset ones keep the documented default). Throws
 // std::invalid_argument whose message starts with "~<key>" for a value of the wrong type
 // (never silently the default), out of range, a board file that cannot be loaded, or a
-// combination the tracker refuses.
+// combination PadDetector refuses.
 TagServoParams loadTagServoParams(const ros::NodeHandle& pnh);
 
 }  // namespace tag_servo

@@ -1,4 +1,4 @@
-#include "tag_servo/pad_tracker.h"
+#include "tag_servo/pad_detector.h"
 
 #include <algorithm>
 #include <set>
@@ -6,7 +6,7 @@
 
 namespace tag_servo {
 
-std::string TrackerConfig::invalidReason() const {
+std::string PadDetectorConfig::invalidReason() const {
   std::string why = detector.invalidReason();
   if (why.empty()) why = pose.invalidReason();
   if (why.empty()) why = roi.invalidReason();
@@ -16,7 +16,7 @@ std::string TrackerConfig::invalidReason() const {
 
 namespace {
 
-const PadBoard& checked(const PadBoard& board, const TrackerConfig& config) {
+const PadBoard& checked(const PadBoard& board, const PadDetectorConfig& config) {
   std::string why = board.invalidReason();
   if (why.empty()) why = config.invalidReason();
   if (why.empty() && board.family != config.detector.family) {
@@ -29,7 +29,7 @@ const PadBoard& checked(const PadBoard& board, const TrackerConfig& config) {
 
 }  // namespace
 
-PadTracker::PadTracker(const PadBoard& board, const TrackerConfig& config)
+PadDetector::PadDetector(const PadBoard& board, const PadDetectorConfig& config)
     : board_(checked(board, config)),
       config_(config),
       detector_(config.detector),
@@ -40,9 +40,9 @@ PadTracker::PadTracker(const PadBoard& board, const TrackerConfig& config)
   for (const auto& t : board_.tags) largest_tag_ = std::max(largest_tag_, t.size);
 }
 
-TrackResult PadTracker::process(double stamp, const vpImage<unsigned char>& image,
-                                const CameraModel& cam, const Eigen::Vector3d* up_cam) {
-  TrackResult r;
+PadDetectorResult PadDetector::process(double stamp, const vpImage<unsigned char>& image,
+                                       const CameraModel& cam, const Eigen::Vector3d* up_cam) {
+  PadDetectorResult r;
   double depth = 0.0, decimate = 0.0;
   if (config_.use_roi) r.roi = roi_.predict(stamp, cam, outline_, &depth);
   if (!r.roi.fullFrame() && largest_tag_ * cam.fx < config_.roi.full_resolution_below_px * depth) {
@@ -64,9 +64,9 @@ TrackResult PadTracker::process(double stamp, const vpImage<unsigned char>& imag
   return r;
 }
 
-bool PadTracker::estimate(const std::vector<TagObservation>& observations, const CameraModel& cam,
-                          const Eigen::Vector3d* up_cam, const Roi& searched,
-                          TrackResult* r) const {
+bool PadDetector::estimate(const std::vector<TagObservation>& observations, const CameraModel& cam,
+                           const Eigen::Vector3d* up_cam, const Roi& searched,
+                           PadDetectorResult* r) const {
   if (!estimator_.estimate(observations, cam, up_cam, &r->pad, &r->why)) return false;
   // Every board tag the detector found counts, fused or not (a tag whose own pose was
   // not level is still there).

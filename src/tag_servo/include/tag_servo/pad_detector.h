@@ -18,7 +18,7 @@
 
 namespace tag_servo {
 
-struct TrackerConfig {
+struct PadDetectorConfig {
   DetectorConfig detector;
   PoseConfig pose;
   RoiConfig roi;
@@ -27,7 +27,7 @@ struct TrackerConfig {
   std::string invalidReason() const;
 };
 
-struct TrackResult {
+struct PadDetectorResult {
   std::vector<TagObservation> observations;  // every tag found, configured or not
   bool pad_found = false;
   PadMeasurement pad;         // valid when pad_found
@@ -37,30 +37,31 @@ struct TrackResult {
   bool contradicted = false;  // a pose was refused: a board tag it puts in view is missing
 };
 
-class PadTracker {
+class PadDetector {
  public:
-  PadTracker(const PadBoard& board, const TrackerConfig& config);  // throws std::invalid_argument
+  PadDetector(const PadBoard& board,
+              const PadDetectorConfig& config);  // throws std::invalid_argument
 
   // stamp: capture time (s), for the ROI prediction. up_cam: unit 'up' in the camera
   // frame at capture, or null when unknown.
-  TrackResult process(double stamp, const vpImage<unsigned char>& image, const CameraModel& cam,
-                      const Eigen::Vector3d* up_cam);
+  PadDetectorResult process(double stamp, const vpImage<unsigned char>& image,
+                            const CameraModel& cam, const Eigen::Vector3d* up_cam);
 
   // Forgets the tracking history (the ROI prediction): the next image is searched whole.
   void reset() { roi_.clear(); }
 
   const PadBoard& board() const { return board_; }
-  const TrackerConfig& config() const { return config_; }
+  const PadDetectorConfig& config() const { return config_; }
 
  private:
   PadBoard board_;
-  TrackerConfig config_;
+  PadDetectorConfig config_;
   TagDetector detector_;
   PadPoseEstimator estimator_;
   RoiPredictor roi_;
   // estimator_ plus the missing-tag cross-check against the region searched.
   bool estimate(const std::vector<TagObservation>& observations, const CameraModel& cam,
-                const Eigen::Vector3d* up_cam, const Roi& searched, TrackResult* r) const;
+                const Eigen::Vector3d* up_cam, const Roi& searched, PadDetectorResult* r) const;
 
   std::map<int, double> sizes_;
   std::vector<Eigen::Vector3d> outline_;
