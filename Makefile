@@ -1,5 +1,5 @@
 # Thin wrappers over scripts/; see README.md.
-SCENARIO ?= launch/config/scenarios/paper.yaml
+SCENARIO ?= src/landing_sim/config/scenarios/paper.yaml
 TRIALS   ?= 20
 OUT      ?= out/eval
 SEED     ?= 1

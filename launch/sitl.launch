@@ -11,7 +11,7 @@
      keeps running after its own landing).
 -->
 <launch>
-  <arg name="scenario" default="$(dirname)/config/scenarios/paper.yaml" doc="landing_sim scenario YAML"/>
+  <arg name="scenario" default="$(find landing_sim)/config/scenarios/paper.yaml" doc="landing_sim scenario YAML"/>
   <arg name="seed" default="-1" doc="overrides the scenario's seed when >= 0"/>
   <arg name="ns" default="uav" doc="vehicle namespace"/>
   <arg name="rviz" default="false"/>

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Fault campaign (make faults): every scenario of launch/config/scenarios/faults/ flown
+"""Fault campaign (make faults): every scenario of src/landing_sim/config/scenarios/faults/ flown
 with N seeds through launch/sitl.launch (the trials of scripts/eval.py), each outcome
 graded landed / held safely / unsafe, and a table written to OUT/faults.md and
 OUT/faults.json. Exit status 1 when any trial was unsafe.
@@ -33,7 +33,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import eval as evaluation  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FAULT_DIR = os.path.join(ROOT, "launch", "config", "scenarios", "faults")
+FAULT_DIR = os.path.join(ROOT, "src", "landing_sim", "config", "scenarios", "faults")
 FSM_CONFIGS = [os.path.join(ROOT, "src", "landing_fsm", "config", "landing_fsm.yaml"),
                os.path.join(ROOT, "launch", "config", "sitl", "landing_fsm.yaml")]
 # Relative slack on the command limits: the limiter's slew step uses its timer period,

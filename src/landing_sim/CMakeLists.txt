@@ -57,9 +57,8 @@ target_link_libraries(scenario_params landing_sim_core)
 # Simulated seconds per wall second with rendering (make bench).
 add_executable(landing_sim_bench bench/landing_sim_bench.cpp)
 target_link_libraries(landing_sim_bench landing_sim_core)
-# The scenario files live in the repository's launch/ (the package dir is a symlink).
-get_filename_component(landing_sim_real_dir ${PROJECT_SOURCE_DIR} REALPATH)
-set(landing_sim_scenario_dir ${landing_sim_real_dir}/../../launch/config/scenarios)
+# The scenario files are the simulator's own (launch/config/scenarios links to them).
+set(landing_sim_scenario_dir ${PROJECT_SOURCE_DIR}/config/scenarios)
 target_compile_definitions(landing_sim_bench PRIVATE
   LANDING_SIM_PAPER_SCENARIO="${landing_sim_scenario_dir}/paper.yaml")
 
@@ -77,6 +76,7 @@ install(TARGETS landing_sim_core landing_sim_ros landing_sim_bench landing_sim_n
 install(TARGETS scenario_params RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/
   DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_landing_sim_pad_renderer test/test_pad_renderer.cpp)

@@ -2,7 +2,7 @@
 # <rosparam command="load" file="$(find landing_sim)/config/landing_sim.yaml"/>
 # inside the node tag, then set ~scenario.
 
-# scenario: ""              # required: path of a scenario YAML file (launch/config/scenarios/)
+# scenario: ""              # required: path of a scenario YAML file (config/scenarios/ of this package)
 seed: -1                    # overrides the scenario's seed when >= 0
 real_time_factor: 0.0       # in [0, 1000]: 0 = as fast as possible, 1 = real time, k = k times real time
 physics_rate_hz: 200.0      # Hz in [50, 5000], physics step; must be >= every sensor rate (checked at start)

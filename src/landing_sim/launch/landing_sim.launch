@@ -1,9 +1,7 @@
 <launch>
   <!-- The simulator alone, in a vehicle namespace. The whole stack: launch/sitl.launch. -->
   <arg name="ns" default="uav1"/>
-  <!-- required: a path like launch/config/scenarios/paper.yaml (no default: roslaunch
-       resolves ".." in $(find ...) paths lexically, which the workspace symlink defeats) -->
-  <arg name="scenario" doc="scenario YAML file (absolute path)"/>
+  <arg name="scenario" default="$(find landing_sim)/config/scenarios/paper.yaml" doc="scenario YAML file (absolute path); the package's config/scenarios/ holds the shipped ones"/>
   <arg name="seed" default="-1"/>
   <arg name="real_time_factor" default="0.0"/>
   <arg name="exit_on_result" default="true"/>

@@ -23,12 +23,18 @@ std::string errorOf(const std::string& yaml) {
   return "";
 }
 
+// Every shipped scenario (config/scenarios/*.yaml, the faults in faults/), whatever its
+// name: a file added there is parsed here.
 TEST(Scenario, ShippedFilesLoad) {
-  for (const char* name : {"paper.yaml", "static.yaml", "fast.yaml", "gusty.yaml",
-                           "fast_slow_autopilot.yaml", "narrow_camera_sway.yaml"}) {
-    SCOPED_TRACE(name);
-    EXPECT_NO_THROW(loadScenario(kDir + "/" + name));
+  int shipped = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kDir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    EXPECT_NO_THROW(loadScenario(entry.path().string()));
+    ++shipped;
   }
+  EXPECT_GE(shipped,
+            7);      // paper, static, fast, gusty, fast_slow_autopilot, narrow_camera_sway, faults
   int campaign = 0;  // make faults' scenarios
   for (const auto& entry : std::filesystem::directory_iterator(kDir + "/faults")) {
     SCOPED_TRACE(entry.path().string());
