@@ -45,6 +45,7 @@
 
     <!-- The stack without landing_fsm: a replay estimates, it commands nothing. -->
     <include file="$(dirname)/stack.launch">
+      <arg name="ns" value="$(arg ns)"/>
       <arg name="config_dir" value="$(arg config_dir)"/>
       <arg name="scenario" value="$(arg scenario)"/>
       <arg name="pad_tag_height" value="$(arg pad_tag_height)"/>

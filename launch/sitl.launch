@@ -53,6 +53,7 @@
     <!-- The stack as on the vehicle; camera intrinsics come from camera_info and the mount
          from the simulator's static tf. -->
     <include file="$(dirname)/stack.launch">
+      <arg name="ns" value="$(arg ns)"/>
       <arg name="config_dir" value="$(arg config_dir)"/>
       <arg name="scenario" value="$(arg scenario)"/>
       <arg name="controller" value="$(arg controller)"/>

@@ -44,6 +44,7 @@
           args="0 0 0 0.70710678 -0.70710678 0 0 camera_link camera_optical_frame"/>
 
     <include file="$(dirname)/stack.launch">
+      <arg name="ns" value="$(arg ns)"/>
       <arg name="config_dir" value="$(arg config_dir)"/>
       <arg name="pad_uwb" value="$(arg pad_uwb)"/>
       <arg name="pad_tag_height" value="$(arg pad_tag_height)"/>

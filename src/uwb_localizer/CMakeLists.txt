@@ -5,7 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  roscpp landing_common landing_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_updater)
+  roscpp nodelet pluginlib landing_common landing_msgs geometry_msgs sensor_msgs visualization_msgs
+  diagnostic_updater)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
@@ -42,6 +43,10 @@ add_executable(${PROJECT_NAME}_node src/uwb_localizer_node.cpp)
 target_include_directories(${PROJECT_NAME}_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
+# The same as a nodelet, for a stack in one manager (launch/stack.launch).
+add_library(${PROJECT_NAME}_nodelet src/ros/uwb_localizer_nodelet.cpp)
+target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
 add_executable(${PROJECT_NAME}_bench bench/uwb_localizer_bench.cpp)
 target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core)
@@ -57,7 +62,7 @@ target_link_libraries(${PROJECT_NAME}_replay ${PROJECT_NAME}_tools)
 add_executable(${PROJECT_NAME}_calibrate src/tools/uwb_localizer_calibrate.cpp)
 target_link_libraries(${PROJECT_NAME}_calibrate ${PROJECT_NAME}_tools)
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_tools
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_tools
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS ${PROJECT_NAME}_node ${PROJECT_NAME}_bench ${PROJECT_NAME}_replay
@@ -65,6 +70,7 @@ install(TARGETS ${PROJECT_NAME}_node ${PROJECT_NAME}_bench ${PROJECT_NAME}_repla
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -89,6 +95,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_uwb_localizer_node PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_uwb_localizer_node ${catkin_LIBRARIES})
   add_dependencies(test_uwb_localizer_node ${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})
+  # The same tests against the nodelet in a manager.
+  add_rostest(test/uwb_localizer_nodelet.test DEPENDENCIES test_uwb_localizer_node
+    ${PROJECT_NAME}_nodelet)
   add_rostest(test/bad_anchors.test DEPENDENCIES test_uwb_localizer_node)
   add_rostest(test/sim_clock.test DEPENDENCIES test_uwb_localizer_node)
   # Real ranges (the planar trolley dataset in ../shared) through the replay tool.

@@ -18,6 +18,8 @@
   <build_export_depend>eigen</build_export_depend>
   <!-- The ROS layer is a node, so only the Eigen-based core is exported. -->
   <build_depend>roscpp</build_depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <build_depend>landing_msgs</build_depend>
   <build_depend>geometry_msgs</build_depend>
   <build_depend>sensor_msgs</build_depend>
@@ -31,4 +33,7 @@
   <exec_depend>diagnostic_updater</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>
