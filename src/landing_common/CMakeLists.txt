@@ -12,7 +12,7 @@ catkin_package(
   CATKIN_DEPENDS roscpp xmlrpcpp)
 
 # ROS-free: no catkin include path.
-add_library(landing_common src/stamp_guard.cpp)
+add_library(landing_common src/core/stamp_guard.cpp)
 target_include_directories(landing_common PUBLIC include)
 
 # The ROS layer's helpers (parameter reading).

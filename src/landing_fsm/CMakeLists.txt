@@ -19,7 +19,9 @@ catkin_package(
                  diagnostic_updater dynamic_reconfigure
   DEPENDS EIGEN3 VISP)
 
-include_directories(include ${catkin_INCLUDE_DIRS})
+# The ROS-free core gets no catkin include path: only the ROS layer's targets do (the
+# generated LandingFsmConfig.h is in the devel space's include/, which catkin adds).
+include_directories(include)
 include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 
 # ROS-free core: state machine, PID, ViSP servo law, command limits.
@@ -46,13 +48,16 @@ add_library(${PROJECT_NAME}_nodelet
   src/ros/ros_params.cpp
   src/ros/service_worker.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
-add_executable(${PROJECT_NAME}_node src/ros/landing_fsm_node.cpp)
+add_executable(${PROJECT_NAME}_node src/nodes/landing_fsm_node.cpp)
 target_link_libraries(${PROJECT_NAME}_node ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 add_executable(${PROJECT_NAME}_bench bench/landing_fsm_bench.cpp)
 target_link_libraries(${PROJECT_NAME}_bench ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_bench SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(${PROJECT_NAME}_bench ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet
@@ -110,6 +115,7 @@ if(CATKIN_ENABLE_TESTING)
   # (out-of-range and in-flight reconfigure, start after DONE, a service-call flood).
   add_rostest_gtest(test_landing_fsm_nodelet test/nominal.test test/test_nodelet.cpp)
   target_link_libraries(test_landing_fsm_nodelet ${catkin_LIBRARIES})
+  target_include_directories(test_landing_fsm_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_landing_fsm_nodelet ${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
   foreach(scenario camera_cut uwb_cut offboard_lost reconfigure_range reconfigure_lock
           service_flood)

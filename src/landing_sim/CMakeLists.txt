@@ -23,11 +23,13 @@ catkin_package(
     landing_msgs mavros_msgs std_srvs
   DEPENDS VISP)
 
-include_directories(include ${VISP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${catkin_INCLUDE_DIRS})
+# The ROS-free libraries get no catkin include path: only the ROS layer's targets do.
+include_directories(include)
+include_directories(SYSTEM ${VISP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
 # The simulated camera: pad/tag renderer, intrinsics, noise, mount transforms.
 # ROS-free; tag_servo's tests link it too. libapriltag (tag textures) stays private.
-add_library(landing_sim_render src/pad_renderer.cpp src/camera_model.cpp)
+add_library(landing_sim_render src/core/pad_renderer.cpp src/core/camera_model.cpp)
 target_include_directories(landing_sim_render PRIVATE ${APRILTAG_INCLUDE_DIRS})
 target_link_libraries(landing_sim_render PUBLIC ${VISP_LIBRARIES} PRIVATE ${APRILTAG_LIBRARIES} ${APRILTAG_UTILS_LIBRARY})
 
@@ -45,10 +47,10 @@ install(TARGETS landing_sim_render landing_sim_render_bench landing_sim_render_d
 # The simulated world: scenario parsing, vehicle and autopilot emulation, UWB,
 # rangefinder, faults, landing judge, and the camera sensor built on the renderer.
 add_library(landing_sim_core
-  src/scenario.cpp src/wind_model.cpp src/vehicle.cpp src/platform_motion.cpp
-  src/uwb_model.cpp src/fault_schedule.cpp src/autopilot.cpp
-  src/local_position_estimator.cpp src/world_surface.cpp src/rangefinder.cpp
-  src/landing_judge.cpp src/simulation.cpp src/camera_sensor.cpp src/stack_params.cpp)
+  src/core/scenario.cpp src/core/wind_model.cpp src/core/vehicle.cpp src/core/platform_motion.cpp
+  src/core/uwb_model.cpp src/core/fault_schedule.cpp src/core/autopilot.cpp
+  src/core/local_position_estimator.cpp src/core/world_surface.cpp src/core/rangefinder.cpp
+  src/core/landing_judge.cpp src/core/simulation.cpp src/core/camera_sensor.cpp src/core/stack_params.cpp)
 target_link_libraries(landing_sim_core PUBLIC landing_sim_render PRIVATE yaml-cpp)
 # The stack's parameters from a scenario, through parseScenario (sitl.launch, playback.launch).
 add_executable(scenario_params src/tools/scenario_params.cpp)
@@ -63,9 +65,11 @@ target_compile_definitions(landing_sim_bench PRIVATE
   LANDING_SIM_PAPER_SCENARIO="${landing_sim_scenario_dir}/paper.yaml")
 
 # The ROS layer: /clock, mavros interface, camera, UWB, tf, markers, result.
-add_library(landing_sim_ros src/ros/sim_node_params.cpp)
+add_library(landing_sim_ros src/ros/sim_node.cpp src/ros/sim_node_params.cpp)
+add_dependencies(landing_sim_ros ${catkin_EXPORTED_TARGETS})
+target_include_directories(landing_sim_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(landing_sim_ros landing_sim_core ${catkin_LIBRARIES})
-add_executable(landing_sim_node src/ros/landing_sim_node.cpp)
+add_executable(landing_sim_node src/nodes/landing_sim_node.cpp)
 target_link_libraries(landing_sim_node landing_sim_ros landing_sim_core ${catkin_LIBRARIES})
 add_dependencies(landing_sim_node ${catkin_EXPORTED_TARGETS})
 
@@ -101,6 +105,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_landing_sim_scripted_landing test/scripted_landing.test
     test/test_scripted_landing.cpp)
   target_link_libraries(test_landing_sim_scripted_landing ${catkin_LIBRARIES})
+  target_include_directories(test_landing_sim_scripted_landing SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_landing_sim_scripted_landing landing_sim_node ${catkin_EXPORTED_TARGETS})
   # Every shipped parameter set validates, broken ones are refused naming the key.
   add_rostest_gtest(test_landing_sim_params test/params_check.test test/test_params.cpp)

@@ -24,8 +24,8 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
+# The ROS-free core gets no catkin include path: only the ROS layer's targets do.
 include_directories(include ${EIGEN3_INCLUDE_DIR})
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: the filter and the ordering of its inputs.
 add_library(pad_estimator_core
@@ -36,9 +36,11 @@ add_library(pad_estimator_core
 # Thin ROS layer: the nodelet and a node that loads it.
 add_library(pad_estimator_nodelet src/ros/pad_estimator_nodelet.cpp src/ros/pad_estimator_params.cpp)
 target_link_libraries(pad_estimator_nodelet pad_estimator_core ${catkin_LIBRARIES})
+target_include_directories(pad_estimator_nodelet SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 add_dependencies(pad_estimator_nodelet ${catkin_EXPORTED_TARGETS})
-add_executable(pad_estimator_node src/ros/pad_estimator_node.cpp)
+add_executable(pad_estimator_node src/nodes/pad_estimator_node.cpp)
 target_link_libraries(pad_estimator_node ${catkin_LIBRARIES})
+target_include_directories(pad_estimator_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 install(TARGETS pad_estimator_core pad_estimator_nodelet pad_estimator_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -57,13 +59,14 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_pad_estimator_nodelet test/pad_estimator_nodelet.test test/test_nodelet.cpp)
   target_link_libraries(test_pad_estimator_nodelet ${catkin_LIBRARIES})
+  target_include_directories(test_pad_estimator_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_pad_estimator_nodelet pad_estimator_node pad_estimator_nodelet)
   add_rostest_gtest(test_pad_estimator_params test/params_check.test test/test_params.cpp)
   target_link_libraries(test_pad_estimator_params pad_estimator_nodelet ${catkin_LIBRARIES})
 
   # The benchmark (built with the tests; `make bench` runs it): the filter on the detection
   # streams tag_servo_bench rendered (test/data/streams).
-  add_executable(pad_estimator_bench src/tools/pad_estimator_bench.cpp)
+  add_executable(pad_estimator_bench bench/pad_estimator_bench.cpp)
   target_link_libraries(pad_estimator_bench pad_estimator_core)
   target_compile_definitions(pad_estimator_bench PRIVATE
     PAD_ESTIMATOR_STREAMS_DIR="${PROJECT_SOURCE_DIR}/test/data/streams")

@@ -34,8 +34,9 @@ catkin_package(
   DEPENDS EIGEN3 OpenCV VISP
 )
 
+# The ROS-free core gets no catkin include path: only the ROS layer's targets do.
 include_directories(include ${EIGEN3_INCLUDE_DIR})
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
+include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 
 # ROS-free core: detection, pose, frames.
 add_library(tag_servo_core
@@ -61,9 +62,11 @@ target_link_libraries(tag_servo_detect tag_servo_core)
 # Thin ROS layer: the nodelet and a node that loads it.
 add_library(tag_servo_nodelet src/ros/tag_servo_nodelet.cpp src/ros/tag_servo_params.cpp)
 target_link_libraries(tag_servo_nodelet tag_servo_core ${catkin_LIBRARIES})
+target_include_directories(tag_servo_nodelet SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 add_dependencies(tag_servo_nodelet ${catkin_EXPORTED_TARGETS})
-add_executable(tag_servo_node src/ros/tag_servo_node.cpp)
+add_executable(tag_servo_node src/nodes/tag_servo_node.cpp)
 target_link_libraries(tag_servo_node ${catkin_LIBRARIES})
+target_include_directories(tag_servo_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
 install(TARGETS tag_servo_core tag_servo_detect tag_servo_nodelet tag_servo_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -84,7 +87,8 @@ if(CATKIN_ENABLE_TESTING)
   include_directories(SYSTEM ${landing_sim_INCLUDE_DIRS} ${APRILTAG_INCLUDE_DIRS})
   add_library(tag_servo_scene src/tools/rendered_scene.cpp)
   target_link_libraries(tag_servo_scene tag_servo_core ${landing_sim_LIBRARIES})
-  add_executable(tag_servo_bench src/tools/tag_servo_bench.cpp)
+  target_include_directories(tag_servo_scene PUBLIC src/tools)
+  add_executable(tag_servo_bench bench/tag_servo_bench.cpp)
   target_link_libraries(tag_servo_bench tag_servo_scene ${APRILTAG_LIBRARIES})
   install(TARGETS tag_servo_scene tag_servo_bench
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -102,6 +106,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest_gtest(test_tag_servo_nodelet test/tag_servo_nodelet.test test/test_nodelet.cpp)
   target_link_libraries(test_tag_servo_nodelet tag_servo_scene ${catkin_LIBRARIES})
+  target_include_directories(test_tag_servo_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_tag_servo_nodelet tag_servo_node tag_servo_nodelet)
   # The same test binary with the estimator's heading states on.
   add_rostest(test/tag_servo_heading.test DEPENDENCIES test_tag_servo_nodelet)

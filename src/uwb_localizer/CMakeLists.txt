@@ -19,27 +19,26 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS})
 
 # ROS-free core: no ros headers, Eigen only.
 add_library(${PROJECT_NAME}_core
-  src/anchor_geometry.cpp
-  src/constant_velocity_smoother.cpp
-  src/dilution_of_precision.cpp
-  src/fix_pipeline.cpp
-  src/linear_multilateration.cpp
-  src/localizer.cpp
-  src/ml_refinement.cpp
-  src/node_parameters.cpp
-  src/range_bias_estimator.cpp
-  src/range_check.cpp)
+  src/core/anchor_geometry.cpp
+  src/core/constant_velocity_smoother.cpp
+  src/core/dilution_of_precision.cpp
+  src/core/fix_pipeline.cpp
+  src/core/linear_multilateration.cpp
+  src/core/localizer.cpp
+  src/core/ml_refinement.cpp
+  src/core/node_parameters.cpp
+  src/core/range_bias_estimator.cpp
+  src/core/range_check.cpp)
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 
 # Thin ROS layer (a library so that its parameter checks are tested) and the node.
 add_library(${PROJECT_NAME}_ros
   src/ros/uwb_localizer_ros.cpp
   src/ros/xmlrpc_param_value.cpp)
-target_include_directories(${PROJECT_NAME}_ros PUBLIC src)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
-add_executable(${PROJECT_NAME}_node src/uwb_localizer_node.cpp)
+add_executable(${PROJECT_NAME}_node src/nodes/uwb_localizer_node.cpp)
 target_include_directories(${PROJECT_NAME}_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_node ${catkin_EXPORTED_TARGETS})

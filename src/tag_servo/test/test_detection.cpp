@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "../src/tools/rendered_scene.h"
+#include "rendered_scene.h"
 #include "tag_servo/board_visibility.h"
 #include "tag_servo/frames.h"
 #include "tag_servo/pad_detector.h"

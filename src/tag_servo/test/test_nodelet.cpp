@@ -20,7 +20,7 @@
 #include <random>
 #include <thread>
 
-#include "../src/tools/rendered_scene.h"
+#include "rendered_scene.h"
 #include "tag_servo/frames.h"
 
 namespace tag_servo {

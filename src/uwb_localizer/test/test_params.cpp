@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ros/uwb_localizer_ros.h"
+#include "uwb_localizer/ros/uwb_localizer_ros.h"
 
 namespace uwb_localizer {
 namespace {

@@ -2,12 +2,12 @@
 // runs in one manager; the same UwbLocalizerRos as uwb_localizer_node. Its callbacks are
 // on the nodelet's single-threaded queue (getNodeHandle), as in the node's ros::spin().
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 
 #include <memory>
+#include <pluginlib/class_list_macros.hpp>
 #include <stdexcept>
 
-#include "ros/uwb_localizer_ros.h"
+#include "uwb_localizer/ros/uwb_localizer_ros.h"
 
 namespace uwb_localizer {
 

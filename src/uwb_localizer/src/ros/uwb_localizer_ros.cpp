@@ -1,4 +1,4 @@
-#include "ros/uwb_localizer_ros.h"
+#include "uwb_localizer/ros/uwb_localizer_ros.h"
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "landing_common/stamp_guard.h"
-#include "ros/xmlrpc_param_value.h"
 #include "uwb_localizer/anchor_geometry.h"
+#include "uwb_localizer/ros/xmlrpc_param_value.h"
 
 namespace uwb_localizer {
 

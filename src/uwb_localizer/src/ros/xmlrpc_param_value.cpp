@@ -1,4 +1,4 @@
-#include "ros/xmlrpc_param_value.h"
+#include "uwb_localizer/ros/xmlrpc_param_value.h"
 
 namespace uwb_localizer {
 

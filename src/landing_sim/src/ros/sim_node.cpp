@@ -1,7 +1,9 @@
-// landing_sim_node: the thin ROS layer over landing_sim_core. Owns /clock, speaks
-// mavros' topics and services, publishes the rendered camera (stamped at capture,
-// delivered latency_s later), UWB ranges, tf, ground truth, rviz markers and the
-// landing result. Lockstep protocol and time conventions: docs/integration.md.
+// The simulator's ROS layer (landing_sim_node runs it): thin over landing_sim_core. Owns /clock,
+// speaks mavros' topics and services, publishes the rendered camera (stamped at capture, delivered
+// latency_s later), UWB ranges, tf, ground truth, rviz markers and the landing result. Lockstep
+// protocol and time conventions: docs/integration.md.
+#include "landing_sim/ros/sim_node.h"
+
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -744,25 +746,26 @@ class SimNode {
 }  // namespace
 }  // namespace landing_sim
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "landing_sim");
-  ros::NodeHandle nh;
-  ros::NodeHandle pnh("~");
+namespace landing_sim {
+
+int runSimNode(ros::NodeHandle nh, const ros::NodeHandle& pnh) {
   std::string path;
   if (!pnh.getParam("scenario", path)) {
     ROS_FATAL("~scenario (path of a scenario YAML file) is required");
     return 1;
   }
   try {
-    landing_sim::Scenario scenario = landing_sim::loadScenario(path);
-    const landing_sim::SimNodeParams params = landing_sim::loadSimNodeParams(pnh, scenario);
+    Scenario scenario = loadScenario(path);
+    const SimNodeParams params = loadSimNodeParams(pnh, scenario);
     if (params.seed >= 0) scenario.seed = static_cast<std::uint64_t>(params.seed);
     ROS_INFO("landing_sim: scenario %s, seed %llu", path.c_str(),
              static_cast<unsigned long long>(scenario.seed));
-    landing_sim::SimNode node(nh, params, scenario);
+    SimNode node(nh, params, scenario);
     return node.run();
   } catch (const std::exception& e) {
     ROS_FATAL("landing_sim: %s", e.what());
     return 1;
   }
 }
+
+}  // namespace landing_sim

@@ -1,7 +1,7 @@
 // uwb_localizer_node: UWB multilateration, `uwb/ranges` -> `uwb/pose` (see README.md).
 #include <ros/ros.h>
 
-#include "ros/uwb_localizer_ros.h"
+#include "uwb_localizer/ros/uwb_localizer_ros.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "uwb_localizer");
