@@ -7,7 +7,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # roscpp & co. are for landing_sim_node only; both libraries are ROS-free.
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
-  image_transport tf2_ros diagnostic_updater landing_common landing_msgs mavros_msgs std_srvs)
+  image_transport tf2_ros diagnostic_updater landing_common landing_geometry landing_msgs
+  mavros_msgs std_srvs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_robot visp_detection)
@@ -20,18 +21,19 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES landing_sim_render landing_sim_core
   CATKIN_DEPENDS roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
-    landing_msgs mavros_msgs std_srvs
+    landing_geometry landing_msgs mavros_msgs std_srvs
   DEPENDS VISP)
 
 # The ROS-free libraries get no catkin include path: only the ROS layer's targets do.
-include_directories(include)
+include_directories(include ${landing_geometry_INCLUDE_DIRS})
 include_directories(SYSTEM ${VISP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
 # The simulated camera: pad/tag renderer, intrinsics, noise, mount transforms.
 # ROS-free; tag_servo's tests link it too. libapriltag (tag textures) stays private.
 add_library(landing_sim_render src/core/pad_renderer.cpp src/core/camera_model.cpp)
 target_include_directories(landing_sim_render PRIVATE ${APRILTAG_INCLUDE_DIRS})
-target_link_libraries(landing_sim_render PUBLIC ${VISP_LIBRARIES} PRIVATE ${APRILTAG_LIBRARIES} ${APRILTAG_UTILS_LIBRARY})
+target_link_libraries(landing_sim_render PUBLIC ${landing_geometry_LIBRARIES} ${VISP_LIBRARIES}
+  PRIVATE ${APRILTAG_LIBRARIES} ${APRILTAG_UTILS_LIBRARY})
 
 # Render cost per frame beside vpImageSimulator's on the same texture (make bench).
 add_executable(landing_sim_render_bench bench/render_bench.cpp)

@@ -29,6 +29,7 @@
   <depend>tf2_ros</depend>
   <depend>diagnostic_updater</depend>
   <depend>landing_common</depend>
+  <depend>landing_geometry</depend>
   <depend>landing_msgs</depend>
   <depend>mavros_msgs</depend>
   <depend>std_srvs</depend>

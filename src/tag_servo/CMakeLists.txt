@@ -11,6 +11,7 @@ find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
   image_transport
   landing_common
+  landing_geometry
   landing_msgs
   nodelet
   pluginlib
@@ -30,7 +31,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES tag_servo_core
   CATKIN_DEPENDS cv_bridge diagnostic_msgs diagnostic_updater geometry_msgs image_transport
-    landing_msgs nodelet pluginlib roscpp sensor_msgs tf2 tf2_ros
+    landing_geometry landing_msgs nodelet pluginlib roscpp sensor_msgs tf2 tf2_ros
   DEPENDS EIGEN3 OpenCV VISP
 )
 
@@ -54,7 +55,9 @@ add_library(tag_servo_core
   src/core/roi_predictor.cpp
   src/core/tag_detector.cpp
 )
-target_link_libraries(tag_servo_core ${VISP_LIBRARIES} ${OpenCV_LIBRARIES} yaml-cpp)
+target_include_directories(tag_servo_core PUBLIC ${landing_geometry_INCLUDE_DIRS})
+target_link_libraries(tag_servo_core ${landing_geometry_LIBRARIES} ${VISP_LIBRARIES}
+  ${OpenCV_LIBRARIES})
 
 add_executable(tag_servo_detect src/tools/tag_servo_detect.cpp)
 target_link_libraries(tag_servo_detect tag_servo_core)

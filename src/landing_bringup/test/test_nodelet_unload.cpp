@@ -471,7 +471,7 @@ class Stream {
   }
 
   landing_sim::CameraModel camera_{landing_sim::CameraConfig()};
-  landing_sim::PadRenderer renderer_{landing_sim::Board()};  // tag36h11 id 0, 0.38 m
+  landing_sim::PadRenderer renderer_{landing_sim::paperBoard()};  // tag36h11 id 0, 0.38 m
   std::vector<sensor_msgs::Image> frames_;
   sensor_msgs::CameraInfo info_;
   ros::Publisher clock_pub_, image_pub_, info_pub_, imu_pub_, vel_pub_, state_pub_;

@@ -55,7 +55,7 @@ int main() {
   const int kRuns = 40;
   const CameraModel camera{CameraConfig{}};  // 640x480, 94 deg: the paper's camera
   const vpCameraParameters& cam = camera.intrinsics();
-  const Board board;  // tag36h11 id 0, 0.38 m, 0.6 m pad
+  const Board board = landing_sim::paperBoard();  // tag36h11 id 0, 0.38 m, 0.6 m pad
   const double t0 = cpuMs();
   const PadRenderer renderer(board);
   std::printf("renderer_setup: %.1f ms\n", cpuMs() - t0);

@@ -124,7 +124,7 @@ vpImage<unsigned char> renderNoisy(const PadRenderer& renderer, const CameraMode
 
 class PaperTag : public ::testing::Test {
  protected:
-  Board board_;  // defaults: tag36h11 id 0, 0.38 m, on a 0.6 m pad
+  Board board_ = paperBoard();  // tag36h11 id 0, 0.38 m, on a 0.6 m pad
   PadRenderer renderer_{board_};
   CameraModel camera_ = paperCamera();
 
@@ -334,16 +334,16 @@ TEST(PadRendererBoard, AllTagsDetectedAtTheirImagePositions) {
 }
 
 TEST(PadRendererBoard, RejectsBadBoardsAndPoses) {
-  Board b;
+  Board b = paperBoard();
   b.family = "tag99h1";
   EXPECT_THROW(PadRenderer{b}, std::invalid_argument);
-  b = Board{};
+  b = paperBoard();
   b.tags[0].id = 587;  // tag36h11 has 587 codes: 0..586
   EXPECT_THROW(PadRenderer{b}, std::invalid_argument);
-  b = Board{};
+  b = paperBoard();
   b.tags[0].size = 0.5;  // printed 0.625 m > the 0.6 m pad
   EXPECT_THROW(PadRenderer{b}, std::invalid_argument);
-  b = Board{};
+  b = paperBoard();
   b.tags.push_back({1, 0.1, 0.1, 0.0});  // overlaps tag 0
   EXPECT_THROW(PadRenderer{b}, std::invalid_argument);
   b.pad_size = 1.0;
@@ -351,11 +351,11 @@ TEST(PadRendererBoard, RejectsBadBoardsAndPoses) {
   EXPECT_THROW(PadRenderer{b}, std::invalid_argument);
   b.tags[1].id = 4;
   EXPECT_NO_THROW(PadRenderer{b});
-  b = Board{};
+  b = paperBoard();
   b.tags[0].size = NAN;
   EXPECT_THROW(PadRenderer{b}, std::invalid_argument);
 
-  const PadRenderer renderer{Board{}};
+  const PadRenderer renderer{paperBoard()};
   vpImage<unsigned char> image(48, 64);
   vpHomogeneousMatrix bad = cameraInPad(2.0, 0.0, 0.0).inverse();
   bad[0][3] = NAN;
@@ -365,7 +365,7 @@ TEST(PadRendererBoard, RejectsBadBoardsAndPoses) {
 
 TEST(PadRendererBoard, TagFrameConvention) {
   // The tag frame's x runs along pad +x, y along pad -y, z into the pad.
-  Board board;
+  Board board = paperBoard();
   board.tags = {{7, 0.2, 0.1, -0.05}};
   const PadRenderer renderer(board);
   const vpHomogeneousMatrix pMt = renderer.tagToPad(0);

@@ -134,7 +134,7 @@ double seconds(std::chrono::steady_clock::time_point a, std::chrono::steady_cloc
 }
 
 void benchDetection() {
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   const CameraModel cam = scene.camera();
   PadDetectorConfig roi_config;  // the node's defaults
   PadDetectorConfig full_config = roi_config;
@@ -199,7 +199,7 @@ void benchDetection() {
           const int k = chooseFlip(obs.candidates, nullptr, roi_config.pose);
           if (k < 0) continue;
           const vpHomogeneousMatrix cMp =
-              obs.candidates[k].cMt * scene.board().tagToPad(scene.board().tags[0]).inverse();
+              obs.candidates[k].cMt * tagToPad(scene.board(), scene.board().tags[0]).inverse();
           err_nograv.push_back(horizontalError(f, cMp));
           flips_nograv += isFlip(f, obs, obs.candidates[k]);
         }
@@ -274,7 +274,7 @@ class StreamFile {
 // Paper stream: 8 Hz vision, pad at 0.3 m/s, the vehicle following it with a swaying
 // velocity it knows (velocity_local), 20 s.
 void writePaperStream(const std::string& path) {
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   const CameraModel cam = scene.camera();
   const double height = 3.0, duration = 20.0, out_dt = 0.02;
   auto vehicleVel = [](double t) {
@@ -340,7 +340,7 @@ struct PadMotion {
 // at `rate_hz`, for 30 s.
 void writeMotionStream(const std::string& path, const std::string& description,
                        const PadMotion& pad, double rate_hz, unsigned seed) {
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   const CameraModel cam = scene.camera();
   const double height = 3.0, duration = 30.0, out_dt = 0.02, behind = 0.3;
   const auto vehiclePos = [&](double t) {

@@ -42,7 +42,7 @@ class Cli : public ::testing::Test {
     png_ = ::testing::TempDir() + "tag_servo_cli.png";
     ASSERT_TRUE(cv::imwrite(png_, mat));
   }
-  RenderedScene scene_{landing_sim::Board()};
+  RenderedScene scene_{landing_sim::paperBoard()};
   vpHomogeneousMatrix pMc_;
   std::string png_;
 };

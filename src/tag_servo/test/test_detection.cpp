@@ -59,7 +59,7 @@ Error padError(const Frame& f, const PadMeasurement& m) {
 
 TEST(RenderedDetection, PoseAcrossHeightsAndTilts) {
   // The paper's single 0.38 m tag, full-resolution detection.
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   PadDetectorConfig config;
   config.detector.decimate = 1.0;
   config.use_roi = false;
@@ -85,7 +85,7 @@ TEST(RenderedDetection, PoseAcrossHeightsAndTilts) {
 }
 
 TEST(RenderedDetection, CovarianceGrowsWithDistance) {
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   PadDetectorConfig config;
   config.use_roi = false;
   config.detector.decimate = 1.0;
@@ -104,7 +104,7 @@ TEST(RenderedDetection, GravityResolvesTheFlip) {
   // A small, distant tag off the optical axis: both planar solutions fit the corners
   // to a fraction of a pixel, their normals ~40 deg apart. The attitude must pick the
   // level one every time.
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   PadDetectorConfig config;
   config.use_roi = false;
   config.detector.decimate = 1.0;
@@ -132,7 +132,7 @@ TEST(RenderedDetection, GravityResolvesTheFlip) {
 TEST(RenderedDetection, RejectsAPoseWhenThePadIsNotLevel) {
   // The attitude says the camera looks straight down but the image shows the pad at
   // 50 deg: no solution is level, so no pose (rather than a wrong one).
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   PadDetectorConfig config;
   config.use_roi = false;
   PadDetector pad_detector(scene.board(), config);
@@ -167,7 +167,7 @@ TEST(RenderedDetection, BoardStaysMeasurableFromFarToTouchdown) {
 }
 
 TEST(RenderedDetection, UnconfiguredTagGivesNoPose) {
-  landing_sim::Board board;
+  landing_sim::Board board = landing_sim::paperBoard();
   board.tags[0].id = 5;
   RenderedScene scene{board};
   PadBoard configured = scene.board();
@@ -185,7 +185,7 @@ TEST(RenderedDetection, UnconfiguredTagGivesNoPose) {
 // length is positive but far below a pixel made vpCameraParameters throw out of
 // TagDetector::detect. Such a camera is invalid: the tag is reported without a pose.
 TEST(RenderedDetection, DenormalFocalLengthGivesNoPoseAndNoThrow) {
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   PadDetector pad_detector(scene.board(), PadDetectorConfig());
   const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0, 0, 2.0), 9);
   CameraModel cam = scene.camera();
@@ -199,7 +199,7 @@ TEST(RenderedDetection, DenormalFocalLengthGivesNoPoseAndNoThrow) {
 TEST(RenderedDetection, DistortedImageCornersAreUndistorted) {
   // Warp a rendered pinhole image with plumb-bob distortion, then detect with the
   // distortion in the camera model: the pose must match the undistorted truth.
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0.6, 0.4, 2.0, 0.05, 0.05), 11);
   CameraModel cam = scene.camera();
   cam.distortion = {-0.25, 0.07, 0.0, 0.0, 0.0};
@@ -230,7 +230,7 @@ TEST(RenderedDetection, DistortedImageCornersAreUndistorted) {
 }
 
 TEST(RenderedDetection, RoiTrackingFollowsAMovingPadAndFallsBack) {
-  RenderedScene scene{landing_sim::Board()};
+  RenderedScene scene{landing_sim::paperBoard()};
   PadDetectorConfig config;
   PadDetector roi(scene.board(), config);
   config.use_roi = false;

@@ -72,9 +72,6 @@ TEST(BoardVisibility, HeightsFollowFromTheOutlinesAndTheFocalLength) {
   // tag16h5's border is wider (8 of 6 bits): a higher fit height for the same size.
   board.family = "tag16h5";
   EXPECT_GT(boardVisibility(board, cam, 16.0).fit_height, v.fit_height);
-  EXPECT_DOUBLE_EQ(printedScale("tag16h5"), 8.0 / 6.0);
-  EXPECT_DOUBLE_EQ(printedScale("tag36h11"), 1.25);
-  EXPECT_EQ(printedScale("no_such_family"), 0.0);
 }
 
 // The board cross-checks its detections: random_002 of `make eval-random SEED=11` (a
@@ -86,7 +83,7 @@ TEST(MissingTags, ALargerTagWhollyInViewAndNotFoundContradictsThePose) {
   board.family = "tag16h5";
   board.tags = {{0, 0.325, 0.0, 0.0}, {10, 0.089, 0.0, -0.296}, {11, 0.057, -0.275, 0.0}};
   // A level pad `h` below the camera, its centre (tag 0's) at (x, y) in the camera frame.
-  const vpHomogeneousMatrix t_m_p = board.tagToPad(board.tags[0]).inverse();
+  const vpHomogeneousMatrix t_m_p = tagToPad(board, board.tags[0]).inverse();
   const auto padAt = [&](double x, double y, double h) { return flatTag(x, y, h, 0.0) * t_m_p; };
   const MissingTagConfig config;  // 16 px, ratio 2
   const std::string why =
@@ -263,33 +260,15 @@ TEST(ImageConvert, ConvertsSupportedEncodingsAndRejectsOthers) {
   EXPECT_NE(toMono8(raw, out).find("shorter"), std::string::npos);
 }
 
-TEST(PadBoard, ParsesAndValidates) {
-  const PadBoard b = parsePadBoard(
+// The board itself is landing_geometry's (test_landing_geometry_board); here its tag frame
+// as ViSP's matrix, which the pose estimator composes with.
+TEST(PadBoard, TheTagFrameAsVispsMatrix) {
+  const PadBoard b = parseBoard(
       "family: tag36h11\npad_size: 0.6\n"
       "tags: [{id: 0, size: 0.38}, {id: 3, size: 0.06, x: 0.2, y: -0.2}]\n");
-  ASSERT_EQ(b.tags.size(), 2u);
-  EXPECT_EQ(b.find(3)->size, 0.06);
-  EXPECT_EQ(b.find(7), nullptr);
-  // Tag frame in the pad frame: 180 deg about x, at the tag centre.
-  const Eigen::Isometry3d T = toEigen(b.tagToPad(*b.find(3)));
+  // 180 deg about x, at the tag centre.
+  const Eigen::Isometry3d T = toEigen(tagToPad(b, *b.find(3)));
   EXPECT_LT((T * Eigen::Vector3d(0, 0, 1) - Eigen::Vector3d(0.2, -0.2, -1)).norm(), 1e-12);
-  EXPECT_THROW(parsePadBoard("tags: [{id: 0, size: 0.3}, {id: 0, size: 0.1}]"), std::runtime_error);
-  EXPECT_THROW(parsePadBoard("tags: [{id: 0, size: -1}]"), std::runtime_error);
-  EXPECT_THROW(parsePadBoard("family: tag36h11"), std::runtime_error);
-  EXPECT_THROW(parsePadBoard("tags: [{id: 0, size: [1]}]"), std::runtime_error);
-}
-
-// The circle about the pad's centre that lies on the pad (pad_estimator takes a range for
-// the pad's height only inside it): half the pad's edge, else inside the tags' outline.
-TEST(PadBoard, SurfaceRadiusIsThePadsOrInsideItsTags) {
-  PadBoard b = parsePadBoard(
-      "family: tag36h11\npad_size: 0.6\n"
-      "tags: [{id: 0, size: 0.38}, {id: 3, size: 0.06, x: 0.2, y: -0.2}]\n");
-  EXPECT_DOUBLE_EQ(b.surfaceRadius(), 0.3);
-  b.pad_size = 0.0;  // tag 0 printed 0.475 m wide (10 / 8 of 0.38) about the centre
-  EXPECT_DOUBLE_EQ(b.surfaceRadius(), 0.2375);
-  b = parsePadBoard("tags: [{id: 0, size: 0.08, x: 0.3, y: 0.0}]");  // beside the centre
-  EXPECT_DOUBLE_EQ(b.surfaceRadius(), 0.0);
 }
 
 TEST(CameraModel, ValidatesAndUndistorts) {

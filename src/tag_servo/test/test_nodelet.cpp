@@ -174,7 +174,7 @@ class NodeletTest : public ::testing::Test {
   ros::Publisher image_pub_, info_pub_, imu_pub_, vel_pub_;
   ros::Subscriber det_sub_, target_sub_, measurement_sub_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
-  RenderedScene scene_{landing_sim::Board()};
+  RenderedScene scene_{landing_sim::paperBoard()};
   std::mt19937 rng_{7};
   ros::Time start_;
   std::thread imu_thread_;

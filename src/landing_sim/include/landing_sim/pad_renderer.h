@@ -12,27 +12,18 @@
 #include <string>
 #include <vector>
 
+#include "landing_geometry/board.h"
+
 namespace landing_sim {
 
-// One tag on the board. size = edge of the black square (m), as libapriltag and
-// ViSP's tagSize mean it; (x, y) = tag centre on the pad plane, pad frame (m).
-struct BoardTag {
-  int id = 0;
-  double size = 0.38;
-  double x = 0.0;
-  double y = 0.0;
-};
+// The board (landing_geometry/board.h: its tags, the pad frame and each tag's frame). The
+// renderer draws the pad as a white square of edge pad_size (m, > 0) centred on the pad
+// frame origin, carrying the tags.
+using Board = landing_geometry::Board;
+using BoardTag = landing_geometry::BoardTag;
 
-// The pad: a white square of edge pad_size (m) centred on the pad frame origin,
-// z up out of the pad surface, carrying the tags. Tags are axis-aligned with the
-// pad frame: the tag image's rightward edge runs along pad +x and its upward edge
-// along pad +y. The tag's own frame (as ViSP reports it: x right, y down, z into
-// the tag) is therefore the pad frame rotated by 180 deg about x; see tagToPad().
-struct Board {
-  std::string family = "tag36h11";
-  std::vector<BoardTag> tags{BoardTag{}};
-  double pad_size = 0.6;
-};
+// The scenario's default pad, the paper's: one tag36h11, id 0, 0.38 m, on a 0.6 m pad.
+Board paperBoard();
 
 // Grey levels of the rendered surfaces, kept off 0 and 255 so that sensor noise
 // added afterwards is not clipped on the tag's black or white bits.

@@ -497,9 +497,19 @@ vpImage<unsigned char> PadRenderer::padTexture() const {
 vpHomogeneousMatrix PadRenderer::tagToPad(std::size_t i) const {
   if (i >= impl_->board.tags.size())
     throw std::out_of_range("PadRenderer::tagToPad: no tag " + std::to_string(i));
-  const BoardTag& t = impl_->board.tags[i];
-  // Tag x = pad x, tag y = -pad y (image down), tag z = -pad z (into the pad).
-  return vpHomogeneousMatrix(t.x, t.y, 0.0, M_PI, 0.0, 0.0);
+  const Eigen::Isometry3d pTt = impl_->board.tagToPad(impl_->board.tags[i]);
+  vpHomogeneousMatrix m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) m[r][c] = pTt.matrix()(r, c);
+  }
+  return m;
+}
+
+Board paperBoard() {
+  Board b;
+  b.tags = {BoardTag{0, 0.38, 0.0, 0.0}};
+  b.pad_size = 0.6;
+  return b;
 }
 
 void PadRenderer::render(const vpCameraParameters& cam, const vpHomogeneousMatrix& cMp,

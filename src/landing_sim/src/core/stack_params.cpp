@@ -5,6 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "landing_geometry/board.h"
+#include "landing_sim/camera_sensor.h"
+
 namespace landing_sim {
 namespace {
 
@@ -56,17 +59,7 @@ std::string stackParamYaml(const Scenario& scenario, const std::string& key) {
 }
 
 std::string boardYaml(const Scenario& scenario) {
-  const TagConfig& tag = scenario.tag;
-  std::ostringstream out;
-  out << "family: " << tag.family << "\n";
-  out << "pad_size: " << floating(scenario.platform.size) << "\n";
-  out << "tags:\n";
-  out << "- {id: " << tag.id << ", size: " << floating(tag.size) << ", x: 0.0, y: 0.0}\n";
-  for (const BoardTagConfig& t : tag.board) {
-    out << "- {id: " << t.id << ", size: " << floating(t.size) << ", x: " << floating(t.x)
-        << ", y: " << floating(t.y) << "}\n";
-  }
-  return out.str();
+  return landing_geometry::boardYaml(boardFromScenario(scenario));
 }
 
 std::string contentDigest(const std::string& text) {

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const landing_sim::PadRenderer renderer{landing_sim::Board{}};
+    const landing_sim::PadRenderer renderer{landing_sim::paperBoard()};
     const landing_sim::CameraModel camera{landing_sim::CameraConfig{}};
     // Looking down (180 deg about x), tilted about the camera's x axis, turned by yaw;
     // then backed off along the optical axis so that it sees the tag centre.

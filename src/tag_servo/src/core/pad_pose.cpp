@@ -138,7 +138,7 @@ bool PadPoseEstimator::estimate(const std::vector<TagObservation>& observations,
     for (std::size_t j = 0; j < obs.candidates.size(); ++j) {
       if (static_cast<int>(j) != k) tp.residual_alt_px = obs.candidates[j].residual_px;
     }
-    const vpHomogeneousMatrix p_m_t = board_.tagToPad(*tag);
+    const vpHomogeneousMatrix p_m_t = tagToPad(board_, *tag);
     // The tag covering most pixels gives the most accurate starting pose.
     const double area = polygonArea(obs.corners);
     if (area > anchor_area) {
@@ -185,7 +185,7 @@ bool PadPoseEstimator::estimate(const std::vector<TagObservation>& observations,
           level_residual <= config_.max_residual_px) {
         m.cMp = level;
         m.residual_px = level_residual;
-        for (auto& tp : m.tags) tp.cMt = level * board_.tagToPad(*board_.find(tp.id));
+        for (auto& tp : m.tags) tp.cMt = level * tagToPad(board_, *board_.find(tp.id));
       }
     }
   }

@@ -101,8 +101,8 @@ TagDetector::TagDetector(const DetectorConfig& config) : config_(config) {
   detector_->setAprilTagQuadSigma(static_cast<float>(config.quad_sigma));
   detector_->setAprilTagNbThreads(config.threads);
   detector_->setAprilTagRefineEdges(config.refine_edges);
-  // Tag frame z into the tag (libapriltag's convention, the one PadBoard::tagToPad and
-  // landing_sim's renderer use); ViSP's default turns it 180 deg about x.
+  // Tag frame z into the tag (libapriltag's convention, the one landing_geometry::Board::tagToPad
+  // and landing_sim's renderer use); ViSP's default turns it 180 deg about x.
   detector_->setZAlignedWithCameraAxis(true);
 }
 

@@ -29,7 +29,7 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
     p.board.tags = {tag};
   } else {
     try {
-      p.board = loadPadBoard(board_file);
+      p.board = loadBoard(board_file);
     } catch (const std::exception& e) {
       throw std::invalid_argument("~board_file: " + std::string(e.what()));
     }

@@ -20,14 +20,7 @@ CameraModel RenderedScene::camera() const {
   return cam;
 }
 
-PadBoard RenderedScene::board() const {
-  const landing_sim::Board& b = renderer_.board();
-  PadBoard out;
-  out.family = b.family;
-  out.pad_size = b.pad_size;
-  for (const auto& t : b.tags) out.tags.push_back(PadTag{t.id, t.size, t.x, t.y});
-  return out;
-}
+PadBoard RenderedScene::board() const { return renderer_.board(); }
 
 vpHomogeneousMatrix RenderedScene::bodyInPad(double x, double y, double height, double roll,
                                              double pitch, double yaw) {
