@@ -48,7 +48,7 @@ add_library(${PROJECT_NAME}_nodelet
   src/ros/ros_params.cpp
   src/ros/service_worker.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 
 add_executable(${PROJECT_NAME}_node src/nodes/landing_fsm_node.cpp)
@@ -97,10 +97,12 @@ if(CATKIN_ENABLE_TESTING)
   # One live instance per nodelet name (a restart waits for the previous instance).
   catkin_add_gtest(test_landing_fsm_instance_slot test/test_instance_slot.cpp)
   target_link_libraries(test_landing_fsm_instance_slot ${PROJECT_NAME}_nodelet)
+  target_include_directories(test_landing_fsm_instance_slot SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
   # Ranges vs the cfg (generated header, no master) and config/landing_fsm.yaml.
   catkin_add_gtest(test_landing_fsm_params test/test_params.cpp)
   target_link_libraries(test_landing_fsm_params ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES})
+  target_include_directories(test_landing_fsm_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_compile_definitions(test_landing_fsm_params PRIVATE
     LANDING_FSM_CONFIG_YAML="${PROJECT_SOURCE_DIR}/config/landing_fsm.yaml")
   add_dependencies(test_landing_fsm_params ${PROJECT_NAME}_gencfg)
@@ -108,6 +110,7 @@ if(CATKIN_ENABLE_TESTING)
   # Every shipped parameter file (package, tests, launch/config/*) through loadParams.
   add_rostest_gtest(test_landing_fsm_ros_params test/params_check.test test/test_ros_params.cpp)
   target_link_libraries(test_landing_fsm_ros_params ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES})
+  target_include_directories(test_landing_fsm_ros_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_landing_fsm_ros_params ${PROJECT_NAME}_gencfg)
 
   # One fake-autopilot test executable in simulated time (it publishes /clock), one

@@ -7,8 +7,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # roscpp & co. are for landing_sim_node only; both libraries are ROS-free.
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
-  image_transport tf2_ros diagnostic_updater landing_common landing_geometry landing_msgs
-  mavros_msgs std_srvs)
+  image_transport tf2_ros diagnostic_updater landing_common landing_msgs mavros_msgs std_srvs)
+# The ROS-free board model, found apart from the catkin components: the core libraries get
+# its include path without catkin's.
+find_package(landing_geometry REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_robot visp_detection)
@@ -69,9 +71,10 @@ target_compile_definitions(landing_sim_bench PRIVATE
 # The ROS layer: /clock, mavros interface, camera, UWB, tf, markers, result.
 add_library(landing_sim_ros src/ros/sim_node.cpp src/ros/sim_node_params.cpp)
 add_dependencies(landing_sim_ros ${catkin_EXPORTED_TARGETS})
-target_include_directories(landing_sim_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_include_directories(landing_sim_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(landing_sim_ros landing_sim_core ${catkin_LIBRARIES})
 add_executable(landing_sim_node src/nodes/landing_sim_node.cpp)
+target_include_directories(landing_sim_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(landing_sim_node landing_sim_ros landing_sim_core ${catkin_LIBRARIES})
 add_dependencies(landing_sim_node ${catkin_EXPORTED_TARGETS})
 
@@ -112,6 +115,7 @@ if(CATKIN_ENABLE_TESTING)
   # Every shipped parameter set validates, broken ones are refused naming the key.
   add_rostest_gtest(test_landing_sim_params test/params_check.test test/test_params.cpp)
   target_link_libraries(test_landing_sim_params landing_sim_ros ${catkin_LIBRARIES})
+  target_include_directories(test_landing_sim_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_compile_definitions(test_landing_sim_params PRIVATE
     LANDING_SIM_SCENARIO_DIR="${landing_sim_scenario_dir}")
 endif()

@@ -36,7 +36,7 @@ add_library(pad_estimator_core
 # Thin ROS layer: the nodelet and a node that loads it.
 add_library(pad_estimator_nodelet src/ros/pad_estimator_nodelet.cpp src/ros/pad_estimator_params.cpp)
 target_link_libraries(pad_estimator_nodelet pad_estimator_core ${catkin_LIBRARIES})
-target_include_directories(pad_estimator_nodelet SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_include_directories(pad_estimator_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(pad_estimator_nodelet ${catkin_EXPORTED_TARGETS})
 add_executable(pad_estimator_node src/nodes/pad_estimator_node.cpp)
 target_link_libraries(pad_estimator_node ${catkin_LIBRARIES})
@@ -63,6 +63,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_pad_estimator_nodelet pad_estimator_node pad_estimator_nodelet)
   add_rostest_gtest(test_pad_estimator_params test/params_check.test test/test_params.cpp)
   target_link_libraries(test_pad_estimator_params pad_estimator_nodelet ${catkin_LIBRARIES})
+  target_include_directories(test_pad_estimator_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 
   # The benchmark (built with the tests; `make bench` runs it): the filter on the detection
   # streams tag_servo_bench rendered (test/data/streams).

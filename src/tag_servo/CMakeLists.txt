@@ -11,7 +11,6 @@ find_package(catkin REQUIRED COMPONENTS
   geometry_msgs
   image_transport
   landing_common
-  landing_geometry
   landing_msgs
   nodelet
   pluginlib
@@ -20,6 +19,9 @@ find_package(catkin REQUIRED COMPONENTS
   tf2
   tf2_ros
 )
+# The ROS-free board model, found apart from the catkin components: the core gets its
+# include path without catkin's.
+find_package(landing_geometry REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(VISP REQUIRED)
@@ -36,7 +38,7 @@ catkin_package(
 )
 
 # The ROS-free core gets no catkin include path: only the ROS layer's targets do.
-include_directories(include ${EIGEN3_INCLUDE_DIR})
+include_directories(include ${EIGEN3_INCLUDE_DIR} ${landing_geometry_INCLUDE_DIRS})
 include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 
 # ROS-free core: detection, pose, frames.
@@ -55,7 +57,6 @@ add_library(tag_servo_core
   src/core/roi_predictor.cpp
   src/core/tag_detector.cpp
 )
-target_include_directories(tag_servo_core PUBLIC ${landing_geometry_INCLUDE_DIRS})
 target_link_libraries(tag_servo_core ${landing_geometry_LIBRARIES} ${VISP_LIBRARIES}
   ${OpenCV_LIBRARIES})
 
@@ -65,7 +66,7 @@ target_link_libraries(tag_servo_detect tag_servo_core)
 # Thin ROS layer: the nodelet and a node that loads it.
 add_library(tag_servo_nodelet src/ros/tag_servo_nodelet.cpp src/ros/tag_servo_params.cpp)
 target_link_libraries(tag_servo_nodelet tag_servo_core ${catkin_LIBRARIES})
-target_include_directories(tag_servo_nodelet SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_include_directories(tag_servo_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(tag_servo_nodelet ${catkin_EXPORTED_TARGETS})
 add_executable(tag_servo_node src/nodes/tag_servo_node.cpp)
 target_link_libraries(tag_servo_node ${catkin_LIBRARIES})
@@ -115,4 +116,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/tag_servo_heading.test DEPENDENCIES test_tag_servo_nodelet)
   add_rostest_gtest(test_tag_servo_params test/params_check.test test/test_params.cpp)
   target_link_libraries(test_tag_servo_params tag_servo_nodelet ${catkin_LIBRARIES})
+  target_include_directories(test_tag_servo_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 endif()

@@ -13,6 +13,7 @@ find_package(yaml-cpp REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS nodelet
   DEPENDS EIGEN3)
 
 include_directories(SYSTEM ${EIGEN3_INCLUDE_DIRS})
