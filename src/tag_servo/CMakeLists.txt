@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(tag_servo)
+# tag_servo_bench (with tag_servo_scene, the rendered scenes of the tests) is linked against
+# the simulator: a flight package does not install it.
+#catkin_lint: ignore uninstalled_target
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -92,12 +95,10 @@ if(CATKIN_ENABLE_TESTING)
   add_library(tag_servo_scene src/tools/rendered_scene.cpp)
   target_link_libraries(tag_servo_scene tag_servo_core ${landing_sim_LIBRARIES})
   target_include_directories(tag_servo_scene PUBLIC src/tools)
+  # Not installed: a flight package ships nothing linked against the simulator (the
+  # benchmark runs from the devel space, `make bench`).
   add_executable(tag_servo_bench bench/tag_servo_bench.cpp)
   target_link_libraries(tag_servo_bench tag_servo_scene ${APRILTAG_LIBRARIES})
-  install(TARGETS tag_servo_scene tag_servo_bench
-    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
   catkin_add_gtest(test_tag_servo_detection test/test_detection.cpp)
   target_link_libraries(test_tag_servo_detection tag_servo_scene ${GTEST_MAIN_LIBRARIES})
