@@ -25,7 +25,8 @@ catkin_package(
 )
 
 # The ROS-free core gets no catkin include path: only the ROS layer's targets do.
-include_directories(include ${EIGEN3_INCLUDE_DIR})
+include_directories(include)
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR})
 
 # ROS-free core: the filter and the ordering of its inputs.
 add_library(pad_estimator_core

@@ -41,8 +41,8 @@ catkin_package(
 )
 
 # The ROS-free core gets no catkin include path: only the ROS layer's targets do.
-include_directories(include ${EIGEN3_INCLUDE_DIR} ${landing_geometry_INCLUDE_DIRS})
-include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
+include_directories(include ${landing_geometry_INCLUDE_DIRS})
+include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS} ${VISP_INCLUDE_DIRS})
 
 # ROS-free core: detection, pose, frames.
 add_library(tag_servo_core
