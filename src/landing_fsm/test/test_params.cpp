@@ -183,6 +183,29 @@ TEST(ReconfigureCfg, DescriptionsQuoteTheRangesAndDefaultsMatchParams) {
   }
 }
 
+// The table of ros_params.cpp: each cfg parameter reaches a member of its own (a distinct
+// value for each survives Params and back; two names on one member would not).
+TEST(ReconfigureCfg, EveryParameterReachesAParamsMemberOfItsOwn) {
+  LandingFsmConfig config = LandingFsmConfig::__getDefault__();
+  double value = 0.0;
+  for (const auto& param : LandingFsmConfig::__getParamDescriptions__()) {
+    value += 1.0;
+    if (const auto* d =
+            dynamic_cast<const LandingFsmConfig::ParamDescription<double>*>(param.get())) {
+      config.*(d->field) = value + 0.25;
+    } else if (const auto* i =
+                   dynamic_cast<const LandingFsmConfig::ParamDescription<int>*>(param.get())) {
+      config.*(i->field) = static_cast<int>(value);
+    }
+  }
+  Params p;
+  applyConfig(config, &p);
+  const LandingFsmConfig back = toConfig(p);
+  for (const auto& param : LandingFsmConfig::__getParamDescriptions__()) {
+    EXPECT_EQ(configValue(back, param), configValue(config, param)) << param->name;
+  }
+}
+
 // config/landing_fsm.yaml: every ranged key is there with the Params default, its
 // range quoted at the start of the comment and its reason on the "why:" line.
 TEST(ConfigYaml, ListsEveryRangedKeyWithItsDefaultRangeAndReason) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "landing_common/ros/param.h"
 
@@ -120,93 +122,112 @@ bool loadParams(const ros::NodeHandle& pnh, Params* p, NodeOptions* o, std::stri
   return error->empty();
 }
 
+namespace {
+
+// The table of what dynamic_reconfigure tunes: each LandingFsm.cfg name (the order of the
+// cfg) and the Params member it sets. Names, defaults, ranges and docs are the cfg's (its
+// defaults equal Params', test_landing_fsm_params); ints are max_retries alone.
+using DoubleMember = double& (*)(Params&);
+const std::vector<std::pair<const char*, DoubleMember>>& tunableDoubles() {
+  static const std::vector<std::pair<const char*, DoubleMember>> table = {
+      {"kp_xy", [](Params& p) -> double& { return p.pid_xy.kp; }},
+      {"ki_xy", [](Params& p) -> double& { return p.pid_xy.ki; }},
+      {"kd_xy", [](Params& p) -> double& { return p.pid_xy.kd; }},
+      {"integral_limit_xy", [](Params& p) -> double& { return p.pid_xy.integral_limit; }},
+      {"output_limit_xy", [](Params& p) -> double& { return p.pid_xy.output_limit; }},
+      {"d_filter_tau_xy", [](Params& p) -> double& { return p.pid_xy.d_filter_tau; }},
+      {"integral_zone_xy", [](Params& p) -> double& { return p.pid_xy.integral_zone; }},
+      {"kp_z", [](Params& p) -> double& { return p.pid_z.kp; }},
+      {"ki_z", [](Params& p) -> double& { return p.pid_z.ki; }},
+      {"kd_z", [](Params& p) -> double& { return p.pid_z.kd; }},
+      {"integral_limit_z", [](Params& p) -> double& { return p.pid_z.integral_limit; }},
+      {"output_limit_z", [](Params& p) -> double& { return p.pid_z.output_limit; }},
+      {"d_filter_tau_z", [](Params& p) -> double& { return p.pid_z.d_filter_tau; }},
+      {"integral_zone_z", [](Params& p) -> double& { return p.pid_z.integral_zone; }},
+      {"feedforward_gain", [](Params& p) -> double& { return p.feedforward_gain; }},
+      {"accel_feedforward_s", [](Params& p) -> double& { return p.accel_feedforward_s; }},
+      {"pbvs_gain_zero", [](Params& p) -> double& { return p.pbvs_gain_zero; }},
+      {"pbvs_gain_inf", [](Params& p) -> double& { return p.pbvs_gain_inf; }},
+      {"pbvs_gain_slope", [](Params& p) -> double& { return p.pbvs_gain_slope; }},
+      {"cruise_height", [](Params& p) -> double& { return p.cruise_height; }},
+      {"uwb_max_speed", [](Params& p) -> double& { return p.uwb_max_speed; }},
+      {"uwb_slowdown_radius", [](Params& p) -> double& { return p.uwb_slowdown_radius; }},
+      {"uwb_kp_z", [](Params& p) -> double& { return p.uwb_kp_z; }},
+      {"hover_height", [](Params& p) -> double& { return p.hover_height; }},
+      {"track_tolerance", [](Params& p) -> double& { return p.track_tolerance; }},
+      {"track_height_tolerance", [](Params& p) -> double& { return p.track_height_tolerance; }},
+      {"track_dwell_s", [](Params& p) -> double& { return p.track_dwell_s; }},
+      {"descent_rate_min", [](Params& p) -> double& { return p.descent_rate_min; }},
+      {"descent_rate_per_m", [](Params& p) -> double& { return p.descent_rate_per_m; }},
+      {"descent_rate_max", [](Params& p) -> double& { return p.descent_rate_max; }},
+      {"descent_tolerance_min", [](Params& p) -> double& { return p.descent_tolerance_min; }},
+      {"descent_tolerance_per_m", [](Params& p) -> double& { return p.descent_tolerance_per_m; }},
+      {"descent_exit_factor", [](Params& p) -> double& { return p.descent_exit_factor; }},
+      {"descent_exit_s", [](Params& p) -> double& { return p.descent_exit_s; }},
+      {"touch_height", [](Params& p) -> double& { return p.touch_height; }},
+      {"touchdown_rate", [](Params& p) -> double& { return p.touchdown_rate; }},
+      {"disarm_height", [](Params& p) -> double& { return p.disarm_height; }},
+      {"disarm_max_error", [](Params& p) -> double& { return p.disarm_max_error; }},
+      {"disarm_max_rel_speed", [](Params& p) -> double& { return p.disarm_max_rel_speed; }},
+      {"touchdown_max_error", [](Params& p) -> double& { return p.touchdown_max_error; }},
+      {"max_horizontal_speed", [](Params& p) -> double& { return p.max_horizontal_speed; }},
+      {"max_up_speed", [](Params& p) -> double& { return p.max_up_speed; }},
+      {"max_down_speed", [](Params& p) -> double& { return p.max_down_speed; }},
+      {"max_accel", [](Params& p) -> double& { return p.max_accel; }},
+      {"hold_climb_rate", [](Params& p) -> double& { return p.hold_climb_rate; }},
+  };
+  return table;
+}
+
+int& tunableInt(Params& p, const std::string& name) {
+  if (name == "max_retries") return p.max_retries;
+  throw std::logic_error("LandingFsm.cfg int parameter '" + name + "' has no Params member");
+}
+
+double& tunableDouble(Params& p, const std::string& name) {
+  for (const auto& [key, member] : tunableDoubles()) {
+    if (name == key) return member(p);
+  }
+  throw std::logic_error("LandingFsm.cfg parameter '" + name + "' has no Params member");
+}
+
+template <typename T>
+void copyOne(T& member, T& field, bool to_config) {
+  if (to_config) {
+    field = member;
+  } else {
+    member = field;
+  }
+}
+
+// Copies every cfg parameter between the config and the Params (to_config: into c). A cfg
+// parameter without a member is a programming error, found by the first load.
+void copyTunables(LandingFsmConfig* c, Params* p, bool to_config) {
+  for (const auto& d : LandingFsmConfig::__getParamDescriptions__()) {
+    if (const auto* dbl =
+            dynamic_cast<const LandingFsmConfig::ParamDescription<double>*>(d.get())) {
+      copyOne(tunableDouble(*p, d->name), c->*(dbl->field), to_config);
+    } else if (const auto* in =
+                   dynamic_cast<const LandingFsmConfig::ParamDescription<int>*>(d.get())) {
+      copyOne(tunableInt(*p, d->name), c->*(in->field), to_config);
+    } else {
+      throw std::logic_error("LandingFsm.cfg parameter '" + d->name + "' of type " + d->type +
+                             " has no Params member");
+    }
+  }
+}
+
+}  // namespace
+
 void applyConfig(const LandingFsmConfig& c, Params* p) {
-  p->pid_xy = PidGains{c.kp_xy,           c.ki_xy,           c.kd_xy,           c.integral_limit_xy,
-                       c.output_limit_xy, c.d_filter_tau_xy, c.integral_zone_xy};
-  p->pid_z = PidGains{c.kp_z,           c.ki_z,           c.kd_z,           c.integral_limit_z,
-                      c.output_limit_z, c.d_filter_tau_z, c.integral_zone_z};
-  p->feedforward_gain = c.feedforward_gain;
-  p->accel_feedforward_s = c.accel_feedforward_s;
-  p->pbvs_gain_zero = c.pbvs_gain_zero;
-  p->pbvs_gain_inf = c.pbvs_gain_inf;
-  p->pbvs_gain_slope = c.pbvs_gain_slope;
-  p->cruise_height = c.cruise_height;
-  p->uwb_max_speed = c.uwb_max_speed;
-  p->uwb_slowdown_radius = c.uwb_slowdown_radius;
-  p->uwb_kp_z = c.uwb_kp_z;
-  p->hover_height = c.hover_height;
-  p->track_tolerance = c.track_tolerance;
-  p->track_height_tolerance = c.track_height_tolerance;
-  p->track_dwell_s = c.track_dwell_s;
-  p->descent_rate_min = c.descent_rate_min;
-  p->descent_rate_per_m = c.descent_rate_per_m;
-  p->descent_rate_max = c.descent_rate_max;
-  p->descent_tolerance_min = c.descent_tolerance_min;
-  p->descent_tolerance_per_m = c.descent_tolerance_per_m;
-  p->descent_exit_factor = c.descent_exit_factor;
-  p->descent_exit_s = c.descent_exit_s;
-  p->touch_height = c.touch_height;
-  p->touchdown_rate = c.touchdown_rate;
-  p->disarm_height = c.disarm_height;
-  p->disarm_max_error = c.disarm_max_error;
-  p->disarm_max_rel_speed = c.disarm_max_rel_speed;
-  p->touchdown_max_error = c.touchdown_max_error;
-  p->max_retries = c.max_retries;  // validate() rejects a negative count
-  p->max_horizontal_speed = c.max_horizontal_speed;
-  p->max_up_speed = c.max_up_speed;
-  p->max_down_speed = c.max_down_speed;
-  p->max_accel = c.max_accel;
-  p->hold_climb_rate = c.hold_climb_rate;
+  LandingFsmConfig copy = c;
+  copyTunables(&copy, p, false);
 }
 
 LandingFsmConfig toConfig(const Params& p) {
   LandingFsmConfig c = LandingFsmConfig::__getDefault__();
-  c.kp_xy = p.pid_xy.kp;
-  c.ki_xy = p.pid_xy.ki;
-  c.kd_xy = p.pid_xy.kd;
-  c.integral_limit_xy = p.pid_xy.integral_limit;
-  c.output_limit_xy = p.pid_xy.output_limit;
-  c.d_filter_tau_xy = p.pid_xy.d_filter_tau;
-  c.integral_zone_xy = p.pid_xy.integral_zone;
-  c.kp_z = p.pid_z.kp;
-  c.ki_z = p.pid_z.ki;
-  c.kd_z = p.pid_z.kd;
-  c.integral_limit_z = p.pid_z.integral_limit;
-  c.output_limit_z = p.pid_z.output_limit;
-  c.d_filter_tau_z = p.pid_z.d_filter_tau;
-  c.integral_zone_z = p.pid_z.integral_zone;
-  c.feedforward_gain = p.feedforward_gain;
-  c.accel_feedforward_s = p.accel_feedforward_s;
-  c.pbvs_gain_zero = p.pbvs_gain_zero;
-  c.pbvs_gain_inf = p.pbvs_gain_inf;
-  c.pbvs_gain_slope = p.pbvs_gain_slope;
-  c.cruise_height = p.cruise_height;
-  c.uwb_max_speed = p.uwb_max_speed;
-  c.uwb_slowdown_radius = p.uwb_slowdown_radius;
-  c.uwb_kp_z = p.uwb_kp_z;
-  c.hover_height = p.hover_height;
-  c.track_tolerance = p.track_tolerance;
-  c.track_height_tolerance = p.track_height_tolerance;
-  c.track_dwell_s = p.track_dwell_s;
-  c.descent_rate_min = p.descent_rate_min;
-  c.descent_rate_per_m = p.descent_rate_per_m;
-  c.descent_rate_max = p.descent_rate_max;
-  c.descent_tolerance_min = p.descent_tolerance_min;
-  c.descent_tolerance_per_m = p.descent_tolerance_per_m;
-  c.descent_exit_factor = p.descent_exit_factor;
-  c.descent_exit_s = p.descent_exit_s;
-  c.touch_height = p.touch_height;
-  c.touchdown_rate = p.touchdown_rate;
-  c.disarm_height = p.disarm_height;
-  c.disarm_max_error = p.disarm_max_error;
-  c.disarm_max_rel_speed = p.disarm_max_rel_speed;
-  c.touchdown_max_error = p.touchdown_max_error;
-  c.max_retries = p.max_retries;
-  c.max_horizontal_speed = p.max_horizontal_speed;
-  c.max_up_speed = p.max_up_speed;
-  c.max_down_speed = p.max_down_speed;
-  c.max_accel = p.max_accel;
-  c.hold_climb_rate = p.hold_climb_rate;
+  Params copy = p;
+  copyTunables(&c, &copy, true);
   return c;
 }
 
