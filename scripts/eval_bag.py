@@ -4,6 +4,7 @@ import bisect
 import math
 
 import rosbag
+from scipy.spatial.transform import Rotation
 
 
 class Trial:
@@ -46,26 +47,14 @@ class Trial:
         return self.flight_time_s  # the simulator's flight time is the simulated trial
 
 
+def _rotation(q):
+    """A geometry_msgs/Quaternion or an (x, y, z, w) tuple as scipy's Rotation."""
+    return Rotation.from_quat(q if isinstance(q, tuple) else (q.x, q.y, q.z, q.w))
+
+
 def _yaw(q):
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
-def _rotate(q, v):
-    # v' = q v q*, for a unit quaternion (x, y, z, w)
-    x, y, z, w = q
-    vx, vy, vz = v
-    tx = 2.0 * (y * vz - z * vy)
-    ty = 2.0 * (z * vx - x * vz)
-    tz = 2.0 * (x * vy - y * vx)
-    return (vx + w * tx + (y * tz - z * ty), vy + w * ty + (z * tx - x * tz),
-            vz + w * tz + (x * ty - y * tx))
-
-
-def _qmul(a, b):
-    ax, ay, az, aw = a
-    bx, by, bz, bw = b
-    return (aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
-            aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz)
+    # Intrinsic z-y-x (ROS' RPY read backwards): the first angle is the heading.
+    return float(_rotation(q).as_euler("ZYX")[0])
 
 
 class _StaticChain:
@@ -96,8 +85,8 @@ class _StaticChain:
             return None
         while frame in self.static:
             parent, tp, qp = self.static[frame]
-            t = tuple(a + b for a, b in zip(_rotate(qp, t), tp))
-            q = _qmul(qp, q)
+            t = tuple(a + b for a, b in zip(_rotation(qp).apply(t), tp))
+            q = tuple((_rotation(qp) * _rotation(q)).as_quat())
             if parent.endswith("base_link"):
                 return t, q
             frame = parent
@@ -202,11 +191,10 @@ def _raw_from_detections(trial, chain, detections):
         if det is None:
             continue
         p = det.pose.position
-        in_base = tuple(a + b for a, b in zip(_rotate(q_mount, (p.x, p.y, p.z)), t_mount))
+        in_base = _rotation(q_mount).apply((p.x, p.y, p.z)) + t_mount
         # base_link -> base_stabilized rotation: express a base_link vector in
         # base_stabilized with the inverse rotation.
-        qi = (-q_stab[0], -q_stab[1], -q_stab[2], q_stab[3])
-        x, y, z = _rotate(qi, in_base)
+        x, y, z = (float(c) for c in _rotation(q_stab).inv().apply(in_base))
         trial.raw.append((stamp, x, y, z))
 
 

@@ -36,8 +36,10 @@ def percentile(values, q):
 
 
 def describe(s):
-    p, c, t = s["platform"], s["camera"], s["tag"]
-    board = " + %d small" % len(t["board"]) if t.get("board") else ""
+    p, c = s["platform"], s["camera"]
+    tags = random_scenarios.board_tags(s)
+    t = dict(tags[0], family=random_scenarios.board_family(s))  # the main tag: the board's first
+    board = " + %d small" % (len(tags) - 1) if len(tags) > 1 else ""
     return "%s %.2f m/s, %s %.2f m%s, %dx%d %.0f deg %.0f Hz %.2f s, tau %.2f s" % (
         p["motion"], p["speed"], t["family"], t["size"], board, c["width"], c["height"],
         c["hfov_deg"], c["rate_hz"], c["latency_s"], s["vehicle"]["tau_s"])

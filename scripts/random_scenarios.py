@@ -10,8 +10,9 @@ reason no stack could land it. The distribution:
   1920x1080; rate U(5, 30) Hz; latency U(0.05, 0.5) s; noise U(0, 4) grey levels.
 - tag: family one of tag36h11, tag25h9, tag16h5 (the renderer's families that Debian's
   ViSP detects: it lacks tagStandard41h12), id U{0..9};
-  70 % a single tag of edge U(0.15, 0.8) m, 30 % a board: a main tag U(0.25, 0.6) m and
-  1-3 small tags U(0.05, 0.15) m beside its white border.
+  70 % a single tag of edge U(0.15, 0.8) m (the `tag:` block), 30 % a board (the `board:`
+  block, landing_geometry's schema): a main tag U(0.25, 0.6) m at the centre and 1-3 small
+  tags U(0.05, 0.15) m beside its white border.
 - pad: top U(0, 1) m above the ground, edge max(1 m, the board's printed extent + 10 cm).
 - motion: static / line / circle / sine, one in four each; speed U(0.1, 2.0) m/s;
   circle radius U(3, 15) m; sine amplitude U(0.3, 2.0) m, period U(4, 20) s.
@@ -84,16 +85,22 @@ def fit_height(camera, half_extent):
 
 
 def board_tags(scenario):
+    """Every tag of the scenario's board: its `board:` block, else the one centred tag."""
+    if "board" in scenario:
+        return list(scenario["board"]["tags"])
     tag = scenario["tag"]
-    tags = [{"id": tag["id"], "size": tag["size"], "x": 0.0, "y": 0.0}]
-    return tags + list(tag.get("board") or [])
+    return [{"id": tag["id"], "size": tag["size"], "x": 0.0, "y": 0.0}]
+
+
+def board_family(scenario):
+    return (scenario.get("board") or scenario["tag"])["family"]
 
 
 def heights(scenario):
     """(fit, detect): the lowest height some tag of the board still fits the image (its
     printed outline, centred under the camera) and the highest height some tag is still
     decoded from, for a nadir camera."""
-    camera, family = scenario["camera"], scenario["tag"]["family"]
+    camera, family = scenario["camera"], board_family(scenario)
     f = focal_px(camera)
     fits = []
     detects = []
@@ -223,14 +230,17 @@ def draw(rng, index):
               "noise_std": round(rng.uniform(0, 4), 2), "mount_rpy_deg": [0, 0, 0]}
     family = rng.choice(DETECTED_FAMILIES)
     tag = {"family": family, "id": rng.randint(0, 9)}
+    board = None  # or the board block (landing_geometry's schema): the main tag + small ones
     if rng.random() < 0.7:
         tag["size"] = round(rng.uniform(0.15, 0.8), 3)
         extent = printed_size(family, tag["size"]) / 2.0
     else:
         tag["size"] = round(rng.uniform(0.25, 0.6), 3)
-        tag["board"] = _board(rng, family, tag["size"])
+        small = _board(rng, family, tag["size"])
+        board = {"family": family,
+                 "tags": [{"id": tag["id"], "size": tag["size"], "x": 0.0, "y": 0.0}] + small}
         extent = max(abs(t["x"]) + abs(t["y"]) + printed_size(family, t["size"]) / 2.0
-                     for t in tag["board"])
+                     for t in small)
         extent = max(extent, printed_size(family, tag["size"]) / 2.0)
     motion = rng.choice(["static", "line", "circle", "sine"])
     platform = {"motion": motion, "speed": 0.0 if motion == "static" else
@@ -263,6 +273,10 @@ def draw(rng, index):
     wind = {"mean": [round(wind_speed * math.cos(wind_dir), 2),
                      round(wind_speed * math.sin(wind_dir), 2)],
             "gust_std": round(rng.uniform(0, 1), 2)}
-    return {"seed": 1000 + index, "duration_s": DURATION_S, "vehicle": vehicle,
-            "platform": platform, "tag": tag, "camera": camera, "uwb": uwb, "wind": wind,
-            "faults": []}
+    scenario = {"seed": 1000 + index, "duration_s": DURATION_S, "vehicle": vehicle,
+                "platform": platform, "camera": camera, "uwb": uwb, "wind": wind, "faults": []}
+    if board:
+        scenario["board"] = board
+    else:
+        scenario["tag"] = tag
+    return scenario

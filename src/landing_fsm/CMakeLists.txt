@@ -7,6 +7,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib landing_msgs mavros_msgs geometry_msgs sensor_msgs std_srvs
   diagnostic_updater dynamic_reconfigure landing_common)
+# The ROS-free frame conventions (the heading of an attitude), found apart from the catkin
+# components.
+find_package(landing_geometry REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_vs visp_visual_features)
 
@@ -16,7 +19,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet
   CATKIN_DEPENDS roscpp nodelet pluginlib landing_msgs mavros_msgs geometry_msgs sensor_msgs std_srvs
-                 diagnostic_updater dynamic_reconfigure
+                 diagnostic_updater dynamic_reconfigure landing_geometry
   DEPENDS EIGEN3 VISP)
 
 # The ROS-free core gets no catkin include path: only the ROS layer's targets do (the
@@ -47,7 +50,9 @@ add_library(${PROJECT_NAME}_nodelet
   src/ros/landing_fsm_nodelet.cpp
   src/ros/ros_params.cpp
   src/ros/service_worker.cpp)
-target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${landing_geometry_LIBRARIES}
+  ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_nodelet PRIVATE ${landing_geometry_INCLUDE_DIRS})
 target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_gencfg ${catkin_EXPORTED_TARGETS})
 

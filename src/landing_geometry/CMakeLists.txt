@@ -14,7 +14,7 @@ catkin_package(
   DEPENDS EIGEN3)
 
 # ROS-free: no catkin include path.
-add_library(landing_geometry src/core/board.cpp)
+add_library(landing_geometry src/core/board.cpp src/core/camera.cpp src/core/frames.cpp)
 target_include_directories(landing_geometry PUBLIC include)
 target_include_directories(landing_geometry SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(landing_geometry yaml-cpp)
@@ -27,4 +27,6 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_landing_geometry_board test/test_board.cpp)
   target_link_libraries(test_landing_geometry_board landing_geometry ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(test_landing_geometry_camera test/test_camera.cpp)
+  target_link_libraries(test_landing_geometry_camera landing_geometry ${GTEST_MAIN_LIBRARIES})
 endif()

@@ -7,7 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # roscpp & co. are for landing_sim_node only; both libraries are ROS-free.
 find_package(catkin REQUIRED COMPONENTS
   roscpp rosgraph_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
-  image_transport tf2_ros diagnostic_updater landing_common landing_msgs mavros_msgs std_srvs)
+  image_transport tf2_eigen tf2_ros diagnostic_updater landing_common landing_msgs mavros_msgs std_srvs)
 # The ROS-free board model, found apart from the catkin components: the core libraries get
 # its include path without catkin's.
 find_package(landing_geometry REQUIRED)

@@ -26,6 +26,7 @@
   <depend>sensor_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>image_transport</depend>
+  <build_depend>tf2_eigen</build_depend>
   <depend>tf2_ros</depend>
   <depend>diagnostic_updater</depend>
   <depend>landing_common</depend>

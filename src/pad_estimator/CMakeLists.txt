@@ -13,6 +13,7 @@ find_package(catkin REQUIRED COMPONENTS
   nodelet
   pluginlib
   roscpp
+  tf2_eigen
 )
 find_package(Eigen3 REQUIRED)
 

@@ -23,6 +23,7 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
+  <build_depend>tf2_eigen</build_depend>
   <depend>eigen</depend>
 
   <test_depend>rostest</test_depend>

@@ -20,6 +20,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp
   sensor_msgs
   tf2
+  tf2_eigen
   tf2_ros
 )
 # The ROS-free board model, found apart from the catkin components: the core gets its
@@ -47,7 +48,6 @@ include_directories(SYSTEM ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS} ${VISP_I
 # ROS-free core: detection, pose, frames.
 add_library(tag_servo_core
   src/core/attitude_history.cpp
-  src/core/camera_model.cpp
   src/core/frames.cpp
   src/core/level_measurement.cpp
   src/core/image_convert.cpp

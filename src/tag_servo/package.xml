@@ -26,6 +26,7 @@
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2</depend>
+  <build_depend>tf2_eigen</build_depend>
   <depend>tf2_ros</depend>
   <depend>eigen</depend>
   <depend>libopencv-dev</depend>

@@ -6,7 +6,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
   roscpp nodelet pluginlib landing_common landing_msgs geometry_msgs sensor_msgs visualization_msgs
-  diagnostic_updater)
+  diagnostic_updater tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 

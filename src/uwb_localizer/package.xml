@@ -25,6 +25,7 @@
   <build_depend>sensor_msgs</build_depend>
   <build_depend>visualization_msgs</build_depend>
   <build_depend>diagnostic_updater</build_depend>
+  <build_depend>tf2_eigen</build_depend>
   <exec_depend>roscpp</exec_depend>
   <exec_depend>landing_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>

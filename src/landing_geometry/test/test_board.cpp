@@ -5,6 +5,7 @@
 #include <string>
 
 #include "landing_geometry/board.h"
+#include "landing_geometry/yaml_number.h"
 
 namespace landing_geometry {
 namespace {
@@ -39,11 +40,26 @@ TEST(Board, MalformedOrInvalidYamlIsRefusedSayingWhy) {
   EXPECT_THROW(parseBoard("tags: [{id: 1, size: -0.2}]"), std::runtime_error);
   EXPECT_THROW(parseBoard("tags: [{id: 1}]"), std::runtime_error);
   EXPECT_THROW(parseBoard("tags: [{id: 1, size: [1]}]"), std::runtime_error);
-  try {
-    parseBoard("tags: [{id: 2, size: 0.2}, {id: 2, size: 0.1}]");
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("tag id 2 appears twice"), std::string::npos) << e.what();
+  // Each refusal names the key by its path.
+  const std::pair<const char*, const char*> cases[] = {
+      {"tags: [{id: 2, size: 0.2}, {id: 2, size: 0.1}]", "tags[1].id: duplicates another tag id"},
+      {"tags: [{id: 1, size: 0.2, z: 1}]", "tags[0].z: unknown key"},
+      {"tagz: [{id: 1, size: 0.2}]", "tagz: unknown key"},
+      {"family: tag99\ntags: [{id: 1, size: 0.2}]", "family: must be one of"},
+      {"pad_size: -1\ntags: [{id: 1, size: 0.2}]", "pad_size: must be >= 0"},
+      {"tags: [{id: 1.5, size: 0.2}]", "tags[0].id: must be an integer >= 0"},
+      {"tags: [{id: 1, size: .nan}]", "tags[0].size: must be a finite number"},
+      {"tags: []", "tags: must be a non-empty list"},
+      {"[1, 2]", "the board: must be a map"},
+      {"tags: [{id: 1, size: 0.2}", "malformed board YAML"},
+  };
+  for (const auto& c : cases) {
+    try {
+      parseBoard(c.first);
+      ADD_FAILURE() << c.first;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(c.second), std::string::npos) << e.what();
+    }
   }
 }
 
@@ -81,6 +97,20 @@ TEST(Board, ThePadsTopIsItsSizeOrTheTagsExtent) {
   EXPECT_NEAR(b.surfaceRadius(), 0.4 * 1.25 / 2.0, 1e-12);
   b.tags = {BoardTag{0, 0.4, 1.0, 0.0}};  // off to one side: the centre is not on it
   EXPECT_EQ(b.surfaceRadius(), 0.0);
+}
+
+}  // namespace
+}  // namespace landing_geometry
+
+namespace landing_geometry {
+namespace {
+
+TEST(YamlFloat, ReadsBackAsWrittenAndStaysAFloat) {
+  EXPECT_EQ(yamlFloat(1.0), "1.0");
+  EXPECT_EQ(yamlFloat(-10.0), "-10.0");
+  EXPECT_EQ(yamlFloat(0.38), "0.38");
+  EXPECT_EQ(yamlFloat(1e-7), "1e-07");
+  EXPECT_EQ(yamlFloat(0.1 + 0.2), "0.3");  // 15 digits: a decimal value as written
 }
 
 }  // namespace

@@ -41,10 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!s.vehicle.start.allFinite() || !(s.vehicle.start.z() > s.vehicle.gear_height)) {
     fail("vehicle start");
   }
-  std::set<int> ids{s.tag.id};
-  for (const auto& t : s.tag.board) {
-    if (!ids.insert(t.id).second || !(t.size > 0.0)) fail("board tag");
-  }
+  if (!s.board.invalidReason().empty()) fail("board");
+  if (!(s.board.pad_size > 0.0)) fail("pad size");
   for (const auto& f : s.faults) {
     if (!(f.at_s >= 0.0) || !(f.duration_s > 0.0)) fail("fault times");
     for (int a : f.anchors) {

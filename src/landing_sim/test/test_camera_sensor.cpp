@@ -76,7 +76,7 @@ TEST(CameraSensor, TiltedViewIsDetectedAtThePredictedPose) {
 
 TEST(CameraSensor, BoardFromTheScenario) {
   Scenario s = cameraScenario();
-  s.tag.board = {BoardTagConfig{5, 0.1, 0.35, -0.35}};
+  s.board.tags.push_back(landing_geometry::BoardTag{5, 0.1, 0.35, -0.35});
   const FaultSchedule faults({}, s.uwb.anchors.size());
   const CameraSensor camera(s, faults);
   ASSERT_EQ(camera.renderer().board().tags.size(), 2u);
@@ -84,12 +84,14 @@ TEST(CameraSensor, BoardFromTheScenario) {
   EXPECT_EQ(camera.renderer().board().tags[1].id, 5);
   EXPECT_DOUBLE_EQ(camera.renderer().board().pad_size, s.platform.size);
 
-  s.platform.size = 0.4;  // the 0.38 m tag with its white border is 0.475 m wide
+  s.board.pad_size = 0.4;  // the 0.38 m tag with its white border is 0.475 m wide
   try {
     CameraSensor too_small(s, faults);
     ADD_FAILURE() << "a board larger than the pad was accepted";
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("scenario: tag"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scenario: tag / board / platform.size: "),
+              std::string::npos)
+        << e.what();
   }
 }
 

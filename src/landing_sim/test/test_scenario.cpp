@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "landing_sim/scenario.h"
@@ -70,6 +71,34 @@ TEST(Scenario, PaperMatchesThePaperSetup) {
   EXPECT_GT(d, half * std::hypot(1.0, 480.0 / 640.0));
 }
 
+// The board block is landing_geometry's one schema: tag_servo's own board file is a valid
+// scenario board, and the tag form is the board of one centred tag on the platform.
+TEST(Scenario, BoardIsTheVehicleConfigsSchema) {
+  const Scenario single = parseScenario(
+      "tag: {family: tag25h9, id: 3, size: 0.2}\n"
+      "platform: {size: 0.8}\n");
+  ASSERT_EQ(single.board.tags.size(), 1u);
+  EXPECT_EQ(single.board.family, "tag25h9");
+  EXPECT_EQ(single.board.tags[0].id, 3);
+  EXPECT_DOUBLE_EQ(single.board.tags[0].x, 0.0);
+  EXPECT_DOUBLE_EQ(single.board.pad_size, 0.8);
+
+  const landing_geometry::Board file =
+      landing_geometry::loadBoard(kDir + "/../../../tag_servo/config/landing_board.yaml");
+  std::string block = "board:\n";
+  std::istringstream lines(landing_geometry::boardYaml(file));
+  for (std::string line; std::getline(lines, line);) block += "  " + line + "\n";
+  const Scenario s = parseScenario(block);
+  EXPECT_EQ(landing_geometry::boardYaml(s.board), landing_geometry::boardYaml(file));
+  // The stack's main tag is the board's largest.
+  EXPECT_EQ(s.tag.id, 0);
+  EXPECT_DOUBLE_EQ(s.tag.size, 0.38);
+  // No pad_size: the platform's.
+  EXPECT_DOUBLE_EQ(
+      parseScenario("board: {tags: [{id: 2, size: 0.1}]}\nplatform: {size: 0.7}\n").board.pad_size,
+      0.7);
+}
+
 TEST(Scenario, EmptyDocumentGivesTheArchitectureDefaults) {
   const Scenario s = parseScenario("{}");
   EXPECT_EQ(s.seed, 1u);
@@ -84,8 +113,10 @@ TEST(Scenario, UnknownKeysAreRejectedByName) {
       << errorOf("vehicle: {tau: 0.3}");
   EXPECT_NE(errorOf("speed: 3").find("speed: unknown key"), std::string::npos);
   EXPECT_NE(errorOf("camera: {fov: 90}").find("camera.fov"), std::string::npos);
-  EXPECT_NE(errorOf("tag: {board: [{id: 3, size: 0.1, x: 0.3, y: 0, z: 1}]}")
-                .find("tag.board[0].z: unknown key"),
+  EXPECT_NE(errorOf("board: {tags: [{id: 3, size: 0.1, x: 0.3, y: 0, z: 1}]}")
+                .find("board.tags[0].z: unknown key"),
+            std::string::npos);
+  EXPECT_NE(errorOf("tag: {board: [{id: 3, size: 0.1}]}").find("tag.board: unknown key"),
             std::string::npos);
   // A field of another fault kind is unknown for this kind.
   EXPECT_NE(errorOf("faults: [{kind: camera_blackout, at_s: 1, duration_s: 2, bias: 1}]")
@@ -107,7 +138,10 @@ TEST(Scenario, BadValuesAreRejectedByName) {
       {"platform: {speed: -0.3}", "platform.speed"},
       {"tag: {family: tag99}", "tag.family"},
       {"tag: {id: -2}", "tag.id"},
-      {"tag: {board: [{id: 0, size: 0.1}]}", "tag.board[0].id"},
+      {"board: {tags: [{id: 0, size: 0.1}, {id: 0, size: 0.2}]}", "board.tags[1].id"},
+      {"board: {tags: [{id: 1, size: 0}]}", "board.tags[0].size"},
+      {"board: {family: tagCircle21h7, tags: [{id: 1, size: 0.2}]}", "board.family"},
+      {"tag: {id: 1}\nboard: {tags: [{id: 1, size: 0.2}]}", "board"},
       {"camera: {hfov_deg: 200}", "camera.hfov_deg"},
       {"camera: {width: 640.5}", "camera.width"},
       {"camera: {latency_s: -0.1}", "camera.latency_s"},

@@ -14,7 +14,7 @@ namespace {
 const char* kScenario =
     "seed: 3\n"
     "platform: {motion: static, height: 0.6, size: 1.5}\n"
-    "tag: {family: tag16h5, id: 4, size: 0.3, board: [{id: 7, size: 0.05, x: 0.1, y: -0.2}]}\n"
+    "board: {family: tag16h5, tags: [{id: 4, size: 0.3}, {id: 7, size: 0.05, x: 0.1, y: -0.2}]}\n"
     "uwb: {anchors: [[-10, -10, 0.2], [10.5, -10, 2.5], [10, 10, 0.2], [-10, 10, 2.5]]}\n";
 
 TEST(StackParams, AreTheParsedScenariosAsYaml) {

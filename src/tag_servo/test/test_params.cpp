@@ -55,7 +55,9 @@ TEST(BadParameters, AreRefusedNamingTheKey) {
   const std::string missing = error("missing_board");
   EXPECT_TRUE(startsWith(missing, "~board_file: cannot read board file")) << missing;
   const std::string duplicate = error("duplicate_ids_board");
-  EXPECT_TRUE(startsWith(duplicate, "~board_file: invalid board")) << duplicate;
+  EXPECT_TRUE(startsWith(duplicate, "~board_file: ")) << duplicate;
+  EXPECT_NE(duplicate.find("tags[1].id: duplicates another tag id"), std::string::npos)
+      << duplicate;
   const std::string frame = error("empty_frame");
   EXPECT_TRUE(startsWith(frame, "~pad_frame =  must not be empty")) << frame;
   const std::string flag = error("flag_as_number");

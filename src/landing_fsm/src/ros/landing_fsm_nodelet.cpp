@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "landing_geometry/frames.h"
+
 namespace landing_fsm {
 
 namespace {
@@ -239,12 +241,11 @@ void LandingFsmNodelet::onPose(const geometry_msgs::PoseStamped::ConstPtr& msg) 
                    &stamp)) {
     return;
   }
-  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
   pose.received = true;
   pose.stamp = stamp;
   pose.position = Eigen::Vector3d(msg->pose.position.x, msg->pose.position.y, msg->pose.position.z);
   // Heading of the ENU body: the yaw that rotates base_stabilized into map.
-  pose.yaw = std::atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+  pose.yaw = landing_geometry::yawOf(q);
 }
 
 void LandingFsmNodelet::onVelocity(const geometry_msgs::TwistStamped::ConstPtr& msg) {

@@ -14,6 +14,10 @@
 #include <string>
 #include <vector>
 
+namespace YAML {
+class Node;
+}
+
 namespace landing_geometry {
 
 struct BoardTag {
@@ -51,13 +55,15 @@ struct Board {
   double surfaceRadius() const;
 };
 
-// The board's YAML schema (tag_servo's ~board_file):
-//   family: tag36h11
-//   pad_size: 0.6
-//   tags: [{id: 0, size: 0.38, x: 0.0, y: 0.0}, ...]
-// parseBoard throws std::runtime_error with a readable message on malformed or invalid
-// input; boardYaml writes a board so that parseBoard reads it back exactly (15 significant
-// digits).
+// The board's one YAML schema (tag_servo's ~board_file, a scenario's `board:` block):
+//   family: tag36h11          # optional, default tag36h11
+//   pad_size: 0.6             # m, optional, default 0 (the tags' extent)
+//   tags: [{id: 0, size: 0.38, x: 0.0, y: 0.0}, ...]   # x, y optional (0)
+// Strict: an unknown key, a wrong type or a bad value throws std::runtime_error naming the
+// key by its path below `where` ("board.tags[1].size: must be > 0"; "tags[1].size: ..."
+// for where = ""). boardYaml writes a board so that parseBoard reads it back exactly (15
+// significant digits).
+Board readBoard(const YAML::Node& node, const std::string& where);
 Board parseBoard(const std::string& yaml_text);
 Board loadBoard(const std::string& path);
 std::string boardYaml(const Board& board);

@@ -11,22 +11,17 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "landing_geometry/yaml_number.h"
+
 namespace landing_geometry {
 
-namespace {
-
-// A YAML double scalar that reads back as written: 15 significant digits, and always a
-// decimal point or exponent, so that 1.0 stays a float where the reader's type depends on
-// it.
-std::string floating(double v) {
+std::string yamlFloat(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.15g", v);
   std::string s = buf;
   if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
   return s;
 }
-
-}  // namespace
 
 std::string Board::invalidReason() const {
   if (tags.empty()) return "the board has no tags";
@@ -111,28 +106,81 @@ double Board::surfaceRadius() const {
   return std::max(radius, 0.0);
 }
 
-Board parseBoard(const std::string& yaml_text) {
+namespace {
+
+// "where.key" (just "key" at the top of a file).
+std::string at(const std::string& where, const std::string& key) {
+  return where.empty() ? key : where + "." + key;
+}
+
+[[noreturn]] void fail(const std::string& path, const std::string& rule) {
+  throw std::runtime_error(path + ": " + rule);
+}
+
+// A map's keys must all be known: a misspelt key is named, never ignored.
+void onlyKeys(const YAML::Node& map, const std::string& where, const std::set<std::string>& known) {
+  if (!map.IsMap()) fail(where.empty() ? "the board" : where, "must be a map");
+  for (const auto& kv : map) {
+    const std::string key = kv.first.as<std::string>();
+    if (!known.count(key)) throw std::runtime_error(at(where, key) + ": unknown key");
+  }
+}
+
+double number(const YAML::Node& map, const std::string& where, const char* key, double fallback) {
+  const YAML::Node n = map[key];
+  if (!n) return fallback;
+  double v = 0.0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+    fail(at(where, key), "must be a finite number");
+  }
+  return v;
+}
+
+}  // namespace
+
+Board readBoard(const YAML::Node& node, const std::string& where) {
+  onlyKeys(node, where, {"family", "pad_size", "tags"});
   Board board;
-  try {
-    const YAML::Node root = YAML::Load(yaml_text);
-    if (root["family"]) board.family = root["family"].as<std::string>();
-    if (root["pad_size"]) board.pad_size = root["pad_size"].as<double>();
-    const YAML::Node tags = root["tags"];
-    if (!tags || !tags.IsSequence()) throw std::runtime_error("'tags' must be a list");
-    for (const auto& node : tags) {
-      BoardTag t;
-      t.id = node["id"].as<int>();
-      t.size = node["size"].as<double>();
-      t.x = node["x"] ? node["x"].as<double>() : 0.0;
-      t.y = node["y"] ? node["y"].as<double>() : 0.0;
-      board.tags.push_back(t);
+  if (const YAML::Node f = node["family"]) {
+    if (!f.IsScalar() || printedScale(f.Scalar()) <= 0.0) {
+      fail(at(where, "family"),
+           "must be one of tag36h11, tag25h9, tag16h5, tagCircle21h7, tagStandard41h12");
     }
+    board.family = f.Scalar();
+  }
+  board.pad_size = number(node, where, "pad_size", 0.0);
+  if (board.pad_size < 0.0) fail(at(where, "pad_size"), "must be >= 0");
+  const YAML::Node tags = node["tags"];
+  if (!tags || !tags.IsSequence() || tags.size() == 0) {
+    fail(at(where, "tags"), "must be a non-empty list of {id, size, x, y}");
+  }
+  std::set<int> ids;
+  for (std::size_t i = 0; i < tags.size(); ++i) {
+    const std::string tag_at = at(where, "tags[" + std::to_string(i) + "]");
+    onlyKeys(tags[i], tag_at, {"id", "size", "x", "y"});
+    BoardTag t;
+    const YAML::Node id = tags[i]["id"];
+    if (!id || !id.IsScalar() || !YAML::convert<int>::decode(id, t.id) || t.id < 0) {
+      fail(at(tag_at, "id"), "must be an integer >= 0");
+    }
+    if (!ids.insert(t.id).second) fail(at(tag_at, "id"), "duplicates another tag id");
+    t.size = number(tags[i], tag_at, "size", 0.0);
+    if (!(t.size > 0.0)) fail(at(tag_at, "size"), "must be > 0");
+    t.x = number(tags[i], tag_at, "x", 0.0);
+    t.y = number(tags[i], tag_at, "y", 0.0);
+    board.tags.push_back(t);
+  }
+  return board;
+}
+
+Board parseBoard(const std::string& yaml_text) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(std::string("malformed board YAML: ") + e.what());
   }
-  const std::string why = board.invalidReason();
-  if (!why.empty()) throw std::runtime_error("invalid board: " + why);
-  return board;
+  return readBoard(root, "");
 }
 
 Board loadBoard(const std::string& path) {
@@ -146,11 +194,11 @@ Board loadBoard(const std::string& path) {
 std::string boardYaml(const Board& board) {
   std::ostringstream out;
   out << "family: " << board.family << "\n";
-  out << "pad_size: " << floating(board.pad_size) << "\n";
+  out << "pad_size: " << yamlFloat(board.pad_size) << "\n";
   out << "tags:\n";
   for (const BoardTag& t : board.tags) {
-    out << "- {id: " << t.id << ", size: " << floating(t.size) << ", x: " << floating(t.x)
-        << ", y: " << floating(t.y) << "}\n";
+    out << "- {id: " << t.id << ", size: " << yamlFloat(t.size) << ", x: " << yamlFloat(t.x)
+        << ", y: " << yamlFloat(t.y) << "}\n";
   }
   return out.str();
 }

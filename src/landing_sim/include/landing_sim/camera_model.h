@@ -11,6 +11,8 @@
 #include <random>
 #include <string>
 
+#include "landing_geometry/camera.h"
+
 namespace landing_sim {
 
 // The scenario's camera block (ARCHITECTURE.md), plus the mount offset.
@@ -36,19 +38,18 @@ class CameraModel {
 
   const CameraConfig& config() const { return config_; }
 
-  // Distortion-free pinhole: fx = fy = (width / 2) / tan(hfov / 2), principal
-  // point at the image centre ((width - 1) / 2, (height - 1) / 2) in ViSP's and
-  // ROS' convention that pixel centres have integer coordinates, so the field of
-  // view spans exactly the outer edges of the first and last columns.
+  // The distortion-free pinhole of the field of view
+  // (landing_geometry::PinholeCamera::fromFieldOfView): what camera_info publishes.
+  const landing_geometry::PinholeCamera& pinhole() const { return pinhole_; }
+  // Its ViSP form, for the renderer.
   const vpCameraParameters& intrinsics() const { return intrinsics_; }
 
-  // base_link -> camera_link: rotation from mount_rpy_deg (roll about x, then pitch
-  // about y, then yaw about z, fixed axes: R = Rz(yaw) Ry(pitch) Rx(roll), as ROS'
-  // RPY) and translation mount_xyz_m. Zero angles: camera_link = base_link (FLU).
+  // base_link -> camera_link: landing_geometry::mountInBase of mount_rpy_deg (ROS' RPY)
+  // and mount_xyz_m. Zero angles: camera_link = base_link (FLU).
   vpHomogeneousMatrix baseToCameraLink() const;
 
-  // camera_link -> camera_optical_frame for the downward camera: optical z = -z,
-  // x = -y (image right = vehicle right), y = -x (image down = vehicle back).
+  // camera_link -> camera_optical_frame for the downward camera
+  // (landing_geometry::downwardOpticalInCameraLink).
   static vpHomogeneousMatrix cameraLinkToOptical();
 
   // base_link -> camera_optical_frame (the product of the two above): bMc, the
@@ -69,6 +70,7 @@ class CameraModel {
 
  private:
   CameraConfig config_;
+  landing_geometry::PinholeCamera pinhole_;
   vpCameraParameters intrinsics_;
 };
 

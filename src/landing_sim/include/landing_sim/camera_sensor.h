@@ -27,10 +27,6 @@ struct CameraFrame {
   vpImage<unsigned char> image;
 };
 
-// The pad board the scenario describes: the main tag at the pad centre, then
-// tag.board, on a pad of edge platform.size.
-Board boardFromScenario(const Scenario& scenario);
-
 class CameraSensor {
  public:
   // Throws ScenarioError if the tag board does not fit the pad (renderer's message).

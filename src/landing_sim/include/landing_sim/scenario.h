@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "landing_geometry/board.h"
 #include "landing_sim/camera_model.h"  // CameraConfig, validated by the camera model
 
 namespace landing_sim {
@@ -46,18 +47,12 @@ struct PlatformConfig {
   double size = 1.0;                // m, edge of the square pad surface
 };
 
-struct BoardTagConfig {  // an extra tag of a multi-tag landing board
-  int id = 0;
-  double size = 0.0;  // m, black-square edge
-  double x = 0.0;     // m, tag centre in the pad frame
-  double y = 0.0;
-};
-
+// The contract's single tag (ARCHITECTURE.md), centred on the pad. A scenario gives either
+// this or a `board:` block; Scenario::board holds the result either way.
 struct TagConfig {
   std::string family = "tag36h11";
-  int id = 0;          // the main tag, centred on the pad
+  int id = 0;          // centred on the pad
   double size = 0.38;  // m, black-square edge
-  std::vector<BoardTagConfig> board;
 };
 
 struct UwbConfig {
@@ -137,7 +132,12 @@ struct Scenario {
   double duration_s = 120.0;
   VehicleConfig vehicle;
   PlatformConfig platform;
+  // The `tag:` block; with a `board:` block, the board's largest tag.
   TagConfig tag;
+  // The landing board the simulator renders and the stack is given: the `board:` block in
+  // landing_geometry's one schema (board.h; pad_size 0 = the platform's size), or the
+  // `tag:` block's tag alone at the pad's centre.
+  landing_geometry::Board board{"tag36h11", {{0, 0.38, 0.0, 0.0}}, 1.0};  // tag and platform's
   CameraConfig camera;
   UwbConfig uwb;
   WindConfig wind;

@@ -22,9 +22,8 @@ namespace landing_sim {
 // std::invalid_argument for any other key.
 std::string stackParamYaml(const Scenario& scenario, const std::string& key);
 
-// tag_servo's board (tag_servo/config/landing_board.yaml's schema): the main tag at the
-// centre, the tag.board list's tags, and the platform's edge as the pad's (pad_size), which
-// pad_estimator needs to know where a rangefinder beam meets the pad.
+// tag_servo's board: the scenario's (Scenario::board) in landing_geometry's one schema, with
+// its pad_size, which pad_estimator needs to know where a rangefinder beam meets the pad.
 std::string boardYaml(const Scenario& scenario);
 
 // A short hex digest of `text` (64-bit FNV-1a): the name of a generated file that is the

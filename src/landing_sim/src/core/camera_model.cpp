@@ -1,13 +1,14 @@
 #include "landing_sim/camera_model.h"
 
-#include <visp3/core/vpRzyxVector.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "landing_geometry/frames.h"
+#include "landing_geometry/visp.h"
 
 namespace landing_sim {
 namespace {
@@ -89,28 +90,18 @@ std::string validateCameraConfig(const CameraConfig& c) {
 CameraModel::CameraModel(const CameraConfig& config) : config_(config) {
   const std::string error = validateCameraConfig(config);
   if (!error.empty()) throw std::invalid_argument(error);
-  const double f = (config.width / 2.0) / std::tan(config.hfov_deg * M_PI / 360.0);
-  intrinsics_.initPersProjWithoutDistortion(f, f, (config.width - 1) / 2.0,
-                                            (config.height - 1) / 2.0);
+  pinhole_ = landing_geometry::PinholeCamera::fromFieldOfView(config.width, config.height,
+                                                              config.hfov_deg);
+  intrinsics_ = landing_geometry::toVisp(pinhole_);
 }
 
 vpHomogeneousMatrix CameraModel::baseToCameraLink() const {
-  const double k = M_PI / 180.0;
-  // vpRzyxVector(phi, theta, psi) is R = Rz(phi) Ry(theta) Rx(psi).
-  const vpRotationMatrix R(vpRzyxVector(config_.mount_rpy_deg[2] * k, config_.mount_rpy_deg[1] * k,
-                                        config_.mount_rpy_deg[0] * k));
-  const vpTranslationVector t(config_.mount_xyz_m[0], config_.mount_xyz_m[1],
-                              config_.mount_xyz_m[2]);
-  return vpHomogeneousMatrix(t, R);
+  return landing_geometry::toVisp(
+      landing_geometry::mountInBase(config_.mount_rpy_deg, config_.mount_xyz_m));
 }
 
 vpHomogeneousMatrix CameraModel::cameraLinkToOptical() {
-  // Columns: the optical x, y, z axes in camera_link.
-  vpRotationMatrix R;
-  const double m[3][3] = {{0, -1, 0}, {-1, 0, 0}, {0, 0, -1}};
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = 0; j < 3; ++j) R[i][j] = m[i][j];
-  return vpHomogeneousMatrix(vpTranslationVector(0, 0, 0), R);
+  return landing_geometry::toVisp(landing_geometry::downwardOpticalInCameraLink());
 }
 
 vpHomogeneousMatrix CameraModel::baseToOptical() const {

@@ -2,39 +2,20 @@
 
 #include <stdexcept>
 
+#include "landing_geometry/visp.h"
 #include "landing_sim/random_streams.h"
 
 namespace landing_sim {
-namespace {
-
-vpHomogeneousMatrix toVisp(const Eigen::Isometry3d& t) {
-  vpHomogeneousMatrix m;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 4; ++c) m[r][c] = t.matrix()(r, c);
-  }
-  return m;
-}
-
-}  // namespace
-
-Board boardFromScenario(const Scenario& s) {
-  Board b;
-  b.family = s.tag.family;
-  b.pad_size = s.platform.size;
-  b.tags.clear();
-  b.tags.push_back(BoardTag{s.tag.id, s.tag.size, 0.0, 0.0});
-  for (const BoardTagConfig& t : s.tag.board) b.tags.push_back(BoardTag{t.id, t.size, t.x, t.y});
-  return b;
-}
+using landing_geometry::toVisp;
 
 CameraSensor::CameraSensor(const Scenario& scenario, const FaultSchedule& faults)
     : faults_(faults),
       model_(scenario.camera),
       noise_rng_(makeRng<std::mt19937>(scenario.seed, RngStream::kCameraNoise)) {
   try {
-    renderer_ = std::make_unique<PadRenderer>(boardFromScenario(scenario));
+    renderer_ = std::make_unique<PadRenderer>(scenario.board);
   } catch (const std::invalid_argument& e) {
-    throw ScenarioError(std::string("scenario: tag: ") + e.what());
+    throw ScenarioError(std::string("scenario: tag / board / platform.size: ") + e.what());
   }
 }
 

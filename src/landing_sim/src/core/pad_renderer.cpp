@@ -21,6 +21,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "landing_geometry/visp.h"
+
 namespace landing_sim {
 namespace {
 
@@ -497,12 +499,7 @@ vpImage<unsigned char> PadRenderer::padTexture() const {
 vpHomogeneousMatrix PadRenderer::tagToPad(std::size_t i) const {
   if (i >= impl_->board.tags.size())
     throw std::out_of_range("PadRenderer::tagToPad: no tag " + std::to_string(i));
-  const Eigen::Isometry3d pTt = impl_->board.tagToPad(impl_->board.tags[i]);
-  vpHomogeneousMatrix m;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 4; ++c) m[r][c] = pTt.matrix()(r, c);
-  }
-  return m;
+  return landing_geometry::toVisp(impl_->board.tagToPad(impl_->board.tags[i]));
 }
 
 Board paperBoard() {

@@ -155,39 +155,38 @@ void readPlatform(const YAML::Node& n, PlatformConfig* c) {
   }
 }
 
+// The families PadRenderer can draw.
+const std::set<std::string>& drawableFamilies() {
+  static const std::set<std::string> families = {"tag36h11", "tag25h9", "tag16h5",
+                                                 "tagStandard41h12"};
+  return families;
+}
+
+std::string familiesRule() { return "must be one of tag36h11, tag25h9, tag16h5, tagStandard41h12"; }
+
 void readTag(const YAML::Node& n, TagConfig* c) {
   MapReader r(n, "tag");
   if (const YAML::Node f = r.take("family")) {
-    // The families PadRenderer can draw.
-    static const std::set<std::string> families = {"tag36h11", "tag25h9", "tag16h5",
-                                                   "tagStandard41h12"};
-    if (!f.IsScalar() || !families.count(f.Scalar())) {
-      fail("tag.family", "must be one of tag36h11, tag25h9, tag16h5, tagStandard41h12");
-    }
+    if (!f.IsScalar() || !drawableFamilies().count(f.Scalar())) fail("tag.family", familiesRule());
     c->family = f.Scalar();
   }
   r.scalar<int>(
       "id", &c->id, [](int v) { return v >= 0; }, "must be an integer >= 0");
   r.number("size", &c->size, positive, "must be > 0");
-  if (const YAML::Node b = r.take("board")) {
-    if (!b.IsSequence()) fail("tag.board", "must be a list of {id, size, x, y}");
-    std::set<int> ids{c->id};
-    for (std::size_t i = 0; i < b.size(); ++i) {
-      BoardTagConfig t;
-      MapReader tr(b[i], "tag.board[" + std::to_string(i) + "]");
-      tr.scalar<int>(
-          "id", &t.id, [](int v) { return v >= 0; }, "must be an integer >= 0");
-      t.size = -1.0;
-      tr.number("size", &t.size, positive, "must be > 0");
-      tr.number("x", &t.x, any_value, "must be a number");
-      tr.number("y", &t.y, any_value, "must be a number");
-      tr.finish();
-      if (t.size <= 0.0) fail(tr.path("size"), "is required");
-      if (!ids.insert(t.id).second) fail(tr.path("id"), "duplicates another tag id");
-      c->board.push_back(t);
-    }
-  }
   r.finish();
+}
+
+// landing_geometry's board schema, its refusals as the scenario's; a family the renderer
+// can draw.
+landing_geometry::Board readBoard(const YAML::Node& n) {
+  landing_geometry::Board b;
+  try {
+    b = landing_geometry::readBoard(n, "board");
+  } catch (const std::runtime_error& e) {
+    throw ScenarioError(std::string("scenario: ") + e.what());
+  }
+  if (!drawableFamilies().count(b.family)) fail("board.family", familiesRule());
+  return b;
 }
 
 template <std::size_t N>
@@ -448,7 +447,21 @@ Scenario parseScenario(const std::string& yaml_text) {
   if (const YAML::Node n = r.take("uwb")) readUwb(n, &s.uwb);
   if (const YAML::Node n = r.take("vehicle")) readVehicle(n, &s.vehicle);
   if (const YAML::Node n = r.take("platform")) readPlatform(n, &s.platform);
-  if (const YAML::Node n = r.take("tag")) readTag(n, &s.tag);
+  const YAML::Node tag = r.take("tag");
+  if (tag) readTag(tag, &s.tag);
+  if (const YAML::Node n = r.take("board")) {
+    if (tag) fail("board", "and tag are exclusive: the board lists every tag");
+    s.board = readBoard(n);
+    const auto largest =
+        std::max_element(s.board.tags.begin(), s.board.tags.end(),
+                         [](const landing_geometry::BoardTag& a,
+                            const landing_geometry::BoardTag& b) { return a.size < b.size; });
+    s.tag = TagConfig{s.board.family, largest->id, largest->size};
+  } else {
+    s.board.family = s.tag.family;
+    s.board.tags = {landing_geometry::BoardTag{s.tag.id, s.tag.size, 0.0, 0.0}};
+    s.board.pad_size = 0.0;  // the platform's, below
+  }
   if (const YAML::Node n = r.take("camera")) readCamera(n, &s.camera);
   if (const YAML::Node n = r.take("wind")) readWind(n, &s.wind);
   if (const YAML::Node n = r.take("autopilot")) readAutopilot(n, &s.autopilot);
@@ -459,6 +472,7 @@ Scenario parseScenario(const std::string& yaml_text) {
     }
   }
   r.finish();
+  if (s.board.pad_size == 0.0) s.board.pad_size = s.platform.size;
   return s;
 }
 

@@ -1,32 +1,14 @@
 #include "landing_sim/stack_params.h"
 
 #include <cstdint>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 #include "landing_geometry/board.h"
-#include "landing_sim/camera_sensor.h"
+#include "landing_geometry/yaml_number.h"
 
 namespace landing_sim {
-namespace {
-
-// 15 significant digits: a scenario's decimal values read back as written.
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.15g", v);
-  return buf;
-}
-
-// A YAML double scalar: always with a decimal point or exponent, so that 1.0 stays a
-// float where the reader's type depends on it.
-std::string floating(double v) {
-  std::string s = number(v);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
-
-}  // namespace
+using landing_geometry::yamlFloat;
 
 std::string stackParamYaml(const Scenario& scenario, const std::string& key) {
   std::ostringstream out;
@@ -34,8 +16,8 @@ std::string stackParamYaml(const Scenario& scenario, const std::string& key) {
     out << "{";
     for (std::size_t i = 0; i < scenario.uwb.anchors.size(); ++i) {
       const Eigen::Vector3d& a = scenario.uwb.anchors[i];
-      out << (i ? ", " : "") << anchorId(i) << ": [" << floating(a.x()) << ", " << floating(a.y())
-          << ", " << floating(a.z()) << "]";
+      out << (i ? ", " : "") << anchorId(i) << ": [" << yamlFloat(a.x()) << ", " << yamlFloat(a.y())
+          << ", " << yamlFloat(a.z()) << "]";
     }
     out << "}";
   } else if (key == "tag_family") {
@@ -43,13 +25,13 @@ std::string stackParamYaml(const Scenario& scenario, const std::string& key) {
   } else if (key == "tag_id") {
     out << scenario.tag.id;
   } else if (key == "tag_size") {
-    out << floating(scenario.tag.size);
+    out << yamlFloat(scenario.tag.size);
   } else if (key == "pad_height") {
-    out << floating(scenario.platform.height);
+    out << yamlFloat(scenario.platform.height);
   } else if (key == "seed") {
     out << scenario.seed;
   } else if (key == "duration_s") {
-    out << floating(scenario.duration_s);
+    out << yamlFloat(scenario.duration_s);
   } else {
     throw std::invalid_argument("unknown key '" + key +
                                 "' (anchors, tag_family, tag_id, tag_size, pad_height, seed, "
@@ -59,7 +41,7 @@ std::string stackParamYaml(const Scenario& scenario, const std::string& key) {
 }
 
 std::string boardYaml(const Scenario& scenario) {
-  return landing_geometry::boardYaml(boardFromScenario(scenario));
+  return landing_geometry::boardYaml(scenario.board);
 }
 
 std::string contentDigest(const std::string& text) {

@@ -24,6 +24,7 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
 #include <std_srvs/Trigger.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -40,6 +41,7 @@
 #include <thread>
 #include <vector>
 
+#include "landing_common/ros/camera_info.h"
 #include "landing_sim/camera_sensor.h"
 #include "landing_sim/ros/sim_node_params.h"
 #include "landing_sim/simulation.h"
@@ -47,30 +49,13 @@
 namespace landing_sim {
 namespace {
 
-geometry_msgs::Point toPoint(const Eigen::Vector3d& v) {
-  geometry_msgs::Point p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = v.z();
-  return p;
-}
-
+// tf2_eigen's converters under names that say the message type.
+geometry_msgs::Point toPoint(const Eigen::Vector3d& v) { return tf2::toMsg(v); }
 geometry_msgs::Vector3 toVector(const Eigen::Vector3d& v) {
-  geometry_msgs::Vector3 p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = v.z();
-  return p;
+  geometry_msgs::Vector3 m;
+  return tf2::toMsg(v, m);
 }
-
-geometry_msgs::Quaternion toQuaternion(const Eigen::Quaterniond& q) {
-  geometry_msgs::Quaternion m;
-  m.x = q.x();
-  m.y = q.y();
-  m.z = q.z();
-  m.w = q.w();
-  return m;
-}
+geometry_msgs::Quaternion toQuaternion(const Eigen::Quaterniond& q) { return tf2::toMsg(q); }
 
 geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::string& parent,
                                           const std::string& child, const Eigen::Vector3d& t,
@@ -524,16 +509,7 @@ class SimNode {
   }
 
   sensor_msgs::CameraInfo cameraInfo() const {
-    const vpCameraParameters& k = camera_.model().intrinsics();
-    sensor_msgs::CameraInfo c;
-    c.width = scenario_.camera.width;
-    c.height = scenario_.camera.height;
-    c.distortion_model = "plumb_bob";
-    c.D.assign(5, 0.0);
-    c.K = {k.get_px(), 0, k.get_u0(), 0, k.get_py(), k.get_v0(), 0, 0, 1};
-    c.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    c.P = {k.get_px(), 0, k.get_u0(), 0, 0, k.get_py(), k.get_v0(), 0, 0, 0, 1, 0};
-    return c;
+    return landing_common::toCameraInfo(camera_.model().pinhole());
   }
 
   void publishTelemetry(double t) {

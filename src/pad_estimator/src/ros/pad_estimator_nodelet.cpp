@@ -13,6 +13,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/Range.h>
+#include <tf2_eigen/tf2_eigen.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -34,12 +35,6 @@ using landing_common::StampVerdict;
 constexpr double kThrottle = 2.0;  // s between repeats of one warning
 constexpr int kResults = TargetFilter::kResults;
 
-void toMsg(const Eigen::Vector3d& v, geometry_msgs::Vector3* out) {
-  out->x = v.x();
-  out->y = v.y();
-  out->z = v.z();
-}
-
 landing_msgs::LandingTarget toMsg(const PadEstimate& e, const std::string& frame) {
   landing_msgs::LandingTarget t;
   t.header.stamp = ros::Time(e.stamp);
@@ -51,13 +46,11 @@ landing_msgs::LandingTarget toMsg(const PadEstimate& e, const std::string& frame
   t.uwb_age = e.uwb_age;
   t.surface_drop = e.surface_drop;
   t.clearance = e.clearance;
-  t.position.x = e.position.x();
-  t.position.y = e.position.y();
-  t.position.z = e.position.z();
-  toMsg(e.velocity, &t.velocity);
-  toMsg(e.pad_velocity, &t.pad_velocity);
+  t.position = tf2::toMsg(e.position);
+  tf2::toMsg(e.velocity, t.velocity);
+  tf2::toMsg(e.pad_velocity, t.pad_velocity);
   t.acceleration_valid = e.acceleration_valid;
-  toMsg(e.acceleration, &t.acceleration);
+  tf2::toMsg(e.acceleration, t.acceleration);
   t.heading_valid = e.heading_valid;
   t.pad_yaw = e.pad_yaw;
   t.pad_yaw_rate = e.pad_yaw_rate;
@@ -135,7 +128,8 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
   }
 
   void onVelocity(const geometry_msgs::TwistStampedConstPtr& msg) {
-    const Eigen::Vector3d v(msg->twist.linear.x, msg->twist.linear.y, msg->twist.linear.z);
+    Eigen::Vector3d v;
+    tf2::fromMsg(msg->twist.linear, v);
     if (!v.allFinite()) return problem("vehicle velocity is not finite; ignored");
     std::unique_lock<std::mutex> lock(mutex_);
     const StampVerdict verdict = admit(msg->header.stamp, estimator_->newestVehicleVelocity());
@@ -152,7 +146,7 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
   void onMeasurement(const landing_msgs::PadMeasurementConstPtr& msg) {
     PositionMeasurement m;
     m.stamp = msg->header.stamp.toSec();
-    m.position = Eigen::Vector3d(msg->position.x, msg->position.y, msg->position.z);
+    tf2::fromMsg(msg->position, m.position);
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) m.covariance(i, j) = msg->covariance[3 * i + j];
     }
@@ -182,8 +176,7 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
               node_.uwb_frame + "; ignored");
       return false;
     }
-    const auto& q = msg.pose.pose.position;
-    *p = Eigen::Vector3d(q.x, q.y, q.z);
+    tf2::fromMsg(msg.pose.pose.position, *p);
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) (*cov)(i, j) = msg.pose.covariance[6 * i + j];
     }
@@ -214,8 +207,8 @@ class PadEstimatorNodelet : public nodelet::Nodelet {
   }
 
   void onImu(const sensor_msgs::ImuConstPtr& msg) {
-    const auto& o = msg->orientation;
-    const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+    Eigen::Quaterniond q;
+    tf2::fromMsg(msg->orientation, q);
     if (!q.coeffs().allFinite() || std::abs(q.norm() - 1.0) > 0.1) return;
     // The beam along the body's -z, in the level frame (the IMU's orientation has map's
     // ENU axes, as the level frame).

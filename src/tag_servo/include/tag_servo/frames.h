@@ -6,26 +6,24 @@
 
 #include <Eigen/Geometry>
 
+#include "landing_geometry/frames.h"
+#include "landing_geometry/visp.h"
+
 namespace tag_servo {
 
-Eigen::Isometry3d toEigen(const vpHomogeneousMatrix& m);
-vpHomogeneousMatrix toVisp(const Eigen::Isometry3d& t);
+// ViSP <-> Eigen poses, eq. 10's rotation and base_stabilized: the stack's one copy,
+// landing_geometry's.
+using landing_geometry::rotationYawPitchRoll;
+using landing_geometry::stabilizedInBody;
+using landing_geometry::toEigen;
+using landing_geometry::toVisp;
+using landing_geometry::yawOf;
+using landing_geometry::yawRotation;
 
 // Rotation angle (rad) between the two poses' orientations and distance (m)
 // between their origins.
 double rotationDistance(const vpHomogeneousMatrix& a, const vpHomogeneousMatrix& b);
 double translationDistance(const vpHomogeneousMatrix& a, const vpHomogeneousMatrix& b);
-
-// Eq. 10: body <- frame rotation from yaw (phi), pitch (theta), roll (psi),
-// R = Rz(yaw) Ry(pitch) Rx(roll).
-Eigen::Matrix3d rotationYawPitchRoll(double yaw, double pitch, double roll);
-
-// Yaw (rad, ENU, about z) of an attitude quaternion (world <- body).
-double yawOf(const Eigen::Quaterniond& q_world_body);
-
-// Orientation of base_stabilized in base_link (the tf base_link -> base_stabilized):
-// removes roll and pitch, keeps heading.
-Eigen::Quaterniond stabilizedInBody(const Eigen::Quaterniond& q_world_body);
 
 // Eq. 9: a camera-frame point expressed in the body frame b (here base_stabilized),
 // bP = bR cP + bO_c, with T_b_c = (bR, bO_c) from tf.
@@ -34,8 +32,5 @@ Eigen::Vector3d cameraToBody(const Eigen::Isometry3d& T_b_c, const Eigen::Vector
 // The pad normal must point up: 'up' (against gravity) in the camera frame, given
 // the camera's pose in a gravity-aligned frame (base_stabilized or the level frame).
 Eigen::Vector3d upInCamera(const Eigen::Isometry3d& T_level_cam);
-
-// Rotation about z by yaw (level <- base_stabilized).
-Eigen::Matrix3d yawRotation(double yaw);
 
 }  // namespace tag_servo

@@ -63,7 +63,7 @@ double reprojectionRms(const CameraModel& cam, const vpHomogeneousMatrix& cMt,
 vpHomogeneousMatrix refinePose(const CameraModel& cam, const vpHomogeneousMatrix& cMo,
                                const std::vector<Eigen::Vector3d>& points,
                                const std::vector<Eigen::Vector2d>& pixels) {
-  const vpCameraParameters vcam = cam.visp();
+  const vpCameraParameters vcam = toVisp(cam);
   vpPose pose;
   for (std::size_t i = 0; i < points.size(); ++i) {
     vpPoint pt(points[i].x(), points[i].y(), points[i].z());

@@ -13,6 +13,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Imu.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
@@ -28,6 +29,7 @@
 #include <opencv2/imgproc.hpp>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "landing_common/ros/camera_info.h"
 #include "landing_common/stamp_guard.h"
 #include "tag_servo/attitude_history.h"
 #include "tag_servo/board_visibility.h"
@@ -45,36 +47,14 @@ using landing_common::StampVerdict;
 
 constexpr double kThrottle = 2.0;  // s between repeats of one warning
 
+// A tf transform as Eigen. tf2 admits quaternions up to 1e-2 off unit length; Eigen's
+// matrix of such a quaternion is no rotation, so it is normalised first.
 Eigen::Isometry3d toEigen(const geometry_msgs::Transform& t) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
-  T.linear() = Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  return T;
-}
-
-geometry_msgs::Transform toMsg(const Eigen::Isometry3d& T) {
-  geometry_msgs::Transform t;
-  t.translation.x = T.translation().x();
-  t.translation.y = T.translation().y();
-  t.translation.z = T.translation().z();
-  const Eigen::Quaterniond q(T.linear());
-  t.rotation.x = q.x();
-  t.rotation.y = q.y();
-  t.rotation.z = q.z();
-  t.rotation.w = q.w();
-  return t;
-}
-
-geometry_msgs::Pose toPose(const Eigen::Isometry3d& T) {
-  const geometry_msgs::Transform t = toMsg(T);
-  geometry_msgs::Pose p;
-  p.position.x = t.translation.x;
-  p.position.y = t.translation.y;
-  p.position.z = t.translation.z;
-  p.orientation = t.rotation;
-  return p;
+  Eigen::Quaterniond q;
+  tf2::fromMsg(t.rotation, q);
+  Eigen::Vector3d p;
+  tf2::fromMsg(t.translation, p);
+  return Eigen::Translation3d(p) * q.normalized();
 }
 
 }  // namespace
@@ -179,7 +159,7 @@ class TagServoNodelet : public nodelet::Nodelet {
       tf.child_frame_id = stabilized_frame_;
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
       T.linear() = stabilizedInBody(q).toRotationMatrix();
-      tf.transform = toMsg(T);
+      tf.transform = tf2::eigenToTransform(T).transform;
       tf_broadcaster_.sendTransform(tf);
     }
   }
@@ -209,29 +189,16 @@ class TagServoNodelet : public nodelet::Nodelet {
 
   void onCameraInfo(const sensor_msgs::CameraInfoConstPtr& msg) {
     CameraModel cam;
-    cam.width = static_cast<int>(msg->width);
-    cam.height = static_cast<int>(msg->height);
-    // Rectified images (P) are not expected from a raw camera; K and D describe it.
-    cam.fx = msg->K[0];
-    cam.fy = msg->K[4];
-    cam.cx = msg->K[2];
-    cam.cy = msg->K[5];
-    if (!msg->D.empty() && msg->distortion_model != "plumb_bob" &&
-        msg->distortion_model != "rational_polynomial") {
-      NODELET_WARN_THROTTLE(kThrottle, "tag_servo: unsupported distortion model '%s'",
-                            msg->distortion_model.c_str());
-      std::lock_guard<std::mutex> lock(mutex_);
-      camera_valid_ = false;
-      camera_problem_ = "unsupported distortion model " + msg->distortion_model;
-      return;
-    }
-    cam.distortion = msg->D;
+    const std::string problem = landing_common::fromCameraInfo(*msg, &cam);
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      camera_problem_ = problem;
+      camera_valid_ = problem.empty();
+      if (!camera_valid_) {
+        NODELET_WARN_THROTTLE(kThrottle, "tag_servo: camera_info unusable: %s", problem.c_str());
+        return;
+      }
       camera_ = cam;
-      camera_problem_ = cam.invalidReason();
-      camera_valid_ = camera_problem_.empty();
-      if (!camera_valid_) return;
     }
     publishVisibility(cam, msg->header);
   }
@@ -364,7 +331,7 @@ class TagServoNodelet : public nodelet::Nodelet {
       for (const auto& tp : r.pad.tags) {
         if (r.pad_found && tp.id == obs.id) {
           d.pose_valid = true;
-          d.pose = toPose(tag_servo::toEigen(tp.cMt));
+          d.pose = tf2::toMsg(tag_servo::toEigen(tp.cMt));
           d.reprojection_error = tp.residual_px;
           d.reprojection_error_alt = tp.residual_alt_px;
         }
@@ -406,7 +373,7 @@ class TagServoNodelet : public nodelet::Nodelet {
     tf.header.stamp = stamp;
     tf.header.frame_id = out->header.frame_id;
     tf.child_frame_id = pad_frame_;
-    tf.transform = toMsg(T_cam_pad);
+    tf.transform = tf2::eigenToTransform(T_cam_pad).transform;
     tf_broadcaster_.sendTransform(tf);
     publishDebug(msg, r);
   }

@@ -8,17 +8,7 @@ RenderedScene::RenderedScene(const landing_sim::Board& board,
                              const landing_sim::CameraConfig& camera)
     : camera_(camera), renderer_(board) {}
 
-CameraModel RenderedScene::camera() const {
-  const vpCameraParameters& k = camera_.intrinsics();
-  CameraModel cam;
-  cam.width = camera_.config().width;
-  cam.height = camera_.config().height;
-  cam.fx = k.get_px();
-  cam.fy = k.get_py();
-  cam.cx = k.get_u0();
-  cam.cy = k.get_v0();
-  return cam;
-}
+CameraModel RenderedScene::camera() const { return camera_.pinhole(); }
 
 PadBoard RenderedScene::board() const { return renderer_.board(); }
 

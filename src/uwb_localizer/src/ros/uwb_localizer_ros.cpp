@@ -1,6 +1,7 @@
 #include "uwb_localizer/ros/uwb_localizer_ros.h"
 
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
@@ -104,9 +105,7 @@ void UwbLocalizerRos::publishAnchorMarkers() {
     m.id = static_cast<int>(i);
     m.type = visualization_msgs::Marker::SPHERE;
     m.action = visualization_msgs::Marker::ADD;
-    m.pose.position.x = anchors[i].position.x();
-    m.pose.position.y = anchors[i].position.y();
-    m.pose.position.z = anchors[i].position.z();
+    m.pose.position = tf2::toMsg(anchors[i].position);
     m.pose.orientation.w = 1.0;
     m.scale.x = m.scale.y = m.scale.z = 0.3;
     m.color.r = 1.0f;
@@ -262,9 +261,7 @@ void UwbLocalizerRos::publishFix(const ros::Time& stamp, const EpochResult& resu
   geometry_msgs::PoseWithCovarianceStamped out;
   out.header.stamp = stamp;
   out.header.frame_id = params_.frame_id;
-  out.pose.pose.position.x = position.x();
-  out.pose.pose.position.y = position.y();
-  out.pose.pose.position.z = position.z();
+  out.pose.pose.position = tf2::toMsg(position);
   out.pose.pose.orientation.w = 1.0;
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) out.pose.covariance[6 * r + c] = covariance(r, c);
