@@ -8,6 +8,7 @@ find_package(catkin REQUIRED COMPONENTS roscpp sensor_msgs xmlrpcpp)
 # The ROS-free camera model, found apart from the catkin components: the core gets its
 # include path without catkin's.
 find_package(landing_geometry REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -23,7 +24,7 @@ add_library(landing_common_ros src/ros/param.cpp src/ros/camera_info.cpp)
 target_include_directories(landing_common_ros PUBLIC include)
 target_include_directories(landing_common_ros PRIVATE ${landing_geometry_INCLUDE_DIRS})
 target_include_directories(landing_common_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(landing_common_ros ${landing_geometry_LIBRARIES} ${catkin_LIBRARIES})
+target_link_libraries(landing_common_ros ${landing_geometry_LIBRARIES} yaml-cpp ${catkin_LIBRARIES})
 add_dependencies(landing_common_ros ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS landing_common landing_common_ros

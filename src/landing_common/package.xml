@@ -17,5 +17,6 @@
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>xmlrpcpp</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>rostest</test_depend>
 </package>

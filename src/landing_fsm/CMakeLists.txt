@@ -116,6 +116,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_landing_fsm_ros_params test/params_check.test test/test_ros_params.cpp)
   target_link_libraries(test_landing_fsm_ros_params ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES})
   target_include_directories(test_landing_fsm_ros_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_definitions(test_landing_fsm_ros_params PRIVATE
+    LANDING_FSM_CONFIG_YAML="${PROJECT_SOURCE_DIR}/config/landing_fsm.yaml")
   add_dependencies(test_landing_fsm_ros_params ${PROJECT_NAME}_gencfg)
 
   # One fake-autopilot test executable in simulated time (it publishes /clock), one

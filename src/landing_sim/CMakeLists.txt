@@ -117,5 +117,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_landing_sim_params landing_sim_ros ${catkin_LIBRARIES})
   target_include_directories(test_landing_sim_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_compile_definitions(test_landing_sim_params PRIVATE
-    LANDING_SIM_SCENARIO_DIR="${landing_sim_scenario_dir}")
+    LANDING_SIM_SCENARIO_DIR="${landing_sim_scenario_dir}"
+    LANDING_SIM_CONFIG_YAML="${PROJECT_SOURCE_DIR}/config/landing_sim.yaml")
 endif()

@@ -66,6 +66,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_pad_estimator_params test/params_check.test test/test_params.cpp)
   target_link_libraries(test_pad_estimator_params pad_estimator_nodelet ${catkin_LIBRARIES})
   target_include_directories(test_pad_estimator_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_definitions(test_pad_estimator_params PRIVATE
+    PAD_ESTIMATOR_CONFIG_YAML="${PROJECT_SOURCE_DIR}/config/pad_estimator.yaml")
 
   # The benchmark (built with the tests; `make bench` runs it): the filter on the detection
   # streams tag_servo_bench rendered (test/data/streams).

@@ -118,4 +118,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_tag_servo_params test/params_check.test test/test_params.cpp)
   target_link_libraries(test_tag_servo_params tag_servo_nodelet ${catkin_LIBRARIES})
   target_include_directories(test_tag_servo_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_compile_definitions(test_tag_servo_params PRIVATE
+    TAG_SERVO_CONFIG_YAML="${PROJECT_SOURCE_DIR}/config/tag_servo.yaml")
 endif()

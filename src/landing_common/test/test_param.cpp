@@ -104,6 +104,45 @@ TEST_F(ParamRead, TheRuleAppliesToTheDefault) {
             "~unset = -1 must be >= 0");
 }
 
+// The table a loader reads is recorded with the code's defaults (not the server's values),
+// and a config file that documents another default, or none, is named key by key.
+TEST_F(ParamRead, TheRecordedTableIsCheckedAgainstItsDocumentation) {
+  pnh_.setParam("rate", 50.0);  // the server's value is not the default
+  param::Recording table;
+  double rate = 30.0;
+  int threads = 2;
+  bool on = true;
+  std::string frame = "map";
+  param::read(pnh_, "rate", &rate, param::positive(), "must be > 0 (Hz)");
+  param::read(pnh_, "threads", &threads);
+  param::read(pnh_, "on", &on);
+  param::read(pnh_, "frame", &frame);
+  ASSERT_EQ(table.entries().size(), 4u);
+  EXPECT_EQ(table.entries()[0].name, "rate");
+  EXPECT_EQ(static_cast<double>(XmlRpc::XmlRpcValue(table.entries()[0].default_value)), 30.0);
+  EXPECT_EQ(table.entries()[0].requirement, "must be > 0 (Hz)");
+  EXPECT_EQ(rate, 50.0);
+
+  EXPECT_EQ(param::documentationProblems(
+                table.entries(), "rate: 30  # Hz\nthreads: 2\non: true\nframe: map\nextra: 1\n"),
+            "");
+  const std::string problems =
+      param::documentationProblems(table.entries(), "rate: 20.0\nthreads: 2\non: false\n");
+  EXPECT_NE(problems.find("rate: documented as 20.0"), std::string::npos) << problems;
+  EXPECT_NE(problems.find("on: documented as false"), std::string::npos) << problems;
+  EXPECT_NE(problems.find("frame: not documented"), std::string::npos) << problems;
+  EXPECT_EQ(problems.find("threads"), std::string::npos) << problems;
+}
+
+TEST(ParamChecks, NothingIsRecordedWithoutARecording) {
+  EXPECT_EQ(param::Recording::active(), nullptr);
+  {
+    param::Recording r;
+    EXPECT_EQ(param::Recording::active(), &r);
+  }
+  EXPECT_EQ(param::Recording::active(), nullptr);
+}
+
 TEST(ParamChecks, RejectNonFiniteValues) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();

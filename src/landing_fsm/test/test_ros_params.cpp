@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "landing_common/ros/param.h"
 #include "landing_fsm/ros/ros_params.h"
 
 namespace landing_fsm {
@@ -34,6 +35,21 @@ TEST(ShippedParameterFiles, AllValidate) {
   EXPECT_EQ(load("sitl_visp", &p), "");
   EXPECT_EQ(p.controller, ControllerType::kVispPbvs);
   EXPECT_EQ(load("vehicle", &p), "");
+}
+
+// The one table of this package's parameters is the loader; config/landing_fsm.yaml documents
+// it: every key the loader reads is there with the code's default.
+TEST(ShippedParameterFiles, TheConfigDocumentsEveryKeyWithItsDefault) {
+  landing_common::param::Recording table;
+  Params p;
+  NodeOptions o;
+  std::string error;
+  loadParams(ros::NodeHandle("/nothing_set"), &p, &o, &error);  // every default
+  EXPECT_EQ(error, "");
+  EXPECT_GE(table.entries().size(), 30u);
+  EXPECT_EQ(
+      landing_common::param::documentationProblemsInFile(table.entries(), LANDING_FSM_CONFIG_YAML),
+      "");
 }
 
 TEST(BadParameters, AreRefusedNamingTheKey) {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "landing_common/ros/param.h"
 #include "landing_sim/ros/sim_node_params.h"
 #include "landing_sim/scenario.h"
 
@@ -36,7 +37,7 @@ bool startsWith(const std::string& s, const std::string& prefix) { return s.rfin
 
 TEST(ShippedParameterFiles, AllValidateWithEveryShippedScenario) {
   int scenarios = 0;
-  for (const std::string dir : {kDir, kDir + "/faults"}) {
+  for (const std::string& dir : {kDir, kDir + "/faults"}) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       if (entry.path().extension() != ".yaml") continue;
       const Scenario scenario = loadScenario(entry.path().string());
@@ -51,6 +52,17 @@ TEST(ShippedParameterFiles, AllValidateWithEveryShippedScenario) {
   EXPECT_DOUBLE_EQ(p.real_time_factor, 1.0);
   EXPECT_EQ(p.wait_for_subscribers.size(), 5u);
   EXPECT_EQ(p.wait_for_subscribers.at("camera/image_raw"), 1);
+}
+
+// The one table of this package's parameters is the loader; config/landing_sim.yaml documents
+// it: every key the loader reads is there with the code's default.
+TEST(ShippedParameterFiles, TheConfigDocumentsEveryKeyWithItsDefault) {
+  landing_common::param::Recording table;
+  loadSimNodeParams(ros::NodeHandle("/nothing_set"), loadScenario(kDir + "/paper.yaml"));
+  EXPECT_GE(table.entries().size(), 9u);
+  EXPECT_EQ(
+      landing_common::param::documentationProblemsInFile(table.entries(), LANDING_SIM_CONFIG_YAML),
+      "");
 }
 
 TEST(BadParameters, AreRefusedNamingTheKey) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "landing_common/ros/param.h"
 #include "pad_estimator/ros/pad_estimator_params.h"
 
 namespace pad_estimator {
@@ -41,6 +42,18 @@ TEST(ShippedParameterFiles, AllValidate) {
   EXPECT_EQ(c.filter.sway_models, 9);
   EXPECT_EQ(c.invalidReason(), "");  // the ROS checks and the core's agree
   EXPECT_EQ(error("vehicle", &c), "");
+}
+
+// The one table of this package's parameters is the loader; config/pad_estimator.yaml documents
+// it: every key the loader reads is there with the code's default.
+TEST(ShippedParameterFiles, TheConfigDocumentsEveryKeyWithItsDefault) {
+  landing_common::param::Recording table;
+  EstimatorNodeParams n;
+  loadEstimatorParams(ros::NodeHandle("/nothing_set"), &n);  // every default
+  EXPECT_GE(table.entries().size(), 20u);
+  EXPECT_EQ(landing_common::param::documentationProblemsInFile(table.entries(),
+                                                               PAD_ESTIMATOR_CONFIG_YAML),
+            "");
 }
 
 TEST(BadParameters, AreRefusedNamingTheKey) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "landing_common/ros/param.h"
 #include "tag_servo/ros/tag_servo_params.h"
 
 namespace tag_servo {
@@ -35,6 +36,17 @@ TEST(ShippedParameterFiles, AllValidate) {
   EXPECT_EQ(p.board.tags.size(), 3u);
   EXPECT_EQ(error("sitl", &p), "");
   EXPECT_EQ(error("vehicle", &p), "");
+}
+
+// The one table of this package's parameters is the loader; config/tag_servo.yaml documents
+// it: every key the loader reads is there with the code's default.
+TEST(ShippedParameterFiles, TheConfigDocumentsEveryKeyWithItsDefault) {
+  landing_common::param::Recording table;
+  loadTagServoParams(ros::NodeHandle("/nothing_set"));  // every default
+  EXPECT_GE(table.entries().size(), 20u);
+  EXPECT_EQ(
+      landing_common::param::documentationProblemsInFile(table.entries(), TAG_SERVO_CONFIG_YAML),
+      "");
 }
 
 TEST(BadParameters, AreRefusedNamingTheKey) {

@@ -1,7 +1,7 @@
 #include "landing_geometry/camera.h"
 
-#include <array>
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 
 namespace landing_geometry {
@@ -17,12 +17,14 @@ std::array<double, 8> coefficients(const std::vector<double>& d) {
 // OpenCV's model on normalised coordinates (x, y) = (X / Z, Y / Z):
 // x_d = x radial + tangential, radial = (1 + k1 r2 + k2 r4 + k3 r6) / (1 + k4 r2 + k5 r4 + k6 r6).
 double radial(const std::array<double, 8>& k, double r2) {
-  return (1.0 + ((k[4] * r2 + k[1]) * r2 + k[0]) * r2) / (1.0 + ((k[7] * r2 + k[6]) * r2 + k[5]) * r2);
+  return (1.0 + ((k[4] * r2 + k[1]) * r2 + k[0]) * r2) /
+         (1.0 + ((k[7] * r2 + k[6]) * r2 + k[5]) * r2);
 }
 
 Eigen::Vector2d tangential(const std::array<double, 8>& k, const Eigen::Vector2d& p) {
   const double x = p.x(), y = p.y(), r2 = x * x + y * y;
-  return {2.0 * k[2] * x * y + k[3] * (r2 + 2.0 * x * x), k[2] * (r2 + 2.0 * y * y) + 2.0 * k[3] * x * y};
+  return {2.0 * k[2] * x * y + k[3] * (r2 + 2.0 * x * x),
+          k[2] * (r2 + 2.0 * y * y) + 2.0 * k[3] * x * y};
 }
 
 Eigen::Vector2d distortNormalised(const std::array<double, 8>& k, const Eigen::Vector2d& p) {

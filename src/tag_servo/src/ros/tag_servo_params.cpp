@@ -22,6 +22,7 @@ TagServoParams loadTagServoParams(const ros::NodeHandle& pnh) {
               "an AprilTag family name");
   if (board_file.empty()) {
     PadTag tag;
+    tag.size = 0.38;  // m, the paper's tag (config/tag_servo.yaml documents the same)
     param::read<int>(
         pnh, "tag_id", &tag.id, [](const int& v) { return v >= 0; }, "must be >= 0");
     param::read(pnh, "tag_size", &tag.size, param::positive(), "must be > 0 (m)");

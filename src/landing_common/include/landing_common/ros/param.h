@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace landing_common {
 namespace param {
@@ -39,6 +40,42 @@ bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const double*);
 bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const bool*);
 bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const std::string*);
 
+// A package's parameter table as its loader has it: every key read() was asked for, with
+// its default (the value before the server's) and its rule. Filled while a Recording is
+// alive on this thread; tests compare it with the config file that documents the package
+// (documentationProblems).
+struct TableEntry {
+  std::string name;
+  XmlRpc::XmlRpcValue default_value;
+  std::string requirement;
+};
+
+class Recording {
+ public:
+  Recording();
+  ~Recording();
+  Recording(const Recording&) = delete;
+  Recording& operator=(const Recording&) = delete;
+  const std::vector<TableEntry>& entries() const { return entries_; }
+  // The recording alive on this thread, or nullptr.
+  static Recording* active();
+  void add(const std::string& name, const XmlRpc::XmlRpcValue& value,
+           const std::string& requirement);
+
+ private:
+  std::vector<TableEntry> entries_;
+  Recording* previous_;
+};
+
+// "" when `yaml_text` (a package's config/<pkg>.yaml) has a top-level key for every entry
+// with the entry's default (numbers compared as doubles), else one line per key that is
+// missing or documented with another default.
+std::string documentationProblems(const std::vector<TableEntry>& entries,
+                                  const std::string& yaml_text);
+// The same for the file at `yaml_path` (an unreadable file is a problem too).
+std::string documentationProblemsInFile(const std::vector<TableEntry>& entries,
+                                        const std::string& yaml_path);
+
 // Reads ~name into *value when it is set (else *value keeps its default, the documented
 // one). Throws std::invalid_argument naming the key for a value of the wrong type, or
 // one (set or default) failing `ok`; `requirement` says the rule and unit in the message,
@@ -46,6 +83,7 @@ bool hasTypeOf(const XmlRpc::XmlRpcValue& v, const std::string*);
 template <typename T>
 void read(const ros::NodeHandle& pnh, const std::string& name, T* value,
           const Check<T>& ok = any<T>(), const std::string& requirement = "") {
+  if (Recording* r = Recording::active()) r->add(name, XmlRpc::XmlRpcValue(*value), requirement);
   XmlRpc::XmlRpcValue raw;
   if (pnh.getParam(name, raw) && (!hasTypeOf(raw, value) || !pnh.getParam(name, *value))) {
     throw std::invalid_argument("~" + name + " has the wrong type" +
