@@ -32,7 +32,8 @@ include_directories(SYSTEM ${VISP_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
 # The simulated camera: pad/tag renderer, intrinsics, noise, mount transforms.
 # ROS-free; tag_servo's tests link it too. libapriltag (tag textures) stays private.
-add_library(landing_sim_render src/core/pad_renderer.cpp src/core/camera_model.cpp)
+add_library(landing_sim_render src/core/pad_renderer.cpp src/core/camera_model.cpp
+  src/core/lens_warp.cpp)
 target_include_directories(landing_sim_render PRIVATE ${APRILTAG_INCLUDE_DIRS})
 target_link_libraries(landing_sim_render PUBLIC ${landing_geometry_LIBRARIES} ${VISP_LIBRARIES}
   PRIVATE ${APRILTAG_LIBRARIES} ${APRILTAG_UTILS_LIBRARY})

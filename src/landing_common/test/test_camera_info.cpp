@@ -25,6 +25,14 @@ TEST(CameraInfo, RoundTripsTheCamera) {
   EXPECT_EQ(back.distortion, c.distortion);
   c.distortion.assign(8, 0.01);
   EXPECT_EQ(toCameraInfo(c).distortion_model, "rational_polynomial");
+  // A fisheye keeps its model both ways.
+  c.model = landing_geometry::DistortionModel::kEquidistant;
+  c.distortion = {0.02, -0.01, 0.003, -0.001};
+  const sensor_msgs::CameraInfo fisheye = toCameraInfo(c);
+  EXPECT_EQ(fisheye.distortion_model, "equidistant");
+  ASSERT_EQ(fromCameraInfo(fisheye, &back), "");
+  EXPECT_EQ(back.model, landing_geometry::DistortionModel::kEquidistant);
+  EXPECT_EQ(back.distortion, c.distortion);
   // No distortion: five zeros, as camera drivers publish.
   EXPECT_EQ(toCameraInfo(PinholeCamera::fromFieldOfView(64, 48, 60.0)).D.size(), 5u);
 }
@@ -32,8 +40,11 @@ TEST(CameraInfo, RoundTripsTheCamera) {
 TEST(CameraInfo, RefusesWhatItCannotModelAndSaysWhy) {
   sensor_msgs::CameraInfo info = toCameraInfo(PinholeCamera::fromFieldOfView(640, 480, 90.0));
   PinholeCamera out = PinholeCamera::fromFieldOfView(32, 24, 60.0);
-  info.distortion_model = "equidistant";
-  EXPECT_EQ(fromCameraInfo(info, &out), "unsupported distortion model 'equidistant'");
+  info.distortion_model = "kannala_brandt";
+  EXPECT_EQ(fromCameraInfo(info, &out), "unsupported distortion model 'kannala_brandt'");
+  info.distortion_model = "equidistant";  // a fisheye has 4 coefficients, not 5
+  EXPECT_EQ(fromCameraInfo(info, &out),
+            "unsupported number of distortion coefficients (5 for equidistant)");
   info.distortion_model = "plumb_bob";
   info.K[0] = 0.0;  // an uncalibrated camera_info
   EXPECT_EQ(fromCameraInfo(info, &out), "focal length is below 1 px");

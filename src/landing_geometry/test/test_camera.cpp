@@ -35,7 +35,11 @@ TEST(PinholeCamera, InvalidOnesSayWhy) {
   EXPECT_EQ(c.invalidReason(), "focal length is below 1 px");
   c = good;
   c.distortion = {0.1, 0.0, 0.0};
-  EXPECT_EQ(c.invalidReason(), "unsupported number of distortion coefficients (3)");
+  EXPECT_EQ(c.invalidReason(), "unsupported number of distortion coefficients (3 for plumb_bob)");
+  c.model = DistortionModel::kEquidistant;
+  c.distortion = {0.1, 0.0, 0.0, 0.0, 0.0};
+  EXPECT_EQ(c.invalidReason(), "unsupported number of distortion coefficients (5 for equidistant)");
+  c.model = DistortionModel::kPlumbBob;
   c.distortion = {0.1, 0.0, 0.0, std::nan("")};
   EXPECT_EQ(c.invalidReason(), "distortion coefficients are not finite");
   c.distortion = {0.0, 0.0, 0.0, 0.0, 0.0};
@@ -83,6 +87,38 @@ TEST(PinholeCamera, UndistortInvertsDistortOverTheWholeImage) {
   // And the other way: an ideal point comes back from its raw pixel.
   const Eigen::Vector2d ideal(100.0, 50.0);
   EXPECT_LT((c.undistortPoint(c.distortPoint(ideal)) - ideal).norm(), 1e-6);
+}
+
+// OpenCV's fisheye model: theta_d = theta (1 + k1 theta^2 + ...), by hand; a 94 deg
+// fisheye (f such that the image's half width is 47 deg of ray angle) round-trips over its
+// whole image.
+TEST(PinholeCamera, EquidistantIsOpenCvsFisheye) {
+  PinholeCamera c;
+  c.width = 640;
+  c.height = 480;
+  c.fx = c.fy = 320.0 / (47.0 * M_PI / 180.0);  // ~390 px: 47 deg at the image's edge
+  c.cx = 319.5;
+  c.cy = 239.5;
+  c.model = DistortionModel::kEquidistant;
+  c.distortion = {0.0, 0.0, 0.0, 0.0};
+  ASSERT_TRUE(c.valid()) << c.invalidReason();
+  // k = 0 is the ideal equidistant lens: a ray at 47 deg lands at f * 47 deg = 320 px.
+  const double a = std::tan(47.0 * M_PI / 180.0);
+  c.distortion = {1e-12, 0.0, 0.0, 0.0};  // "has distortion", numerically none
+  EXPECT_NEAR(c.distortPoint({c.cx + c.fx * a, c.cy}).x(), c.cx + 320.0, 1e-6);
+  c.distortion = {-0.01, 0.002, -0.0005, 0.0001};
+  const double theta = std::atan(std::hypot(0.4, 0.3)), t2 = theta * theta;
+  const double theta_d = theta * (1 - 0.01 * t2 + 0.002 * t2 * t2 - 0.0005 * t2 * t2 * t2 +
+                                  0.0001 * t2 * t2 * t2 * t2);
+  const Eigen::Vector2d raw = c.distortPoint({c.cx + c.fx * 0.4, c.cy + c.fy * 0.3});
+  EXPECT_NEAR(raw.x(), c.cx + c.fx * 0.4 * theta_d / 0.5, 1e-9);
+  EXPECT_NEAR(raw.y(), c.cy + c.fy * 0.3 * theta_d / 0.5, 1e-9);
+  EXPECT_LT(worstRoundTrip(c), 1e-6);
+  EXPECT_EQ(std::string(distortionModelName(c.model)), "equidistant");
+  DistortionModel m = DistortionModel::kPlumbBob;
+  EXPECT_TRUE(distortionModelOf("rational_polynomial", &m));
+  EXPECT_EQ(m, DistortionModel::kRationalPolynomial);
+  EXPECT_FALSE(distortionModelOf("fisheye", &m));
 }
 
 TEST(Frames, DownwardCameraLooksDownWithImageRightAlongVehicleRight) {

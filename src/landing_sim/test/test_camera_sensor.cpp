@@ -5,6 +5,7 @@
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/detection/vpDetectorAprilTag.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "landing_sim/camera_sensor.h"
@@ -72,6 +73,59 @@ TEST(CameraSensor, TiltedViewIsDetectedAtThePredictedPose) {
   const vpHomogeneousMatrix diff = expected.inverse() * poses[0];
   EXPECT_LT(diff.getTranslationVector().frobeniusNorm(), 0.02);  // 2 cm at 2 m
   EXPECT_LT(vpThetaUVector(diff.getRotationMatrix()).getTheta() * 180.0 / M_PI, 2.0);
+}
+
+// A lens bends the image as camera_info says: each detected tag corner lies where the
+// camera model's distortPoint puts the corner's pinhole projection, off the pinhole's by
+// many pixels near the image's edge.
+TEST(CameraSensor, TheLensBendsTheImageAsItsModelSays) {
+  Scenario s = cameraScenario();
+  s.camera.hfov_deg = 78.7;  // an equidistant lens of f ~390 px spans 94 deg on 640 px
+  s.camera.distortion_model = "equidistant";
+  s.camera.distortion = {-0.02, 0.004, -0.001, 0.0002};
+  const FaultSchedule faults({}, s.uwb.anchors.size());
+  CameraSensor camera(s, faults);
+  const landing_geometry::PinholeCamera& lens = camera.model().pinhole();
+  ASSERT_TRUE(lens.hasDistortion());
+  // The pad off to the side of the view, where the lens bends most.
+  const Eigen::Vector3d above = Eigen::Vector3d(1.0, -2.0, 0.0) + Eigen::Vector3d(-1.1, 0.9, 2.2);
+  const CameraCapture c = captureAt(above, 0.0, 0.0, 0.3, s);
+  ASSERT_TRUE(camera.capture(c));
+  auto frames = camera.popDue(c.time);
+  ASSERT_EQ(frames.size(), 1u);
+  ASSERT_EQ(frames[0].image.getWidth(), 640u);
+
+  vpDetectorAprilTag detector(vpDetectorAprilTag::TAG_36h11);
+  ASSERT_TRUE(detector.detect(frames[0].image));
+  ASSERT_EQ(detector.getNbObjects(), 1u);
+  const std::vector<vpImagePoint> corners = detector.getPolygon(0);
+  // The tag's corners in the pad frame, projected through the pinhole and then the lens.
+  const vpHomogeneousMatrix cMt = camera.cameraFromPad(c) * camera.renderer().tagToPad(0);
+  double worst = 0.0, bend = 0.0;
+  for (const vpImagePoint& corner : corners) {
+    double best = HUGE_VAL, pinhole_offset = 0.0;
+    for (double sx : {-1.0, 1.0}) {
+      for (double sy : {-1.0, 1.0}) {
+        vpColVector p(4);
+        p[0] = sx * s.tag.size / 2.0;
+        p[1] = sy * s.tag.size / 2.0;
+        p[2] = 0.0;
+        p[3] = 1.0;
+        const vpColVector q = cMt * p;
+        const Eigen::Vector2d ideal = lens.project({q[0], q[1], q[2]});
+        const Eigen::Vector2d raw = lens.distortPoint(ideal);
+        const double d = std::hypot(raw.x() - corner.get_u(), raw.y() - corner.get_v());
+        if (d < best) {
+          best = d;
+          pinhole_offset = (raw - ideal).norm();
+        }
+      }
+    }
+    worst = std::max(worst, best);
+    bend = std::max(bend, pinhole_offset);
+  }
+  EXPECT_LT(worst, 1.0);  // px: the detector's corner accuracy on a rendered tag
+  EXPECT_GT(bend, 10.0);  // px: the lens moved the corners far more than that
 }
 
 TEST(CameraSensor, BoardFromTheScenario) {

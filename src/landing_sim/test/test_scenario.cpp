@@ -99,6 +99,20 @@ TEST(Scenario, BoardIsTheVehicleConfigsSchema) {
       0.7);
 }
 
+// The fisheye variant of the paper: camera_info's model and coefficients reach the camera.
+TEST(Scenario, TheLensIsCameraInfosModel) {
+  const Scenario s = loadScenario(kDir + "/paper_fisheye.yaml");
+  EXPECT_EQ(s.camera.distortion_model, "equidistant");
+  ASSERT_EQ(s.camera.distortion.size(), 4u);
+  const CameraModel camera(s.camera);
+  EXPECT_EQ(camera.pinhole().model, landing_geometry::DistortionModel::kEquidistant);
+  EXPECT_NEAR(camera.pinhole().fx, 390.3, 0.1);
+  // The image's half width is ~47 deg of ray angle: the paper's 94 deg.
+  const Eigen::Vector2d edge = camera.pinhole().undistortPoint({639.5, 239.5});
+  EXPECT_NEAR(std::atan((edge.x() - 319.5) / camera.pinhole().fx) * 180.0 / M_PI, 47.0, 1.5);
+  EXPECT_TRUE(parseScenario("seed: 1\n").camera.distortion.empty());  // off by default
+}
+
 TEST(Scenario, EmptyDocumentGivesTheArchitectureDefaults) {
   const Scenario s = parseScenario("{}");
   EXPECT_EQ(s.seed, 1u);
@@ -143,6 +157,10 @@ TEST(Scenario, BadValuesAreRejectedByName) {
       {"board: {family: tagCircle21h7, tags: [{id: 1, size: 0.2}]}", "board.family"},
       {"tag: {id: 1}\nboard: {tags: [{id: 1, size: 0.2}]}", "board"},
       {"camera: {hfov_deg: 200}", "camera.hfov_deg"},
+      {"camera: {distortion_model: fisheye}", "camera.distortion_model"},
+      {"camera: {distortion_model: equidistant, distortion: [0.1, 0, 0, 0, 0]}",
+       "camera.distortion"},
+      {"camera: {distortion: [0.1, .nan, 0, 0, 0]}", "camera.distortion"},
       {"camera: {width: 640.5}", "camera.width"},
       {"camera: {latency_s: -0.1}", "camera.latency_s"},
       {"uwb: {nlos_prob: 1.5}", "uwb.nlos_prob"},

@@ -196,14 +196,9 @@ TEST(RenderedDetection, DenormalFocalLengthGivesNoPoseAndNoThrow) {
   EXPECT_FALSE(r.pad_found);
 }
 
-TEST(RenderedDetection, DistortedImageCornersAreUndistorted) {
-  // Warp a rendered pinhole image with plumb-bob distortion, then detect with the
-  // distortion in the camera model: the pose must match the undistorted truth.
-  RenderedScene scene{landing_sim::paperBoard()};
-  const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0.6, 0.4, 2.0, 0.05, 0.05), 11);
-  CameraModel cam = scene.camera();
-  cam.distortion = {-0.25, 0.07, 0.0, 0.0, 0.0};
-  // Distorted pixel (u, v) shows the ideal pixel undistort(u, v).
+// A rendered pinhole image warped through `cam`'s distortion: raw pixel (u, v) shows the
+// ideal pixel undistortPoint(u, v) (nearest neighbour; white outside the rendered view).
+vpImage<unsigned char> distortImage(const vpImage<unsigned char>& pinhole, const CameraModel& cam) {
   std::vector<Eigen::Vector2d> grid;
   for (int v = 0; v < cam.height; ++v) {
     for (int u = 0; u < cam.width; ++u) grid.emplace_back(u, v);
@@ -214,9 +209,18 @@ TEST(RenderedDetection, DistortedImageCornersAreUndistorted) {
     const int u = static_cast<int>(std::lround(ideal[i].x())),
               v = static_cast<int>(std::lround(ideal[i].y()));
     if (u >= 0 && v >= 0 && u < cam.width && v < cam.height) {
-      distorted[static_cast<int>(grid[i].y())][static_cast<int>(grid[i].x())] = f.image[v][u];
+      distorted[static_cast<int>(grid[i].y())][static_cast<int>(grid[i].x())] = pinhole[v][u];
     }
   }
+  return distorted;
+}
+
+// Detect in the distorted image with the distortion in the camera model, and without: the
+// pose must match the truth with it and be worse without.
+void expectUndistortedPose(const CameraModel& cam, double tolerance_m) {
+  RenderedScene scene{landing_sim::paperBoard()};
+  const Frame f = renderFrame(scene, RenderedScene::bodyInPad(0.6, 0.4, 2.0, 0.05, 0.05), 11);
+  const vpImage<unsigned char> distorted = distortImage(f.image, cam);
   PadDetectorConfig config;
   config.use_roi = false;
   PadDetector with(scene.board(), config), without(scene.board(), config);
@@ -225,8 +229,24 @@ TEST(RenderedDetection, DistortedImageCornersAreUndistorted) {
   const PadDetectorResult r0 = without.process(0.0, distorted, scene.camera(), &f.up);
   ASSERT_TRUE(r0.pad_found) << r0.why;
   const double e = padError(f, r.pad).horizontal, e0 = padError(f, r0.pad).horizontal;
-  EXPECT_LT(e, 0.02);  // nearest-neighbour warping costs some accuracy
+  EXPECT_LT(e, tolerance_m);  // nearest-neighbour warping costs some accuracy
   EXPECT_LT(e * 3.0, e0) << "undistorted " << e << " m, ignoring distortion " << e0 << " m";
+}
+
+TEST(RenderedDetection, DistortedImageCornersAreUndistorted) {
+  RenderedScene scene{landing_sim::paperBoard()};
+  CameraModel cam = scene.camera();
+  cam.distortion = {-0.25, 0.07, 0.0, 0.0, 0.0};
+  expectUndistortedPose(cam, 0.02);
+}
+
+// The fisheye model of camera_info ("equidistant"), a wide lens' usual calibration.
+TEST(RenderedDetection, FisheyeImageCornersAreUndistorted) {
+  RenderedScene scene{landing_sim::paperBoard()};
+  CameraModel cam = scene.camera();
+  cam.model = landing_geometry::DistortionModel::kEquidistant;
+  cam.distortion = {-0.03, 0.01, -0.002, 0.0005};
+  expectUndistortedPose(cam, 0.02);
 }
 
 TEST(RenderedDetection, RoiTrackingFollowsAMovingPadAndFallsBack) {

@@ -4,11 +4,10 @@ namespace landing_common {
 
 std::string fromCameraInfo(const sensor_msgs::CameraInfo& info,
                            landing_geometry::PinholeCamera* camera) {
-  if (!info.D.empty() && info.distortion_model != "plumb_bob" &&
-      info.distortion_model != "rational_polynomial") {
+  landing_geometry::PinholeCamera c;
+  if (!landing_geometry::distortionModelOf(info.distortion_model, &c.model) && !info.D.empty()) {
     return "unsupported distortion model '" + info.distortion_model + "'";
   }
-  landing_geometry::PinholeCamera c;
   c.width = static_cast<int>(info.width);
   c.height = static_cast<int>(info.height);
   // A raw camera: K and D describe it (P is for rectified images).
@@ -26,7 +25,10 @@ sensor_msgs::CameraInfo toCameraInfo(const landing_geometry::PinholeCamera& came
   sensor_msgs::CameraInfo info;
   info.width = static_cast<std::uint32_t>(camera.width);
   info.height = static_cast<std::uint32_t>(camera.height);
-  info.distortion_model = camera.distortion.size() == 8 ? "rational_polynomial" : "plumb_bob";
+  const bool eight = camera.distortion.size() == 8;  // OpenCV reads 8 plumb_bob as rational
+  info.distortion_model = camera.model == landing_geometry::DistortionModel::kPlumbBob && eight
+                              ? "rational_polynomial"
+                              : landing_geometry::distortionModelName(camera.model);
   info.D = camera.distortion;
   if (info.D.empty()) info.D.assign(5, 0.0);
   info.K = {camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1};

@@ -14,6 +14,17 @@
 
 namespace landing_geometry {
 
+// sensor_msgs/CameraInfo's distortion models (distortion_model and the meaning of D).
+enum class DistortionModel {
+  kPlumbBob,            // "plumb_bob": k1 k2 p1 p2 [k3] (OpenCV's 4 or 5 coefficients)
+  kRationalPolynomial,  // "rational_polynomial": k1 k2 p1 p2 k3 k4 k5 k6
+  kEquidistant,         // "equidistant": fisheye k1 k2 k3 k4 (OpenCV's fisheye model)
+};
+
+// The CameraInfo name of a model, and the model of a name (false for any other name).
+const char* distortionModelName(DistortionModel model);
+bool distortionModelOf(const std::string& name, DistortionModel* model);
+
 // The smallest focal length (px) a camera may have: 1 px is a field of view within a
 // fraction of a degree of 180 deg for any image size, and ViSP refuses |f| < epsilon.
 constexpr double kMinFocalPx = 1.0;
@@ -25,7 +36,8 @@ struct PinholeCamera {
   double fy = 0.0;  // px, focal length along v
   double cx = 0.0;  // px, principal point
   double cy = 0.0;
-  // OpenCV / plumb_bob order: k1 k2 p1 p2 [k3 [k4 k5 k6]]. Empty (or all zero) = none.
+  // D in `model`'s order. Empty (or all zero) = none.
+  DistortionModel model = DistortionModel::kPlumbBob;
   std::vector<double> distortion;
 
   // Square pixels, principal point at the image centre ((width - 1) / 2, (height - 1) / 2),
@@ -34,13 +46,17 @@ struct PinholeCamera {
   static PinholeCamera fromFieldOfView(int width, int height, double hfov_deg);
 
   // Empty when usable, else why not (a focal length below kMinFocalPx, non-finite
-  // intrinsics, zero size, an unsupported number of distortion coefficients).
+  // intrinsics, zero size, a number of distortion coefficients the model does not have:
+  // plumb_bob 4, 5 or 8 (an 8-coefficient plumb_bob is read as rational, as OpenCV does),
+  // rational_polynomial 8, equidistant 4).
   std::string invalidReason() const;
   bool valid() const { return invalidReason().empty(); }
   bool hasDistortion() const;
 
   // Ideal pinhole projection of a camera-frame point (optical frame, z > 0 required).
   Eigen::Vector2d project(const Eigen::Vector3d& p_cam) const;
+  // Where the point appears in the raw image: distortPoint(project(p_cam)).
+  Eigen::Vector2d projectToImage(const Eigen::Vector3d& p_cam) const;
 
   // Ideal pinhole pixel -> the raw (distorted) pixel the lens puts it on.
   Eigen::Vector2d distortPoint(const Eigen::Vector2d& ideal) const;

@@ -27,11 +27,46 @@ Eigen::Vector2d tangential(const std::array<double, 8>& k, const Eigen::Vector2d
           k[2] * (r2 + 2.0 * y * y) + 2.0 * k[3] * x * y};
 }
 
-Eigen::Vector2d distortNormalised(const std::array<double, 8>& k, const Eigen::Vector2d& p) {
+// OpenCV's fisheye (equidistant) model: the ray at angle theta from the axis lands at
+// theta_d = theta (1 + k1 theta^2 + k2 theta^4 + k3 theta^6 + k4 theta^8) from the centre.
+Eigen::Vector2d distortEquidistant(const std::array<double, 8>& k, const Eigen::Vector2d& p) {
+  const double r = p.norm();
+  if (r < 1e-12) return p;
+  const double theta = std::atan(r), t2 = theta * theta;
+  const double theta_d = theta * (1.0 + t2 * (k[0] + t2 * (k[1] + t2 * (k[2] + t2 * k[3]))));
+  return p * (theta_d / r);
+}
+
+Eigen::Vector2d distortNormalised(DistortionModel model, const std::array<double, 8>& k,
+                                  const Eigen::Vector2d& p) {
+  if (model == DistortionModel::kEquidistant) return distortEquidistant(k, p);
   return p * radial(k, p.squaredNorm()) + tangential(k, p);
 }
 
 }  // namespace
+
+const char* distortionModelName(DistortionModel model) {
+  switch (model) {
+    case DistortionModel::kRationalPolynomial:
+      return "rational_polynomial";
+    case DistortionModel::kEquidistant:
+      return "equidistant";
+    case DistortionModel::kPlumbBob:
+    default:
+      return "plumb_bob";
+  }
+}
+
+bool distortionModelOf(const std::string& name, DistortionModel* model) {
+  for (DistortionModel m : {DistortionModel::kPlumbBob, DistortionModel::kRationalPolynomial,
+                            DistortionModel::kEquidistant}) {
+    if (name == distortionModelName(m)) {
+      *model = m;
+      return true;
+    }
+  }
+  return false;
+}
 
 PinholeCamera PinholeCamera::fromFieldOfView(int width, int height, double hfov_deg) {
   PinholeCamera c;
@@ -54,8 +89,13 @@ std::string PinholeCamera::invalidReason() const {
     if (!std::isfinite(d)) return "distortion coefficients are not finite";
   }
   const std::size_t n = distortion.size();
-  if (n != 0 && n != 4 && n != 5 && n != 8) {
-    return "unsupported number of distortion coefficients (" + std::to_string(n) + ")";
+  const bool fits = n == 0 ||
+                    (model == DistortionModel::kPlumbBob && (n == 4 || n == 5 || n == 8)) ||
+                    (model == DistortionModel::kRationalPolynomial && n == 8) ||
+                    (model == DistortionModel::kEquidistant && n == 4);
+  if (!fits) {
+    return "unsupported number of distortion coefficients (" + std::to_string(n) + " for " +
+           distortionModelName(model) + ")";
   }
   return "";
 }
@@ -71,10 +111,14 @@ Eigen::Vector2d PinholeCamera::project(const Eigen::Vector3d& p) const {
   return {cx + fx * p.x() / p.z(), cy + fy * p.y() / p.z()};
 }
 
+Eigen::Vector2d PinholeCamera::projectToImage(const Eigen::Vector3d& p) const {
+  return distortPoint(project(p));
+}
+
 Eigen::Vector2d PinholeCamera::distortPoint(const Eigen::Vector2d& ideal) const {
   if (!hasDistortion()) return ideal;
   const Eigen::Vector2d n((ideal.x() - cx) / fx, (ideal.y() - cy) / fy);
-  const Eigen::Vector2d d = distortNormalised(coefficients(distortion), n);
+  const Eigen::Vector2d d = distortNormalised(model, coefficients(distortion), n);
   return {cx + fx * d.x(), cy + fy * d.y()};
 }
 
@@ -94,9 +138,10 @@ Eigen::Vector2d PinholeCamera::undistortPoint(const Eigen::Vector2d& raw) const 
     Eigen::Matrix2d J;
     for (int c = 0; c < 2; ++c) {
       const Eigen::Vector2d h = Eigen::Vector2d::Unit(c) * kH;
-      J.col(c) = (distortNormalised(k, x + h) - distortNormalised(k, x - h)) / (2.0 * kH);
+      J.col(c) =
+          (distortNormalised(model, k, x + h) - distortNormalised(model, k, x - h)) / (2.0 * kH);
     }
-    const Eigen::Vector2d step = J.partialPivLu().solve(distortNormalised(k, x) - target);
+    const Eigen::Vector2d step = J.partialPivLu().solve(distortNormalised(model, k, x) - target);
     if (!step.allFinite()) break;  // a singular lens here: keep the last estimate
     x -= step;
     if (step.norm() < kTolerance) break;

@@ -10,6 +10,7 @@
 #include <array>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "landing_geometry/camera.h"
 
@@ -17,9 +18,15 @@ namespace landing_sim {
 
 // The scenario's camera block (ARCHITECTURE.md), plus the mount offset.
 struct CameraConfig {
-  int width = 640;                                 // px
-  int height = 480;                                // px
-  double hfov_deg = 94.0;                          // horizontal field of view, deg
+  int width = 640;         // px
+  int height = 480;        // px
+  double hfov_deg = 94.0;  // horizontal field of view of the pinhole focal length, deg
+  // The lens (sensor_msgs/CameraInfo's distortion_model and D; camera_info publishes it):
+  // plumb_bob (k1 k2 p1 p2 k3), rational_polynomial (8) or equidistant (fisheye k1..k4).
+  // Empty = a distortion-free pinhole. fx = fy = (width / 2) / tan(hfov_deg / 2) whatever
+  // the model: an equidistant lens of hfov_deg 78.7 spans 94 deg on a 640 px image.
+  std::string distortion_model = "plumb_bob";
+  std::vector<double> distortion;
   double rate_hz = 8.0;                            // capture rate, Hz
   double latency_s = 0.37;                         // capture -> delivery, s
   double noise_std = 2.0;                          // Gaussian sensor noise, grey levels
@@ -38,10 +45,11 @@ class CameraModel {
 
   const CameraConfig& config() const { return config_; }
 
-  // The distortion-free pinhole of the field of view
-  // (landing_geometry::PinholeCamera::fromFieldOfView): what camera_info publishes.
+  // The camera: the pinhole of the field of view
+  // (landing_geometry::PinholeCamera::fromFieldOfView) with the configured lens; what
+  // camera_info publishes.
   const landing_geometry::PinholeCamera& pinhole() const { return pinhole_; }
-  // Its ViSP form, for the renderer.
+  // Its distortion-free ViSP form (the renderer's, through LensWarp when there is a lens).
   const vpCameraParameters& intrinsics() const { return intrinsics_; }
 
   // base_link -> camera_link: landing_geometry::mountInBase of mount_rpy_deg (ROS' RPY)

@@ -14,6 +14,7 @@
 #include "landing_sim/camera_model.h"
 #include "landing_sim/fault_schedule.h"
 #include "landing_sim/frame_delay_line.h"
+#include "landing_sim/lens_warp.h"
 #include "landing_sim/pad_renderer.h"
 #include "landing_sim/scenario.h"
 #include "landing_sim/simulation.h"
@@ -46,6 +47,8 @@ class CameraSensor {
   const FaultSchedule& faults_;
   CameraModel model_;
   std::unique_ptr<PadRenderer> renderer_;
+  std::unique_ptr<LensWarp> lens_;  // null for a distortion-free camera
+  vpImage<unsigned char> ideal_;    // the lens' ideal image, rendered before the warp
   std::mt19937 noise_rng_;
   FrameDelayLine<CameraFrame> delay_;
   vpImage<unsigned char> last_image_;

@@ -84,6 +84,17 @@ std::string validateCameraConfig(const CameraConfig& c) {
     if (!std::isfinite(a)) return bad("mount_rpy_deg", "finite", a);
   for (double x : c.mount_xyz_m)
     if (!std::isfinite(x)) return bad("mount_xyz_m", "finite", x);
+  landing_geometry::DistortionModel model;
+  if (!landing_geometry::distortionModelOf(c.distortion_model, &model)) {
+    return bad("distortion_model", "plumb_bob, rational_polynomial or equidistant",
+               c.distortion_model);
+  }
+  landing_geometry::PinholeCamera lens =
+      landing_geometry::PinholeCamera::fromFieldOfView(c.width, c.height, c.hfov_deg);
+  lens.model = model;
+  lens.distortion = c.distortion;
+  const std::string lens_problem = lens.invalidReason();
+  if (!lens_problem.empty()) return "camera.distortion: " + lens_problem;
   return {};
 }
 
@@ -92,6 +103,8 @@ CameraModel::CameraModel(const CameraConfig& config) : config_(config) {
   if (!error.empty()) throw std::invalid_argument(error);
   pinhole_ = landing_geometry::PinholeCamera::fromFieldOfView(config.width, config.height,
                                                               config.hfov_deg);
+  landing_geometry::distortionModelOf(config.distortion_model, &pinhole_.model);
+  pinhole_.distortion = config.distortion;
   intrinsics_ = landing_geometry::toVisp(pinhole_);
 }
 

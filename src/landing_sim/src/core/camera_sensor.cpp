@@ -14,6 +14,7 @@ CameraSensor::CameraSensor(const Scenario& scenario, const FaultSchedule& faults
       noise_rng_(makeRng<std::mt19937>(scenario.seed, RngStream::kCameraNoise)) {
   try {
     renderer_ = std::make_unique<PadRenderer>(scenario.board);
+    if (model_.pinhole().hasDistortion()) lens_ = std::make_unique<LensWarp>(model_.pinhole());
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(std::string("scenario: tag / board / platform.size: ") + e.what());
   }
@@ -36,8 +37,14 @@ bool CameraSensor::capture(const CameraCapture& c) {
     frame.image = last_image_;
     frame.frozen = true;
   } else {
-    frame.image.resize(model_.config().height, model_.config().width);
-    renderer_->render(model_.intrinsics(), cameraFromPad(c), cameraFromWorld(c), frame.image);
+    if (lens_) {
+      ideal_.resize(lens_->idealHeight(), lens_->idealWidth());
+      renderer_->render(lens_->idealIntrinsics(), cameraFromPad(c), cameraFromWorld(c), ideal_);
+      lens_->apply(ideal_, frame.image);
+    } else {
+      frame.image.resize(model_.config().height, model_.config().width);
+      renderer_->render(model_.intrinsics(), cameraFromPad(c), cameraFromWorld(c), frame.image);
+    }
     model_.addNoise(frame.image, noise_rng_);
     last_image_ = frame.image;
     have_last_image_ = true;

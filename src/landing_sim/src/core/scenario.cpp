@@ -208,6 +208,21 @@ void readCamera(const YAML::Node& n, CameraConfig* c) {
   r.number("noise_std", &c->noise_std, any_value, "must be a number");
   readArray(r, "mount_rpy_deg", &c->mount_rpy_deg);
   readArray(r, "mount_xyz_m", &c->mount_xyz_m);
+  if (const YAML::Node m = r.take("distortion_model")) {
+    if (!m.IsScalar()) fail("camera.distortion_model", "must be a name");
+    c->distortion_model = m.Scalar();
+  }
+  if (const YAML::Node d = r.take("distortion")) {
+    if (!d.IsSequence()) fail("camera.distortion", "must be a list of numbers");
+    c->distortion.clear();
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      double v = 0.0;
+      if (!d[i].IsScalar() || !YAML::convert<double>::decode(d[i], v) || !std::isfinite(v)) {
+        fail("camera.distortion", "element " + std::to_string(i) + " is not a finite number");
+      }
+      c->distortion.push_back(v);
+    }
+  }
   r.finish();
   // The camera model owns the rules on its values; its message names the key.
   const std::string error = validateCameraConfig(*c);

@@ -33,7 +33,7 @@ bool whollyInside(const Eigen::Isometry3d& T, const CameraModel& cam,
   for (const Eigen::Vector3d& corner : outline) {
     const Eigen::Vector3d c = T * corner;
     if (!(c.z() > 0.0)) return false;
-    const Eigen::Vector2d px = cam.project(c);
+    const Eigen::Vector2d px = cam.projectToImage(c);  // the region is of the raw image
     if (!(px.x() >= region.x - 0.5 + margin && px.x() <= region.x + region.width - 0.5 - margin &&
           px.y() >= region.y - 0.5 + margin && px.y() <= region.y + region.height - 0.5 - margin)) {
       return false;

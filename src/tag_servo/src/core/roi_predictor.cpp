@@ -46,8 +46,8 @@ Roi RoiPredictor::predict(double stamp, const CameraModel& cam,
   if (outline.empty()) return Roi();
   for (const Eigen::Vector3d& corner : outline) {
     const Eigen::Vector3d p = T * corner;
-    if (!(p.z() > 0.05)) return Roi();  // board reaches behind the camera
-    const Eigen::Vector2d px = cam.project(p);
+    if (!(p.z() > 0.05)) return Roi();                 // board reaches behind the camera
+    const Eigen::Vector2d px = cam.projectToImage(p);  // the ROI is of the raw image
     u0 = std::min(u0, px.x());
     v0 = std::min(v0, px.y());
     u1 = std::max(u1, px.x());

@@ -13,13 +13,14 @@ namespace landing_common {
 
 // The camera of a raw (unrectified) camera_info: size, K and D. Empty when `info`
 // describes a usable camera (written to *camera), else why not: a distortion model other
-// than plumb_bob / rational_polynomial (with coefficients), or
+// than plumb_bob / rational_polynomial / equidistant (with coefficients), or
 // PinholeCamera::invalidReason(). *camera is written only on success.
 std::string fromCameraInfo(const sensor_msgs::CameraInfo& info,
                            landing_geometry::PinholeCamera* camera);
 
-// The camera_info of `camera` (header left empty): K and D as given (plumb_bob for up to 5
-// coefficients, rational_polynomial for 8), R the identity, P = [K | 0].
+// The camera_info of `camera` (header left empty): its model and D (plumb_bob with 8
+// coefficients is named rational_polynomial; no coefficients: five zeros), K, R the
+// identity, P = [K | 0].
 sensor_msgs::CameraInfo toCameraInfo(const landing_geometry::PinholeCamera& camera);
 
 }  // namespace landing_common
