@@ -111,6 +111,24 @@ TEST(Scenario, TheLensIsCameraInfosModel) {
   const Eigen::Vector2d edge = camera.pinhole().undistortPoint({639.5, 239.5});
   EXPECT_NEAR(std::atan((edge.x() - 319.5) / camera.pinhole().fx) * 180.0 / M_PI, 47.0, 1.5);
   EXPECT_TRUE(parseScenario("seed: 1\n").camera.distortion.empty());  // off by default
+  EXPECT_EQ(camera.calibrated().fx, camera.pinhole().fx);             // a perfect calibration
+
+  // A calibration error: camera_info's camera differs from the lens by it.
+  const Scenario e = parseScenario(
+      "camera: {distortion_model: equidistant, distortion: [0.02, 0, 0, 0],\n"
+      "         calibration_error: {fx_rel: 0.01, fy_rel: -0.01, cx_px: 2, cy_px: -1.5,\n"
+      "                             distortion: [-0.02, 0.001, 0, 0]}}\n");
+  const CameraModel c(e.camera);
+  EXPECT_DOUBLE_EQ(c.calibrated().fx, c.pinhole().fx * 1.01);
+  EXPECT_DOUBLE_EQ(c.calibrated().fy, c.pinhole().fy * 0.99);
+  EXPECT_DOUBLE_EQ(c.calibrated().cx, c.pinhole().cx + 2.0);
+  EXPECT_DOUBLE_EQ(c.calibrated().cy, c.pinhole().cy - 1.5);
+  EXPECT_DOUBLE_EQ(c.calibrated().distortion[0], 0.0);
+  EXPECT_DOUBLE_EQ(c.calibrated().distortion[1], 0.001);
+  EXPECT_EQ(c.calibrated().model, landing_geometry::DistortionModel::kEquidistant);
+  EXPECT_NE(errorOf("camera: {calibration_error: {fx: 0.01}}")
+                .find("camera.calibration_error.fx: unknown key"),
+            std::string::npos);
 }
 
 TEST(Scenario, EmptyDocumentGivesTheArchitectureDefaults) {
@@ -158,6 +176,10 @@ TEST(Scenario, BadValuesAreRejectedByName) {
       {"tag: {id: 1}\nboard: {tags: [{id: 1, size: 0.2}]}", "board"},
       {"camera: {hfov_deg: 200}", "camera.hfov_deg"},
       {"camera: {distortion_model: fisheye}", "camera.distortion_model"},
+      {"camera: {calibration_error: {fx_rel: .inf}}", "camera.calibration_error"},
+      {"camera: {distortion: [0.1, 0, 0, 0, 0], calibration_error: {distortion: [0.1]}}",
+       "camera.calibration_error.distortion"},
+      {"camera: {calibration_error: {fx_rel: -1}}", "camera.calibration_error"},
       {"camera: {distortion_model: equidistant, distortion: [0.1, 0, 0, 0, 0]}",
        "camera.distortion"},
       {"camera: {distortion: [0.1, .nan, 0, 0, 0]}", "camera.distortion"},

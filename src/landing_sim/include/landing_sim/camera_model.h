@@ -16,6 +16,16 @@
 
 namespace landing_sim {
 
+// What camera_info says minus what the lens is: the calibration's error. All zero = a
+// perfect calibration (the default).
+struct CalibrationError {
+  double fx_rel = 0.0;             // published fx = true fx (1 + fx_rel)
+  double fy_rel = 0.0;             // published fy = true fy (1 + fy_rel)
+  double cx_px = 0.0;              // px, published cx = true cx + cx_px
+  double cy_px = 0.0;              // px
+  std::vector<double> distortion;  // added to the true coefficients (empty = none)
+};
+
 // The scenario's camera block (ARCHITECTURE.md), plus the mount offset.
 struct CameraConfig {
   int width = 640;         // px
@@ -27,12 +37,17 @@ struct CameraConfig {
   // the model: an equidistant lens of hfov_deg 78.7 spans 94 deg on a 640 px image.
   std::string distortion_model = "plumb_bob";
   std::vector<double> distortion;
+  CalibrationError calibration_error;              // camera_info's error against the lens above
   double rate_hz = 8.0;                            // capture rate, Hz
   double latency_s = 0.37;                         // capture -> delivery, s
   double noise_std = 2.0;                          // Gaussian sensor noise, grey levels
   std::array<double, 3> mount_rpy_deg{{0, 0, 0}};  // base_link -> camera_link rotation, deg
   std::array<double, 3> mount_xyz_m{{0, 0, 0}};    // camera_link origin in base_link, m
 };
+
+// `lens` as a calibration with error `e` describes it.
+landing_geometry::PinholeCamera calibrate(const landing_geometry::PinholeCamera& lens,
+                                          const CalibrationError& e);
 
 // Empty when `config` is valid, else a message naming the offending key, e.g.
 // "camera.hfov_deg must be in (0, 180), got 200".
@@ -49,6 +64,8 @@ class CameraModel {
   // (landing_geometry::PinholeCamera::fromFieldOfView) with the configured lens; what
   // camera_info publishes.
   const landing_geometry::PinholeCamera& pinhole() const { return pinhole_; }
+  // The camera camera_info publishes: pinhole() with the calibration error.
+  const landing_geometry::PinholeCamera& calibrated() const { return calibrated_; }
   // Its distortion-free ViSP form (the renderer's, through LensWarp when there is a lens).
   const vpCameraParameters& intrinsics() const { return intrinsics_; }
 
@@ -79,6 +96,7 @@ class CameraModel {
  private:
   CameraConfig config_;
   landing_geometry::PinholeCamera pinhole_;
+  landing_geometry::PinholeCamera calibrated_;
   vpCameraParameters intrinsics_;
 };
 

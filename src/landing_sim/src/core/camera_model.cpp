@@ -71,6 +71,19 @@ const std::vector<float>& normalQuantiles() {
 
 }  // namespace
 
+landing_geometry::PinholeCamera calibrate(const landing_geometry::PinholeCamera& lens,
+                                          const CalibrationError& e) {
+  landing_geometry::PinholeCamera c = lens;
+  c.fx *= 1.0 + e.fx_rel;
+  c.fy *= 1.0 + e.fy_rel;
+  c.cx += e.cx_px;
+  c.cy += e.cy_px;
+  for (std::size_t i = 0; i < e.distortion.size() && i < c.distortion.size(); ++i) {
+    c.distortion[i] += e.distortion[i];
+  }
+  return c;
+}
+
 std::string validateCameraConfig(const CameraConfig& c) {
   if (c.width < 2 || c.width > 8192) return bad("width", "in [2, 8192]", c.width);
   if (c.height < 2 || c.height > 8192) return bad("height", "in [2, 8192]", c.height);
@@ -95,6 +108,16 @@ std::string validateCameraConfig(const CameraConfig& c) {
   lens.distortion = c.distortion;
   const std::string lens_problem = lens.invalidReason();
   if (!lens_problem.empty()) return "camera.distortion: " + lens_problem;
+  const CalibrationError& e = c.calibration_error;
+  for (double v : {e.fx_rel, e.fy_rel, e.cx_px, e.cy_px})
+    if (!std::isfinite(v)) return bad("calibration_error", "finite", v);
+  if (!e.distortion.empty() && e.distortion.size() != c.distortion.size()) {
+    return "camera.calibration_error.distortion must have as many coefficients as "
+           "camera.distortion (" +
+           std::to_string(c.distortion.size()) + "), got " + std::to_string(e.distortion.size());
+  }
+  const std::string calibrated_problem = calibrate(lens, e).invalidReason();
+  if (!calibrated_problem.empty()) return "camera.calibration_error: " + calibrated_problem;
   return {};
 }
 
@@ -105,6 +128,7 @@ CameraModel::CameraModel(const CameraConfig& config) : config_(config) {
                                                               config.hfov_deg);
   landing_geometry::distortionModelOf(config.distortion_model, &pinhole_.model);
   pinhole_.distortion = config.distortion;
+  calibrated_ = calibrate(pinhole_, config.calibration_error);
   intrinsics_ = landing_geometry::toVisp(pinhole_);
 }
 

@@ -197,6 +197,19 @@ void readArray(MapReader& r, const std::string& key, std::array<double, N>* out)
   for (std::size_t i = 0; i < N; ++i) (*out)[i] = v[i];
 }
 
+// A list of finite numbers.
+void readNumbers(const YAML::Node& n, const std::string& path, std::vector<double>* out) {
+  if (!n.IsSequence()) fail(path, "must be a list of numbers");
+  out->clear();
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double v = 0.0;
+    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v) || !std::isfinite(v)) {
+      fail(path, "element " + std::to_string(i) + " is not a finite number");
+    }
+    out->push_back(v);
+  }
+}
+
 void readCamera(const YAML::Node& n, CameraConfig* c) {
   MapReader r(n, "camera");
   const auto any_int = [](int) { return true; };
@@ -212,16 +225,19 @@ void readCamera(const YAML::Node& n, CameraConfig* c) {
     if (!m.IsScalar()) fail("camera.distortion_model", "must be a name");
     c->distortion_model = m.Scalar();
   }
-  if (const YAML::Node d = r.take("distortion")) {
-    if (!d.IsSequence()) fail("camera.distortion", "must be a list of numbers");
-    c->distortion.clear();
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      double v = 0.0;
-      if (!d[i].IsScalar() || !YAML::convert<double>::decode(d[i], v) || !std::isfinite(v)) {
-        fail("camera.distortion", "element " + std::to_string(i) + " is not a finite number");
-      }
-      c->distortion.push_back(v);
+  if (const YAML::Node d = r.take("distortion"))
+    readNumbers(d, "camera.distortion", &c->distortion);
+  if (const YAML::Node e = r.take("calibration_error")) {
+    MapReader er(e, "camera.calibration_error");
+    CalibrationError& ce = c->calibration_error;
+    er.number("fx_rel", &ce.fx_rel, any_value, "must be a number");
+    er.number("fy_rel", &ce.fy_rel, any_value, "must be a number");
+    er.number("cx_px", &ce.cx_px, any_value, "must be a number");
+    er.number("cy_px", &ce.cy_px, any_value, "must be a number");
+    if (const YAML::Node d = er.take("distortion")) {
+      readNumbers(d, "camera.calibration_error.distortion", &ce.distortion);
     }
+    er.finish();
   }
   r.finish();
   // The camera model owns the rules on its values; its message names the key.

@@ -509,7 +509,7 @@ class SimNode {
   }
 
   sensor_msgs::CameraInfo cameraInfo() const {
-    return landing_common::toCameraInfo(camera_.model().pinhole());
+    return landing_common::toCameraInfo(camera_.model().calibrated());
   }
 
   void publishTelemetry(double t) {
