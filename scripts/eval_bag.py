@@ -85,8 +85,9 @@ class _StaticChain:
             return None
         while frame in self.static:
             parent, tp, qp = self.static[frame]
-            t = tuple(a + b for a, b in zip(_rotation(qp).apply(t), tp))
-            q = tuple((_rotation(qp) * _rotation(q)).as_quat())
+            r = _rotation(qp)
+            t = tuple(a + b for a, b in zip(r.apply(t), tp))
+            q = tuple((r * _rotation(q)).as_quat())
             if parent.endswith("base_link"):
                 return t, q
             frame = parent

@@ -84,6 +84,20 @@ landing_geometry::PinholeCamera calibrate(const landing_geometry::PinholeCamera&
   return c;
 }
 
+namespace {
+
+// The true camera of a block: the field of view's pinhole with the block's lens (a model
+// name validateCameraConfig refused leaves plumb_bob).
+landing_geometry::PinholeCamera lensOf(const CameraConfig& c) {
+  landing_geometry::PinholeCamera lens =
+      landing_geometry::PinholeCamera::fromFieldOfView(c.width, c.height, c.hfov_deg);
+  landing_geometry::distortionModelOf(c.distortion_model, &lens.model);
+  lens.distortion = c.distortion;
+  return lens;
+}
+
+}  // namespace
+
 std::string validateCameraConfig(const CameraConfig& c) {
   if (c.width < 2 || c.width > 8192) return bad("width", "in [2, 8192]", c.width);
   if (c.height < 2 || c.height > 8192) return bad("height", "in [2, 8192]", c.height);
@@ -102,10 +116,7 @@ std::string validateCameraConfig(const CameraConfig& c) {
     return bad("distortion_model", "plumb_bob, rational_polynomial or equidistant",
                c.distortion_model);
   }
-  landing_geometry::PinholeCamera lens =
-      landing_geometry::PinholeCamera::fromFieldOfView(c.width, c.height, c.hfov_deg);
-  lens.model = model;
-  lens.distortion = c.distortion;
+  const landing_geometry::PinholeCamera lens = lensOf(c);
   const std::string lens_problem = lens.invalidReason();
   if (!lens_problem.empty()) return "camera.distortion: " + lens_problem;
   const CalibrationError& e = c.calibration_error;
@@ -124,10 +135,7 @@ std::string validateCameraConfig(const CameraConfig& c) {
 CameraModel::CameraModel(const CameraConfig& config) : config_(config) {
   const std::string error = validateCameraConfig(config);
   if (!error.empty()) throw std::invalid_argument(error);
-  pinhole_ = landing_geometry::PinholeCamera::fromFieldOfView(config.width, config.height,
-                                                              config.hfov_deg);
-  landing_geometry::distortionModelOf(config.distortion_model, &pinhole_.model);
-  pinhole_.distortion = config.distortion;
+  pinhole_ = lensOf(config);
   calibrated_ = calibrate(pinhole_, config.calibration_error);
   intrinsics_ = landing_geometry::toVisp(pinhole_);
 }

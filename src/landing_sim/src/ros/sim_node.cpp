@@ -49,13 +49,11 @@
 namespace landing_sim {
 namespace {
 
-// tf2_eigen's converters under names that say the message type.
-geometry_msgs::Point toPoint(const Eigen::Vector3d& v) { return tf2::toMsg(v); }
+// tf2_eigen has no Vector3 overload that returns its message.
 geometry_msgs::Vector3 toVector(const Eigen::Vector3d& v) {
   geometry_msgs::Vector3 m;
   return tf2::toMsg(v, m);
 }
-geometry_msgs::Quaternion toQuaternion(const Eigen::Quaterniond& q) { return tf2::toMsg(q); }
 
 geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::string& parent,
                                           const std::string& child, const Eigen::Vector3d& t,
@@ -65,7 +63,7 @@ geometry_msgs::TransformStamped transform(const ros::Time& stamp, const std::str
   m.header.frame_id = parent;
   m.child_frame_id = child;
   m.transform.translation = toVector(t);
-  m.transform.rotation = toQuaternion(q);
+  m.transform.rotation = tf2::toMsg(q);
   return m;
 }
 
@@ -520,7 +518,7 @@ class SimNode {
       sensor_msgs::Imu imu;
       imu.header.stamp = now;
       imu.header.frame_id = "base_link";
-      imu.orientation = toQuaternion(q);
+      imu.orientation = tf2::toMsg(q);
       imu.angular_velocity = toVector(v.angular_velocity);
       imu.linear_acceleration = toVector(v.specificForce());
       for (int i : {0, 4, 8}) {
@@ -535,8 +533,8 @@ class SimNode {
       geometry_msgs::PoseStamped pose;
       pose.header.stamp = now;
       pose.header.frame_id = "map";
-      pose.pose.position = toPoint(sim_.estimator().position());
-      pose.pose.orientation = toQuaternion(q);
+      pose.pose.position = tf2::toMsg(sim_.estimator().position());
+      pose.pose.orientation = tf2::toMsg(q);
       pose_pub_.publish(pose);
       geometry_msgs::TwistStamped vel;
       vel.header = pose.header;
@@ -589,7 +587,7 @@ class SimNode {
 
   void publishMarkers(const ros::Time& now) {
     const VehicleState& v = sim_.vehicle();
-    trajectory_.push_back(toPoint(v.position));
+    trajectory_.push_back(tf2::toMsg(v.position));
     if (trajectory_.size() > 2000) trajectory_.pop_front();
     visualization_msgs::MarkerArray a;
     auto marker = [&](int id, int type, const std::string& ns) {
@@ -606,9 +604,9 @@ class SimNode {
     };
     const PadState& pad = sim_.pad();
     auto p = marker(0, visualization_msgs::Marker::CUBE, "pad");
-    p.pose.position = toPoint(pad.position - Eigen::Vector3d(0, 0, 0.01));
+    p.pose.position = tf2::toMsg(Eigen::Vector3d(pad.position - Eigen::Vector3d(0, 0, 0.01)));
     p.pose.orientation =
-        toQuaternion(Eigen::Quaterniond(Eigen::AngleAxisd(pad.yaw, Eigen::Vector3d::UnitZ())));
+        tf2::toMsg(Eigen::Quaterniond(Eigen::AngleAxisd(pad.yaw, Eigen::Vector3d::UnitZ())));
     p.scale.x = p.scale.y = scenario_.platform.size;
     p.scale.z = 0.02;
     p.color.r = p.color.g = p.color.b = 0.9;
@@ -617,11 +615,12 @@ class SimNode {
     anchors.scale.x = anchors.scale.y = anchors.scale.z = 0.3;
     anchors.color.r = 1.0;
     anchors.color.g = 0.5;
-    for (const Eigen::Vector3d& an : scenario_.uwb.anchors) anchors.points.push_back(toPoint(an));
+    for (const Eigen::Vector3d& an : scenario_.uwb.anchors)
+      anchors.points.push_back(tf2::toMsg(an));
     a.markers.push_back(anchors);
     auto body = marker(2, visualization_msgs::Marker::CUBE, "vehicle");
-    body.pose.position = toPoint(v.position);
-    body.pose.orientation = toQuaternion(v.orientation());
+    body.pose.position = tf2::toMsg(v.position);
+    body.pose.orientation = tf2::toMsg(v.orientation());
     body.scale.x = body.scale.y = 0.5;
     body.scale.z = 0.1;
     body.color.b = 1.0;
